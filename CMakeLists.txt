@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.18)
+project(flexode VERSION 0.1.0 LANGUAGES C)
+
+# One project; every module is a subdirectory with its own CMakeLists.txt.
+# Executables land in build/bin/ (the command-line contract of design.md).
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(FX_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(FX_WERROR "Treat warnings as errors" OFF)
+
+add_compile_options(-Wall -Wextra)
+add_compile_definitions(_POSIX_C_SOURCE=200809L)
+if(FX_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(FX_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
+pkg_check_modules(LIBCONFIG REQUIRED IMPORTED_TARGET libconfig)
+pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+enable_testing()
+
+add_subdirectory(engine)
+add_subdirectory(flex)
+foreach(dir render scenarios tools bench tests)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

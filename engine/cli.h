@@ -1,0 +1,54 @@
+/* engine/cli.h — the command line every scenario shares (design.md "Command
+ * line and outputs"), the effective configuration it builds, and the output
+ * directory. Scenario-specific options are aliases of keys (--case N is
+ * --set case=N) so everything a user sets ends up in run.cfg. */
+#ifndef FX_CLI_H
+#define FX_CLI_H
+
+#include "config.h"
+
+#define FX_CLI_MAX_SETS 256
+
+typedef struct fx_cli_alias {
+    const char *option; /* "--case" */
+    const char *key;    /* "case" */
+    const char *help;
+} fx_cli_alias;
+
+typedef struct fx_cli {
+    const char *prog;        /* "flexode-tow" */
+    const char *purpose;     /* one line for --help */
+    const char *usage_extra; /* extra --help text (outputs, examples), may be NULL */
+    const fx_cli_alias *aliases; /* terminated by {0} */
+    /* parsed */
+    const char *config_path;
+    const char *sets[FX_CLI_MAX_SETS]; /* "key=value", in order */
+    int nsets;
+    const char *out;         /* output directory */
+    int quiet, frames, video;
+    double fps;
+    int width, height;
+} fx_cli;
+
+/* Parses argv. Returns FX_OK, 1 when --help/--version/--help-keys was printed
+ * (exit 0), or FX_EINPUT with err naming the option, the value and the reason.
+ * --duration S and --dt S become --set run.duration=S / run.dt=S. */
+int fx_cli_parse(fx_cli *cli, int argc, char **argv, const fx_param_def *defs, fx_err *err);
+
+/* Case rows: for a scenario with a "case" key, returns the "key=value" list of
+ * case n (NULL-terminated), or NULL when n is not a case. */
+typedef const char *const *(*fx_case_rows_fn)(int n);
+
+/* Builds the effective configuration: defaults, then the case row (the case is
+ * the last one given in the file or on the command line), then the file, then
+ * --set in order. */
+int fx_cli_config(const fx_cli *cli, fx_config *cfg, fx_case_rows_fn rows, fx_err *err);
+
+/* Creates the output directory (and plots/), checking that it is writable.
+ * FX_EINPUT naming --out on failure. Call only after all input is validated. */
+int fx_outdir_prepare(const char *dir, fx_err *err);
+
+/* dir/name into buf. */
+const char *fx_path(char *buf, size_t n, const char *dir, const char *name);
+
+#endif

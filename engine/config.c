@@ -1,0 +1,302 @@
+/* engine/config.c — parse, validate and write parameters. */
+#include "config.h"
+
+#include <assert.h>
+#include <errno.h>
+#include <libconfig.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int find(const fx_config *c, const char *key)
+{
+    for (int i = 0; i < c->n; i++)
+        if (strcmp(c->defs[i].key, key) == 0) return i;
+    return -1;
+}
+
+const fx_param_def *fx_config_def(const fx_config *c, const char *key)
+{
+    int i = find(c, key);
+    return i < 0 ? NULL : &c->defs[i];
+}
+
+/* A number, "inf" or "+inf"; rejects trailing junk, empty text, nan. */
+static int parse_num(const char *s, double *out)
+{
+    while (*s == ' ') s++;
+    if (!*s) return -1;
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    while (*end == ' ') end++;
+    if (*end || errno == ERANGE) return -1;
+    *out = v;
+    return 0;
+}
+
+static int check_number(const fx_param_def *d, double v, const char *text, fx_err *err)
+{
+    const char *u = d->unit && *d->unit ? d->unit : "";
+    if (isnan(v)) return fx_errf(err, FX_EINPUT, "%s = %s: not a number", d->key, text);
+    if (isinf(v) && !((d->flags & FX_P_INF) && v > 0))
+        return fx_errf(err, FX_EINPUT, "%s = %s: must be finite%s%s", d->key, text, *u ? " " : "", *u ? u : "");
+    if ((d->flags & FX_P_POS) && !(v > 0))
+        return fx_errf(err, FX_EINPUT, "%s = %s: must be > 0%s%s%s", d->key, text, *u ? " (" : "", u, *u ? ")" : "");
+    if ((d->flags & FX_P_NONNEG) && !(v >= 0))
+        return fx_errf(err, FX_EINPUT, "%s = %s: must be >= 0%s%s%s", d->key, text, *u ? " (" : "", u, *u ? ")" : "");
+    if (d->min < d->max && (v < d->min || v > d->max))
+        return fx_errf(err, FX_EINPUT, "%s = %s: must be between %g and %g", d->key, text, d->min, d->max);
+    if (d->type == FX_T_INT && v != floor(v))
+        return fx_errf(err, FX_EINPUT, "%s = %s: must be an integer", d->key, text);
+    return FX_OK;
+}
+
+static int parse_value(const fx_param_def *d, const char *text, fx_value *out, fx_err *err)
+{
+    fx_value v;
+    memset(&v, 0, sizeof v);
+    if (d->type == FX_T_STRING) {
+        if (strlen(text) >= sizeof v.s) return fx_errf(err, FX_EINPUT, "%s = %s: too long", d->key, text);
+        if (d->choices) {
+            const char *p = d->choices;
+            size_t len = strlen(text);
+            int ok = 0;
+            while (*p && !ok) {
+                const char *bar = strchr(p, '|');
+                size_t n = bar ? (size_t)(bar - p) : strlen(p);
+                ok = len > 0 && n == len && strncmp(p, text, n) == 0;
+                p = bar ? bar + 1 : p + n;
+            }
+            if (!ok) return fx_errf(err, FX_EINPUT, "%s = %s: must be one of %s", d->key, text, d->choices);
+        }
+        snprintf(v.s, sizeof v.s, "%s", text);
+        *out = v;
+        return FX_OK;
+    }
+    int ncomp = d->type == FX_T_VEC3 ? 3 : 1;
+    char buf[128];
+    if (strlen(text) >= sizeof buf) return fx_errf(err, FX_EINPUT, "%s = %.40s...: too long", d->key, text);
+    snprintf(buf, sizeof buf, "%s", text);
+    char *save = NULL, *tok = strtok_r(buf, ",", &save);
+    int k = 0;
+    for (; tok; tok = strtok_r(NULL, ",", &save), k++) {
+        if (k >= ncomp || parse_num(tok, &v.v[k]) != 0)
+            return fx_errf(err, FX_EINPUT, "%s = %s: expected %s", d->key, text,
+                           ncomp == 3 ? "three numbers x,y,z" : d->type == FX_T_INT ? "an integer" : "a number");
+        int rc = check_number(d, v.v[k], text, err);
+        if (rc) return rc;
+    }
+    if (k != ncomp)
+        return fx_errf(err, FX_EINPUT, "%s = %s: expected %s", d->key, text,
+                       ncomp == 3 ? "three numbers x,y,z" : d->type == FX_T_INT ? "an integer" : "a number");
+    *out = v;
+    return FX_OK;
+}
+
+int fx_config_init(fx_config *c, const fx_param_def *defs, fx_err *err)
+{
+    c->defs = defs;
+    for (c->n = 0; defs[c->n].key; c->n++) {}
+    c->vals = calloc((size_t)c->n, sizeof *c->vals);
+    if (!c->vals) return fx_errf(err, FX_ENOMEM, "out of memory");
+    for (int i = 0; i < c->n; i++) {
+        int rc = fx_config_set(c, defs[i].key, defs[i].def, "default", err);
+        assert(rc == FX_OK && "a default violates its own definition");
+        if (rc) return rc;
+    }
+    return FX_OK;
+}
+
+void fx_config_free(fx_config *c)
+{
+    free(c->vals);
+    c->vals = NULL;
+}
+
+int fx_config_set(fx_config *c, const char *key, const char *text, const char *origin, fx_err *err)
+{
+    int i = find(c, key);
+    if (i < 0) return fx_errf(err, FX_EINPUT, "%s: unknown key (see --help-keys)", key);
+    fx_value v;
+    int rc = parse_value(&c->defs[i], text, &v, err);
+    if (rc) return rc;
+    snprintf(v.origin, sizeof v.origin, "%s", origin);
+    c->vals[i] = v;
+    return FX_OK;
+}
+
+int fx_config_assign(fx_config *c, const char *a, const char *origin, fx_err *err)
+{
+    const char *eq = strchr(a, '=');
+    if (!eq || eq == a) return fx_errf(err, FX_EINPUT, "--set %s: expected key=value", a);
+    char key[96];
+    size_t n = (size_t)(eq - a);
+    if (n >= sizeof key) return fx_errf(err, FX_EINPUT, "--set %s: key too long", a);
+    memcpy(key, a, n);
+    key[n] = 0;
+    return fx_config_set(c, key, eq + 1, origin, err);
+}
+
+/* A libconfig leaf as --set text. */
+static int leaf_text(const config_setting_t *s, char *buf, size_t n)
+{
+    switch (config_setting_type(s)) {
+    case CONFIG_TYPE_INT: snprintf(buf, n, "%d", config_setting_get_int(s)); return 0;
+    case CONFIG_TYPE_INT64: snprintf(buf, n, "%lld", config_setting_get_int64(s)); return 0;
+    case CONFIG_TYPE_FLOAT: snprintf(buf, n, "%.17g", config_setting_get_float(s)); return 0;
+    case CONFIG_TYPE_BOOL: snprintf(buf, n, "%d", config_setting_get_bool(s)); return 0;
+    case CONFIG_TYPE_STRING: snprintf(buf, n, "%s", config_setting_get_string(s)); return 0;
+    case CONFIG_TYPE_ARRAY:
+    case CONFIG_TYPE_LIST: {
+        size_t off = 0;
+        buf[0] = 0;
+        for (int k = 0; k < config_setting_length(s); k++) {
+            char one[40];
+            if (leaf_text(config_setting_get_elem(s, (unsigned)k), one, sizeof one)) return -1;
+            off += (size_t)snprintf(buf + off, off < n ? n - off : 0, "%s%s", k ? "," : "", one);
+        }
+        return off < n ? 0 : -1;
+    }
+    default: return -1;
+    }
+}
+
+static int load_group(fx_config *c, const config_setting_t *g, const char *prefix,
+                      const char *path, const char *only, fx_err *err)
+{
+    for (int k = 0; k < config_setting_length(g); k++) {
+        config_setting_t *s = config_setting_get_elem(g, (unsigned)k);
+        char key[200];
+        snprintf(key, sizeof key, "%s%s%s", prefix, *prefix ? "." : "", config_setting_name(s));
+        if (config_setting_is_group(s)) {
+            int rc = load_group(c, s, key, path, only, err);
+            if (rc) return rc;
+            continue;
+        }
+        if (only && strcmp(key, only) != 0) continue;
+        char text[256];
+        if (leaf_text(s, text, sizeof text))
+            return fx_errf(err, FX_EINPUT, "%s: %s (line %d): unsupported value", path, key, config_setting_source_line(s));
+        if (!only && strcmp(key, "case") == 0) continue; /* applied first by the caller */
+        int rc = fx_config_set(c, key, text, "config", err);
+        if (rc) {
+            char inner[sizeof err->msg];
+            snprintf(inner, sizeof inner, "%s", err->msg);
+            return fx_errf(err, rc, "%s (line %d): %s", path, config_setting_source_line(s), inner);
+        }
+    }
+    return FX_OK;
+}
+
+int fx_config_load(fx_config *c, const char *path, const char *only, fx_err *err)
+{
+    config_t cf;
+    config_init(&cf);
+    int rc = FX_OK;
+    if (!config_read_file(&cf, path)) {
+        if (config_error_type(&cf) == CONFIG_ERR_FILE_IO)
+            rc = fx_errf(err, FX_EINPUT, "--config %s: cannot read the file (%s)", path, strerror(errno ? errno : ENOENT));
+        else
+            rc = fx_errf(err, FX_EINPUT, "--config %s: line %d: %s", path, config_error_line(&cf), config_error_text(&cf));
+    } else {
+        rc = load_group(c, config_root_setting(&cf), "", path, only, err);
+    }
+    config_destroy(&cf);
+    return rc;
+}
+
+/* One value in libconfig syntax; doubles with 17 digits and a decimal point so
+ * they read back as the same float (libconfig 1.5 writes only 6 digits). */
+static void format_value(const fx_param_def *d, const fx_value *v, char *buf, size_t n)
+{
+    switch (d->type) {
+    case FX_T_INT: snprintf(buf, n, "%d", (int)v->v[0]); return;
+    case FX_T_STRING: snprintf(buf, n, "\"%s\"", v->s); return;
+    case FX_T_DOUBLE:
+        if (isinf(v->v[0])) { snprintf(buf, n, "\"inf\""); return; }
+        snprintf(buf, n, "%.17g", v->v[0]);
+        if (!strpbrk(buf, ".en")) strncat(buf, ".0", n - strlen(buf) - 1);
+        return;
+    case FX_T_VEC3: {
+        char c[3][40];
+        for (int k = 0; k < 3; k++) {
+            snprintf(c[k], sizeof c[k] - 3, "%.17g", v->v[k]);
+            if (!strpbrk(c[k], ".en")) strcat(c[k], ".0");
+        }
+        snprintf(buf, n, "[%s, %s, %s]", c[0], c[1], c[2]);
+        return;
+    }
+    }
+}
+
+/* Keys have at most one dot: "case" at the top, "tether.ct" in group tether. */
+int fx_config_write(const fx_config *c, const char *path, const char *header, fx_err *err)
+{
+    FILE *f = fopen(path, "w");
+    if (!f) return fx_errf(err, FX_EIO, "%s: cannot write (%s)", path, strerror(errno));
+    if (header) fprintf(f, "%s", header);
+    char val[200];
+    for (int i = 0; i < c->n; i++)
+        if (!strchr(c->defs[i].key, '.')) {
+            format_value(&c->defs[i], &c->vals[i], val, sizeof val);
+            fprintf(f, "%s = %s;\n", c->defs[i].key, val);
+        }
+    for (int i = 0; i < c->n; i++) {
+        const char *dot = strchr(c->defs[i].key, '.');
+        if (!dot) continue;
+        size_t glen = (size_t)(dot - c->defs[i].key);
+        int first = 1;
+        for (int k = 0; k < i && first; k++)
+            first = !(strncmp(c->defs[k].key, c->defs[i].key, glen + 1) == 0);
+        if (!first) continue; /* group already written */
+        fprintf(f, "%.*s = {\n", (int)glen, c->defs[i].key);
+        for (int k = i; k < c->n; k++) {
+            if (strncmp(c->defs[k].key, c->defs[i].key, glen + 1) != 0) continue;
+            format_value(&c->defs[k], &c->vals[k], val, sizeof val);
+            fprintf(f, "  %s = %s;\n", c->defs[k].key + glen + 1, val);
+        }
+        fprintf(f, "};\n");
+    }
+    if (fclose(f) != 0) return fx_errf(err, FX_EIO, "%s: write failed (%s)", path, strerror(errno));
+    return FX_OK;
+}
+
+static const fx_value *get(const fx_config *c, const char *key, fx_type t)
+{
+    int i = find(c, key);
+    assert(i >= 0 && "key not in the parameter table");
+    assert(c->defs[i].type == t && "key read with the wrong type");
+    (void)t;
+    return &c->vals[i];
+}
+
+double fx_cfg_d(const fx_config *c, const char *key) { return get(c, key, FX_T_DOUBLE)->v[0]; }
+int fx_cfg_i(const fx_config *c, const char *key) { return (int)get(c, key, FX_T_INT)->v[0]; }
+const char *fx_cfg_s(const fx_config *c, const char *key) { return get(c, key, FX_T_STRING)->s; }
+void fx_cfg_v3(const fx_config *c, const char *key, double out[3])
+{
+    const fx_value *v = get(c, key, FX_T_VEC3);
+    fx_v3_copy(out, v->v);
+}
+
+void fx_cfg_text(const fx_config *c, int i, char *buf, size_t n)
+{
+    const fx_value *v = &c->vals[i];
+    switch (c->defs[i].type) {
+    case FX_T_STRING: snprintf(buf, n, "%s", v->s); break;
+    case FX_T_INT: snprintf(buf, n, "%d", (int)v->v[0]); break;
+    case FX_T_DOUBLE: snprintf(buf, n, "%.17g", v->v[0]); break;
+    case FX_T_VEC3: snprintf(buf, n, "%.17g,%.17g,%.17g", v->v[0], v->v[1], v->v[2]); break;
+    }
+}
+
+void fx_config_print_keys(const fx_config *c, void *file)
+{
+    FILE *f = file;
+    for (int i = 0; i < c->n; i++) {
+        const fx_param_def *d = &c->defs[i];
+        fprintf(f, "  %-22s %-10s default %-14s %s%s%s%s\n", d->key, d->unit && *d->unit ? d->unit : "-", d->def,
+                d->help ? d->help : "", d->choices ? " [" : "", d->choices ? d->choices : "", d->choices ? "]" : "");
+    }
+}

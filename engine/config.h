@@ -1,0 +1,72 @@
+/* engine/config.h — typed, validated parameters (design.md "Parameter names").
+ *
+ * A scenario declares its keys in a table of fx_param_def (key, type, default,
+ * bounds, unit, help). Values come, in order, from the defaults, the case row
+ * (a list of "key=value" strings), a libconfig file (--config) and --set
+ * key=value; later sources win. Every value is checked against its definition;
+ * an unknown key is an error. fx_config_write() writes the complete effective
+ * configuration as a libconfig file that reproduces the run (run.cfg). */
+#ifndef FX_CONFIG_H
+#define FX_CONFIG_H
+
+#include "fx.h"
+
+typedef enum { FX_T_DOUBLE, FX_T_INT, FX_T_VEC3, FX_T_STRING } fx_type;
+
+enum {
+    FX_P_POS = 1 << 0,     /* > 0 (each component for vectors) */
+    FX_P_NONNEG = 1 << 1,  /* >= 0 */
+    FX_P_INF = 1 << 2,     /* +inf allowed (written "inf") */
+};
+
+typedef struct fx_param_def {
+    const char *key;     /* dotted, lower case: "tether.ct" */
+    fx_type type;
+    const char *def;     /* default, in --set syntax: "15586", "1,0,0.3", "spring" */
+    unsigned flags;      /* FX_P_* */
+    double min, max;     /* inclusive bounds when min < max (ints and doubles) */
+    const char *choices; /* FX_T_STRING: "spring|lumped|modal", or NULL for free text */
+    const char *unit;    /* "N/m", "" */
+    const char *help;
+} fx_param_def;
+
+typedef struct fx_value {
+    double v[3];  /* doubles and ints in v[0]; vectors in v[0..2] */
+    char s[64];
+    char origin[16]; /* "default", "case", "config", "set" */
+} fx_value;
+
+typedef struct fx_config {
+    const fx_param_def *defs;
+    int n;
+    fx_value *vals;
+} fx_config;
+
+/* Sets every key to its default. */
+int fx_config_init(fx_config *c, const fx_param_def *defs, fx_err *err);
+void fx_config_free(fx_config *c);
+
+/* key=value in --set syntax. origin tags where it came from. */
+int fx_config_set(fx_config *c, const char *key, const char *text, const char *origin, fx_err *err);
+/* "key=value" */
+int fx_config_assign(fx_config *c, const char *assignment, const char *origin, fx_err *err);
+/* Reads a libconfig file: groups give the dotted keys (tether = { ct = 1558.0; };
+ * or a top-level "tether.ct" is not libconfig syntax). Unknown keys are errors.
+ * When only_key is not NULL, reads just that key (used to find "case" first). */
+int fx_config_load(fx_config *c, const char *path, const char *only_key, fx_err *err);
+/* Writes every key (grouped) with a header comment; FX_EIO on failure. */
+int fx_config_write(const fx_config *c, const char *path, const char *header, fx_err *err);
+
+const fx_param_def *fx_config_def(const fx_config *c, const char *key);
+/* Typed getters; the key must exist in the table (a programming error otherwise). */
+double fx_cfg_d(const fx_config *c, const char *key);
+int fx_cfg_i(const fx_config *c, const char *key);
+void fx_cfg_v3(const fx_config *c, const char *key, double out[3]);
+const char *fx_cfg_s(const fx_config *c, const char *key);
+/* The value as --set text (round-trips exactly: doubles with %.17g). */
+void fx_cfg_text(const fx_config *c, int i, char *buf, size_t n);
+
+/* Prints the key table (for --help-keys) to a FILE*. */
+void fx_config_print_keys(const fx_config *c, void *file);
+
+#endif

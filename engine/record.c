@@ -1,0 +1,98 @@
+/* engine/record.c — CSV, events and JSON recorders. */
+#include "record.h"
+
+#include <errno.h>
+#include <string.h>
+
+int fx_csv_open(fx_csv *c, const char *path, const char *const *cols, int ncols, fx_err *err)
+{
+    c->f = fopen(path, "w");
+    if (!c->f) return fx_errf(err, FX_EIO, "%s: cannot write (%s)", path, strerror(errno));
+    c->ncols = ncols;
+    for (int i = 0; i < ncols; i++) fprintf(c->f, "%s%s", i ? "," : "", cols[i]);
+    fputc('\n', c->f);
+    return FX_OK;
+}
+
+int fx_csv_row(fx_csv *c, const double *v)
+{
+    for (int i = 0; i < c->ncols; i++) fprintf(c->f, i ? ",%.10g" : "%.10g", v[i]);
+    fputc('\n', c->f);
+    return fflush(c->f) == 0 ? FX_OK : FX_EIO;
+}
+
+void fx_csv_close(fx_csv *c)
+{
+    if (c->f) fclose(c->f);
+    c->f = NULL;
+}
+
+int fx_events_open(fx_events_file *ev, const char *path, fx_err *err)
+{
+    ev->written = 0;
+    ev->f = fopen(path, "w");
+    if (!ev->f) return fx_errf(err, FX_EIO, "%s: cannot write (%s)", path, strerror(errno));
+    fprintf(ev->f, "t,kind,detail\n");
+    return FX_OK;
+}
+
+void fx_events_flush(fx_events_file *ev, const fx_world *w)
+{
+    if (!ev->f) return;
+    for (; ev->written < w->nevents; ev->written++) {
+        const fx_event *e = &w->events[ev->written];
+        fprintf(ev->f, "%.6f,%s,%s\n", e->t, e->kind, e->detail);
+    }
+    fflush(ev->f);
+}
+
+void fx_events_close(fx_events_file *ev, const fx_world *w)
+{
+    if (w) fx_events_flush(ev, w);
+    if (ev->f) fclose(ev->f);
+    ev->f = NULL;
+}
+
+void fx_json_num(cJSON *o, const char *key, double v)
+{
+    if (isfinite(v)) cJSON_AddNumberToObject(o, key, v);
+    else cJSON_AddNullToObject(o, key);
+}
+
+cJSON *fx_summary_new(const char *scenario, const fx_config *cfg)
+{
+    cJSON *s = cJSON_CreateObject();
+    cJSON_AddStringToObject(s, "scenario", scenario);
+    cJSON_AddStringToObject(s, "version", FX_VERSION);
+    cJSON *p = cJSON_AddObjectToObject(s, "parameters");
+    for (int i = 0; i < cfg->n; i++) {
+        const fx_param_def *d = &cfg->defs[i];
+        const fx_value *v = &cfg->vals[i];
+        if (d->key[0] == 'c' && !strcmp(d->key, "case")) cJSON_AddNumberToObject(s, "case", v->v[0]);
+        switch (d->type) {
+        case FX_T_STRING: cJSON_AddStringToObject(p, d->key, v->s); break;
+        case FX_T_INT: cJSON_AddNumberToObject(p, d->key, v->v[0]); break;
+        case FX_T_DOUBLE:
+            if (isinf(v->v[0])) cJSON_AddStringToObject(p, d->key, "inf");
+            else cJSON_AddNumberToObject(p, d->key, v->v[0]);
+            break;
+        case FX_T_VEC3: cJSON_AddItemToObject(p, d->key, cJSON_CreateDoubleArray(v->v, 3)); break;
+        }
+    }
+    return s;
+}
+
+int fx_summary_write(cJSON *s, const char *path, fx_err *err)
+{
+    char *txt = cJSON_Print(s);
+    if (!txt) return fx_errf(err, FX_ENOMEM, "summary: out of memory");
+    FILE *f = fopen(path, "w");
+    int rc = FX_OK;
+    if (!f) rc = fx_errf(err, FX_EIO, "%s: cannot write (%s)", path, strerror(errno));
+    else {
+        fprintf(f, "%s\n", txt);
+        if (fclose(f)) rc = fx_errf(err, FX_EIO, "%s: write failed (%s)", path, strerror(errno));
+    }
+    cJSON_free(txt);
+    return rc;
+}

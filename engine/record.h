@@ -1,0 +1,41 @@
+/* engine/record.h — recorders: timeseries.csv, events.csv, summary.json.
+ * Rows are flushed as they are written, so a run that stops early keeps what
+ * it recorded. Numbers are printed with %.10g: the same run gives the same bytes. */
+#ifndef FX_RECORD_H
+#define FX_RECORD_H
+
+#include <stdio.h>
+
+#include <cjson/cJSON.h>
+
+#include "config.h"
+#include "world.h"
+
+typedef struct fx_csv {
+    FILE *f;
+    int ncols;
+} fx_csv;
+
+int fx_csv_open(fx_csv *c, const char *path, const char *const *cols, int ncols, fx_err *err);
+int fx_csv_row(fx_csv *c, const double *vals);
+void fx_csv_close(fx_csv *c);
+
+/* events.csv: header t,kind,detail; fx_events_flush writes the events added
+ * since the last call. */
+typedef struct fx_events_file {
+    FILE *f;
+    int written;
+} fx_events_file;
+
+int fx_events_open(fx_events_file *ev, const char *path, fx_err *err);
+void fx_events_flush(fx_events_file *ev, const fx_world *w);
+void fx_events_close(fx_events_file *ev, const fx_world *w);
+
+/* A summary object with "scenario", "version" and "parameters" (every key in
+ * force, typed); the scenario adds its results. */
+cJSON *fx_summary_new(const char *scenario, const fx_config *cfg);
+/* Adds a number, or null when v is not finite. */
+void fx_json_num(cJSON *o, const char *key, double v);
+int fx_summary_write(cJSON *s, const char *path, fx_err *err);
+
+#endif

@@ -1,0 +1,38 @@
+/* engine/run.h — the run loop every scenario shares: fixed steps to the
+ * duration, a sample callback at its own rate, an optional frame callback at
+ * the frame rate, progress on stderr, and the numerical watchdog (NaN in any
+ * body, or the energy audit E - W_thrust growing past a bound: exit 1). */
+#ifndef FX_RUN_H
+#define FX_RUN_H
+
+#include "world.h"
+
+typedef struct fx_run {
+    fx_world *w;
+    const char *label;  /* progress prefix: "flexode-tow" */
+    double duration;    /* s */
+    double sample_dt;   /* s, output rate (rounded to whole steps) */
+    double frame_dt;    /* s, frames (0: none) */
+    int quiet;
+    /* Checks E - W stays below blowup * (|E0| + |W| + 1 J); 0 disables. Elements
+     * that dissipate only lower E, so a growth means the integration diverged. */
+    double blowup;
+    int (*sample)(struct fx_run *r, void *data);  /* called at t = 0 and every sample_dt */
+    int (*frame)(struct fx_run *r, void *data);   /* called at t = 0 and every frame_dt */
+    int (*stop)(struct fx_run *r, void *data);    /* optional: nonzero ends the run early (ok) */
+    void *data;
+    /* outputs */
+    double e0;          /* J, energy at t = 0 */
+    double wall_s;      /* s, wall time of the loop */
+    fx_err err;
+} fx_run;
+
+/* Total work done by the world's thrusters so far, J. */
+double fx_run_thrust_work(const fx_world *w);
+
+/* Runs; returns 0, FX_ENUMERIC (r->err says where) or the callbacks' code. */
+int fx_run_loop(fx_run *r);
+
+double fx_wall_now(void);
+
+#endif

@@ -1,0 +1,183 @@
+/* engine/world.h — the world: ODE world and space, rigid bodies, thrusters,
+ * registered elements, events, and the fixed-step loop (design.md "The step").
+ *
+ * The world owns its ODE objects, bodies, thrusters and elements (it destroys
+ * them). It knows nothing of the element kinds in flex/: an element is a table
+ * of callbacks plus its own state (fx_elem_ops below, the shape of a MuJoCo
+ * plugin in a C vtable).
+ *
+ * Bodies carry a geometric frame (where the user's points are given) and the
+ * centre of mass com_g inside it; ODE's body origin is the centre of mass, so
+ * points are always converted with fx_body_point_w(). */
+#ifndef FX_WORLD_H
+#define FX_WORLD_H
+
+#include <ode/ode.h>
+
+#include "fx.h"
+
+typedef struct fx_world fx_world;
+typedef struct fx_elem fx_elem;
+typedef struct fx_draw fx_draw;
+
+/* ---- rigid bodies ---- */
+enum { FX_SHAPE_NONE = 0, FX_SHAPE_BOX, FX_SHAPE_SPHERE, FX_SHAPE_CYLINDER };
+
+typedef struct fx_body_def {
+    const char *name;
+    double mass;       /* kg, > 0 */
+    double inertia[9]; /* kg m^2 about the centre of mass, body axes, row-major */
+    double com_g[3];   /* m, centre of mass in the geometric frame */
+    double pos_w[3];   /* m, world position of the geometric origin */
+    double quat[4];    /* orientation (w, x, y, z); all zero means identity */
+    double vel_w[3];   /* m/s, velocity of the centre of mass, world frame */
+    double omega_b[3]; /* rad/s, angular velocity, body frame */
+    int shape;         /* FX_SHAPE_*: for drawing and (when collide) collision */
+    double dims[3];    /* box: full side lengths; sphere: radius; cylinder: radius, length (along z) */
+    int collide;       /* 1: give it an ODE geom in the world's space */
+} fx_body_def;
+
+typedef struct fx_body {
+    char name[32];
+    dBodyID id;
+    dGeomID geom;      /* NULL unless collide */
+    double com_g[3];   /* m, centre of mass in the geometric frame */
+    int shape;
+    double dims[3];
+} fx_body;
+
+/* A definition with identity orientation and no shape. */
+fx_body_def fx_body_def_default(void);
+
+/* World position / velocity of a point p_g given in the body's geometric frame. */
+void fx_body_point_w(const fx_body *b, const double p_g[3], double out_w[3]);
+void fx_body_point_vel_w(const fx_body *b, const double p_g[3], double out_w[3]);
+/* Adds a world-frame force at a geometric-frame point (force + torque about the CoM). */
+void fx_body_add_force_at(fx_body *b, const double f_w[3], const double p_g[3]);
+/* Row-major rotation body -> world. */
+void fx_body_rot(const fx_body *b, double R[9]);
+/* Replaces mass, inertia (about the new CoM, body axes) and the CoM in the
+ * geometric frame; the body's origin moves to the new CoM, its velocity
+ * becomes that of the new CoM point (rigid motion unchanged). */
+void fx_body_set_mass(fx_body *b, double mass, const double inertia[9], const double com_g[3]);
+double fx_body_mass(const fx_body *b);
+/* Kinetic energy (J) and linear momentum (kg m/s) of the rigid body. */
+double fx_body_energy(const fx_body *b);
+void fx_body_momentum(const fx_body *b, double p_w[3]);
+
+/* ---- thrusters: a force at a point, body or world frame, with a schedule ---- */
+enum { FX_FRAME_WORLD = 0, FX_FRAME_BODY = 1 };
+
+typedef struct fx_thruster {
+    char name[32];
+    fx_body *body;
+    double point_g[3]; /* m, where the force acts (geometric frame) */
+    double force[3];   /* N, in `frame`; the controller may rewrite it each step */
+    int frame;         /* FX_FRAME_WORLD or FX_FRAME_BODY */
+    double t_on, t_off;/* s, active when t_on <= t < t_off */
+    double f_w[3];     /* N, the world force applied this step (output, for drawing) */
+    double impulse[3]; /* N s, integral of f_w (output) */
+    double work;       /* J, integral of f_w . v(point) (output, energy audit) */
+} fx_thruster;
+
+fx_thruster *fx_world_add_thruster(fx_world *w, const fx_thruster *def);
+
+/* ---- elements (flex/): slots marked (required) / (optional) ---- */
+typedef struct fx_elem_ops {
+    const char *kind; /* "tether_spring", "modal_appendage", ... */
+    /* Pass in which apply runs: 0 = force producers, 1 = elements that read the
+     * forces already accumulated on their bodies (the modal appendage solves
+     * its coupling with the host from them). */
+    int pass;
+    /* (required) step stage 1: add forces and torques to ODE bodies from the
+     * current state; never integrates. Returns 0 or FX_ENUMERIC. */
+    int (*apply)(fx_elem *e, fx_world *w);
+    /* (optional) step stage 4, after ODE advanced the bodies: integrate the
+     * element's own state over h, check its events; never touches ODE bodies
+     * except to create new ones (a panel breaking off). */
+    int (*advance)(fx_elem *e, fx_world *w, double h);
+    /* (required) energy the element holds beyond its bodies' rigid kinetic
+     * energy (strain, elastic kinetic, node kinetic), J. */
+    double (*energy)(const fx_elem *e);
+    /* (optional) linear momentum the element holds beyond its bodies', world. */
+    void (*momentum)(const fx_elem *e, double p_w[3]);
+    /* (optional) geometry for the renderer; see fx_draw. */
+    void (*draw)(const fx_elem *e, fx_draw *out);
+    /* (optional) frees the element's own memory (the world frees e itself). */
+    void (*destroy)(fx_elem *e);
+} fx_elem_ops;
+
+/* Base of every element: embed it first in the element's struct. */
+struct fx_elem {
+    const fx_elem_ops *ops;
+    char name[32];
+};
+
+/* Geometry an element hands the renderer (render/ fills the callbacks). */
+struct fx_draw {
+    void *ctx;
+    /* a line through n world points (tethers, strings); value: tension in N,
+     * or NaN when it carries none */
+    void (*polyline)(void *ctx, const double *pts_w, int n, double value);
+    /* a ribbon between two rows of n world points (a panel as a deformed strip) */
+    void (*strip)(void *ctx, const double *a_w, const double *b_w, int n);
+    /* a grid of nx*ny world points, row-major (a membrane) */
+    void (*mesh)(void *ctx, const double *pts_w, int nx, int ny);
+};
+
+/* Registers e (allocated with malloc by the element's constructor); the world
+ * takes ownership. Elements run in the order registered within their pass. */
+int fx_world_add_elem(fx_world *w, fx_elem *e, fx_err *err);
+
+/* ---- events ---- */
+typedef struct fx_event {
+    double t;
+    char kind[24];
+    char detail[96];
+} fx_event;
+
+void fx_world_event(fx_world *w, const char *kind, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+/* ---- the world ---- */
+typedef int (*fx_control_fn)(fx_world *w, void *data); /* before stage 1 */
+typedef void (*fx_collide_fn)(fx_world *w, void *data, dGeomID a, dGeomID b);
+
+struct fx_world {
+    dWorldID ode;
+    dSpaceID space;
+    dJointGroupID contacts;
+    double t;          /* s */
+    double h;          /* s, fixed step */
+    long steps;
+    int quickstep;     /* 1: dWorldQuickStep instead of dWorldStep */
+
+    fx_body **bodies;  int nbodies, cap_bodies;
+    fx_thruster **thrusters; int nthrusters, cap_thrusters;
+    fx_elem **elems;   int nelems, cap_elems;
+    fx_event *events;  int nevents, cap_events;
+
+    fx_control_fn control; void *control_data;  /* optional controller */
+    fx_collide_fn collide; void *collide_data;  /* optional near callback; NULL = no collision pass */
+
+    fx_err err;        /* what went wrong in the last failed step */
+};
+
+fx_world *fx_world_create(double h);
+void fx_world_destroy(fx_world *w);
+fx_body *fx_world_add_body(fx_world *w, const fx_body_def *def, fx_err *err);
+fx_body *fx_world_find_body(fx_world *w, const char *name);
+
+/* One step of design.md: control, apply (pass 0, pass 1), collide, ODE step,
+ * advance, t += h. Returns 0, or FX_ENUMERIC with w->err naming the step and
+ * the element or body that went wrong. */
+int fx_world_step(fx_world *w);
+
+/* Energy of everything (rigid kinetic + elements), J, and total linear momentum. */
+double fx_world_energy(const fx_world *w);
+void fx_world_momentum(const fx_world *w, double p_w[3]);
+
+/* Lets a renderer walk the elements' geometry. */
+void fx_world_draw(const fx_world *w, fx_draw *out);
+
+#endif

@@ -1,0 +1,5 @@
+# flex/: flexible elements (modal appendage, tethers, membrane, compliant contact).
+file(GLOB FX_FLEX_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
+add_library(fx_flex STATIC ${FX_FLEX_SOURCES})
+target_include_directories(fx_flex PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fx_flex PUBLIC fx_engine PkgConfig::GSL)

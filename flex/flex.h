@@ -1,0 +1,109 @@
+/* flex/flex.h — flexible elements that ODE lacks, each an fx_elem (engine/world.h):
+ * the modal appendage (cantilever panels on a host body), tethers (massless
+ * spring, lumped-mass chain, string modes). flex/ depends on engine/ only;
+ * it adds forces to ODE bodies in apply() and integrates its own state in
+ * advance(), never the other way round. */
+#ifndef FX_FLEX_H
+#define FX_FLEX_H
+
+#include "world.h"
+
+#define FX_MAX_MODES 12
+#define FX_MAX_PANELS 8
+
+/* ---- cantilever (clamped-free) beam: physics.md §2 ---- */
+
+/* j-th root (j >= 1) of cosh k cos k = -1 (k1 = 1.875104...). */
+double fx_cantilever_root(int j);
+/* Tip-normalized mode shape of root k at s = xi/l in [0, 1] (f(1) = 1), evaluated
+ * in a form free of the cosh - sinh cancellation. d2 (if not NULL) gets
+ * d^2 f / d s^2 (curvature times l^2). */
+double fx_cantilever_shape(double k, double s, double *d2);
+
+/* Modal integrals of a uniform beam (length l, mass per length mu), computed by
+ * Gauss-Legendre quadrature of the shapes above. */
+typedef struct fx_beam_modes {
+    int n;
+    double k[FX_MAX_MODES];     /* roots */
+    double omega[FX_MAX_MODES]; /* rad/s, k^2 sqrt(EJ/(mu l^4)) */
+    double I_f[FX_MAX_MODES];   /* m,   int f dxi */
+    double I_ff[FX_MAX_MODES];  /* m,   int f^2 dxi (l/4 for every mode) */
+    double I_xf[FX_MAX_MODES];  /* m^2, int xi f dxi */
+} fx_beam_modes;
+
+int fx_beam_modes_compute(fx_beam_modes *bm, int n, double l, double ej, double mu, fx_err *err);
+
+/* ---- modal appendages: cantilever panels clamped to a host body ---- */
+
+typedef struct fx_panel_params {
+    double length;     /* m */
+    double ej;         /* N m^2, bending stiffness */
+    double mu;         /* kg/m, mass per length */
+    double zeta;       /* structural damping ratio of every mode */
+    double width;      /* m, plate width (drawing, and the free body after a break) */
+    int modes;         /* 1..FX_MAX_MODES */
+    double root_g[3];  /* m, root in the host's geometric frame */
+    double span_b[3];  /* unit vector along the beam, host axes */
+    double bend_b[3];  /* unit deflection direction (q > 0 along it), normal to span */
+    double break_q;    /* m, |tip deflection| at which it breaks off; inf: never */
+} fx_panel_params;
+
+/* The element holds every panel of one host, so their coupling through the
+ * host is solved together. bus_mass, bus_inertia (about the bus centre of
+ * mass, host axes) and bus_com_g describe the host without panels; the host's
+ * ODE mass becomes bus + undeformed panels. Run its apply after every other
+ * force (it is a pass-1 element). */
+fx_elem *fx_modal_create(fx_body *host, double bus_mass, const double bus_inertia[9], const double bus_com_g[3],
+                         const fx_panel_params *panels, int npanels, fx_err *err);
+
+int fx_modal_npanels(const fx_elem *e);
+/* Modal coordinate j of panel i (tip deflection of that mode, m); after a
+ * break, the value at the break. */
+double fx_modal_q(const fx_elem *e, int panel, int mode);
+double fx_modal_tip(const fx_elem *e, int panel);          /* m, sum of the q */
+double fx_modal_break_time(const fx_elem *e, int panel);   /* s, or NAN */
+fx_body *fx_modal_free_body(const fx_elem *e, int panel);  /* after a break, else NULL */
+const fx_beam_modes *fx_modal_modes(const fx_elem *e, int panel);
+/* Strain energy of all attached panels, J. */
+double fx_modal_strain_energy(const fx_elem *e);
+
+/* ---- tethers: one interface, three models ---- */
+
+typedef struct fx_tether_params {
+    double l0;       /* m, free length */
+    double ct;       /* N/m, axial stiffness of the whole tether */
+    double dt;       /* N s/m, axial damping of the whole tether */
+    double density;  /* kg/m, linear density (lumped, modal) */
+    int segments;    /* lumped: number of segments */
+    int modes;       /* modal: transverse string modes per plane */
+    double zeta;     /* modal: damping ratio of the string modes */
+} fx_tether_params;
+
+/* Every tether model starts with this struct (after its fx_elem). Ends a and b
+ * are points given in the bodies' geometric frames. */
+typedef struct fx_tether {
+    fx_elem base;
+    fx_tether_params p;
+    fx_body *a, *b;
+    double pa_g[3], pb_g[3];
+    double tension_a, tension_b; /* N, magnitude of the pull on a and on b */
+    double length;               /* m, current chord length |B - A| */
+    int slack;                   /* 1 while it carries no tension */
+    int nslack;                  /* segments slack (lumped) */
+    double midspan;              /* m, transverse offset of the mid-span point from the chord (0: spring) */
+} fx_tether;
+
+/* model: "spring", "lumped" or "modal". */
+fx_elem *fx_tether_create(const char *model, const fx_tether_params *p, fx_body *a, const double pa_g[3],
+                          fx_body *b, const double pb_g[3], fx_err *err);
+fx_elem *fx_tether_spring_create(const fx_tether_params *p, fx_body *a, const double pa_g[3], fx_body *b,
+                                 const double pb_g[3], fx_err *err);
+/* Is e a tether (of any model)? */
+int fx_is_tether(const fx_elem *e);
+/* Initializes the shared part of a tether; used by the model constructors. */
+void fx_tether_init(fx_tether *t, const fx_elem_ops *ops, const fx_tether_params *p, fx_body *a,
+                    const double pa_g[3], fx_body *b, const double pb_g[3]);
+/* Logs slack/taut transitions of the whole tether (events "slack" / "taut"). */
+void fx_tether_update_slack(fx_tether *t, fx_world *w, int slack_now);
+
+#endif

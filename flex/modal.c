@@ -1,0 +1,571 @@
+/* flex/modal.c — cantilever panels clamped to a host ODE body (physics.md §2).
+ *
+ * Design note. The host's ODE body carries the bus plus the undeformed panels
+ * (a rigid composite, origin at its centre of mass). What the panels add is
+ * elastic: a mass element at s = rho + tau xi + n w(xi) (host axes, from the
+ * host CoM) with w = sum_j f_j q_j. A lagged coupling (host acceleration from
+ * the previous step) goes unstable when the modal effective mass is a large
+ * part of the host's, so each step solves the coupled equations exactly:
+ * unknowns the host's A (linear acceleration, host axes), alpha (angular) and
+ * every q''; the virtual-power equations sum_e m_e J_e^T (J_e u + beta_e) = Q
+ * with J_e = [I, -[s]x, n f^T] reduce to closed forms in the modal integrals
+ * L = mu int f, S = mu int xi f, M = mu int f^2. The mode block is diagonal
+ * (modes are mass-orthogonal), so a Schur complement leaves a 6x6 solve.
+ * The external force and torque are read from the host's ODE accumulators,
+ * hence this element runs in pass 1, after every force producer.
+ *
+ * The host is then given the torque that makes ODE's rigid Euler step produce
+ * alpha, and the force that makes its momentum change equal to the thrust
+ * impulse minus the change of the panels' elastic momentum from the current
+ * state to the predicted next one. Using the actual (not predicted) current
+ * elastic momentum each step keeps total linear momentum exact up to the last
+ * step's prediction error (O(h^2 |w|^2), far below 1e-9) instead of letting
+ * O(h) errors accumulate. The modes advance by symplectic Euler like ODE. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "flex.h"
+
+typedef struct panel {
+    fx_panel_params p;
+    fx_beam_modes bm;
+    double m;               /* kg */
+    double L[FX_MAX_MODES]; /* kg m,   mu int f */
+    double S[FX_MAX_MODES]; /* kg m^2, mu int xi f */
+    double M[FX_MAX_MODES]; /* kg,     mu int f^2 (modal mass) */
+    double K[FX_MAX_MODES]; /* N/m,    omega^2 M */
+    double C[FX_MAX_MODES]; /* N s/m,  2 zeta omega M */
+    double q[FX_MAX_MODES], qd[FX_MAX_MODES], qdd[FX_MAX_MODES];
+    double wdir[3];         /* width direction span x bend */
+    int attached;
+    double t_break;
+    fx_body *free_body;
+} panel;
+
+typedef struct fx_modal {
+    fx_elem base;
+    fx_body *host;
+    double bus_mass, bus_I[9], bus_com_g[3];
+    double I_rigid[9];      /* composite inertia the ODE body carries, host axes */
+    int np;
+    panel pn[FX_MAX_PANELS];
+} fx_modal;
+
+/* Deformation sums of a panel: W = sum L q, X = sum S q, Q2 = sum M q^2 and rates. */
+typedef struct sums { double W, X, Q2, Wd, Xd, P2; } sums;
+
+static sums panel_sums(const panel *p, const double *q, const double *qd)
+{
+    sums s = {0, 0, 0, 0, 0, 0};
+    for (int j = 0; j < p->p.modes; j++) {
+        s.W += p->L[j] * q[j];
+        s.X += p->S[j] * q[j];
+        s.Q2 += p->M[j] * q[j] * q[j];
+        s.Wd += p->L[j] * qd[j];
+        s.Xd += p->S[j] * qd[j];
+        s.P2 += p->M[j] * q[j] * qd[j];
+    }
+    return s;
+}
+
+/* o += s * (|a|^2 I - a a^T) */
+static void add_point_inertia(double o[9], double s, const double a[3])
+{
+    double a2 = fx_v3_dot(a, a);
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++) o[3 * r + c] += s * ((r == c ? a2 : 0) - a[r] * a[c]);
+}
+
+/* Rigid composite (bus + attached, undeformed panels): mass, CoM, inertia. */
+static double composite(const fx_modal *md, double com_g[3], double I[9])
+{
+    double m = md->bus_mass, mc[3];
+    fx_v3_scale(mc, md->bus_com_g, md->bus_mass);
+    for (int i = 0; i < md->np; i++) {
+        const panel *p = &md->pn[i];
+        if (!p->attached) continue;
+        double c[3];
+        fx_v3_copy(c, p->p.root_g);
+        fx_v3_axpy(c, 0.5 * p->p.length, p->p.span_b);
+        fx_v3_axpy(mc, p->m, c);
+        m += p->m;
+    }
+    fx_v3_scale(com_g, mc, 1.0 / m);
+    memcpy(I, md->bus_I, sizeof md->bus_I);
+    double d[3];
+    fx_v3_sub(d, md->bus_com_g, com_g);
+    add_point_inertia(I, md->bus_mass, d);
+    for (int i = 0; i < md->np; i++) {
+        const panel *p = &md->pn[i];
+        if (!p->attached) continue;
+        double l = p->p.length, c[3];
+        /* a line mass: m l^2/12 about axes normal to the span, at its centre */
+        add_point_inertia(I, p->m * l * l / 12.0, p->p.span_b);
+        fx_v3_copy(c, p->p.root_g);
+        fx_v3_axpy(c, 0.5 * l, p->p.span_b);
+        fx_v3_sub(d, c, com_g);
+        add_point_inertia(I, p->m, d);
+    }
+    return m;
+}
+
+static void refresh_host_mass(fx_modal *md)
+{
+    double com[3], I[9];
+    double m = composite(md, com, I);
+    memcpy(md->I_rigid, I, sizeof I);
+    fx_body_set_mass(md->host, m, I, com);
+}
+
+/* Host state in host axes. */
+typedef struct host_state {
+    double R[9], v_w[3], w_b[3], w_w[3];
+} host_state;
+
+static void read_host(const fx_body *b, host_state *hs)
+{
+    fx_body_rot(b, hs->R);
+    const dReal *v = dBodyGetLinearVel(b->id), *w = dBodyGetAngularVel(b->id);
+    fx_v3_set(hs->v_w, v[0], v[1], v[2]);
+    fx_v3_set(hs->w_w, w[0], w[1], w[2]);
+    fx_m3_tmul(hs->w_b, hs->R, hs->w_w);
+}
+
+static void rho_of(const fx_modal *md, const panel *p, double rho[3])
+{
+    fx_v3_sub(rho, p->p.root_g, md->host->com_g);
+}
+
+/* Elastic momentum of the attached panels in host axes: w x c + sum n W'. */
+static void elastic_momentum_b(const fx_modal *md, const double w_b[3], double qsel, double h, double out[3])
+{
+    double c[3] = {0, 0, 0}, nd[3] = {0, 0, 0};
+    for (int i = 0; i < md->np; i++) {
+        const panel *p = &md->pn[i];
+        if (!p->attached) continue;
+        double q[FX_MAX_MODES], qd[FX_MAX_MODES];
+        for (int j = 0; j < p->p.modes; j++) {
+            qd[j] = p->qd[j] + qsel * h * p->qdd[j]; /* qsel = 1: predicted next state */
+            q[j] = p->q[j] + qsel * h * qd[j];
+        }
+        sums s = panel_sums(p, q, qd);
+        fx_v3_axpy(c, s.W, p->p.bend_b);
+        fx_v3_axpy(nd, s.Wd, p->p.bend_b);
+    }
+    fx_v3_cross(out, w_b, c);
+    fx_v3_add(out, out, nd);
+}
+
+/* Deformation part of the inertia about the host CoM, added to I. */
+static void add_delta_inertia(double I[9], const double rho[3], const panel *p, const sums *s)
+{
+    const double *n = p->p.bend_b, *tau = p->p.span_b;
+    double v[3];
+    fx_v3_scale(v, rho, s->W);
+    fx_v3_axpy(v, s->X, tau);
+    double tr = 2 * fx_v3_dot(n, v) + s->Q2;
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            I[3 * r + c] += (r == c ? tr : 0) - (n[r] * v[c] + v[r] * n[c]) - s->Q2 * n[r] * n[c];
+}
+
+/* Solves A x = b (6x6, partial pivoting); A and b are overwritten. */
+static int solve6(double A[36], double b[6], double x[6])
+{
+    for (int k = 0; k < 6; k++) {
+        int piv = k;
+        for (int r = k + 1; r < 6; r++)
+            if (fabs(A[6 * r + k]) > fabs(A[6 * piv + k])) piv = r;
+        if (!(fabs(A[6 * piv + k]) > 0)) return -1;
+        if (piv != k) {
+            for (int c = 0; c < 6; c++) { double t = A[6 * k + c]; A[6 * k + c] = A[6 * piv + c]; A[6 * piv + c] = t; }
+            double t = b[k]; b[k] = b[piv]; b[piv] = t;
+        }
+        for (int r = k + 1; r < 6; r++) {
+            double f = A[6 * r + k] / A[6 * k + k];
+            for (int c = k; c < 6; c++) A[6 * r + c] -= f * A[6 * k + c];
+            b[r] -= f * b[k];
+        }
+    }
+    for (int k = 5; k >= 0; k--) {
+        double s = b[k];
+        for (int c = k + 1; c < 6; c++) s -= A[6 * k + c] * x[c];
+        x[k] = s / A[6 * k + k];
+    }
+    return 0;
+}
+
+/* The 6x6 rigid block (host axes) with deformation, and its velocity bias. */
+static void rigid_block(const fx_modal *md, const host_state *hs, double A[36], double bias[6])
+{
+    double m = fx_body_mass(md->host), I[9], c[3] = {0, 0, 0}, bA[3] = {0, 0, 0}, bw[3] = {0, 0, 0};
+    const double *w = hs->w_b;
+    memcpy(I, md->I_rigid, sizeof I);
+    for (int i = 0; i < md->np; i++) {
+        const panel *p = &md->pn[i];
+        if (!p->attached) continue;
+        double rho[3], t1[3], wn[3];
+        rho_of(md, p, rho);
+        sums s = panel_sums(p, p->q, p->qd);
+        add_delta_inertia(I, rho, p, &s);
+        fx_v3_axpy(c, s.W, p->p.bend_b);
+        fx_v3_cross(wn, w, p->p.bend_b);             /* w x n */
+        fx_v3_axpy(bA, 2 * s.Wd, wn);                 /* 2 w x n W' */
+        fx_v3_cross(t1, rho, wn); fx_v3_axpy(bw, 2 * s.Wd, t1);
+        fx_v3_cross(t1, p->p.span_b, wn); fx_v3_axpy(bw, 2 * s.Xd, t1);
+        fx_v3_cross(t1, p->p.bend_b, wn); fx_v3_axpy(bw, 2 * s.P2, t1);
+    }
+    double t1[3], t2[3];
+    fx_v3_cross(t1, w, c); fx_v3_cross(t2, w, t1); fx_v3_add(bA, bA, t2);   /* w x (w x c) */
+    fx_m3_mul(t1, I, w); fx_v3_cross(t2, w, t1); fx_v3_add(bw, bw, t2);     /* w x (I w) */
+    memset(A, 0, 36 * sizeof *A);
+    for (int r = 0; r < 3; r++) {
+        A[6 * r + r] = m;
+        for (int k = 0; k < 3; k++) A[6 * (3 + r) + 3 + k] = I[3 * r + k];
+    }
+    /* [[m I, -[c]x], [[c]x, I]]: [c]x = [[0,-c2,c1],[c2,0,-c0],[-c1,c0,0]] */
+    double cx[9] = {0, -c[2], c[1], c[2], 0, -c[0], -c[1], c[0], 0};
+    for (int r = 0; r < 3; r++)
+        for (int k = 0; k < 3; k++) {
+            A[6 * r + 3 + k] = -cx[3 * r + k];
+            A[6 * (3 + r) + k] = cx[3 * r + k];
+        }
+    for (int k = 0; k < 3; k++) { bias[k] = bA[k]; bias[3 + k] = bw[k]; }
+}
+
+/* Coupling column B_j of mode j and its right-hand side r_j. */
+static void mode_terms(const fx_modal *md, const panel *p, int j, const double w[3], double B[6], double *r)
+{
+    const double *n = p->p.bend_b, *tau = p->p.span_b;
+    double rho[3], t[3];
+    rho_of(md, p, rho);
+    fx_v3_scale(B, n, p->L[j]);
+    fx_v3_cross(t, rho, n); fx_v3_scale(B + 3, t, p->L[j]);
+    fx_v3_cross(t, tau, n); fx_v3_axpy(B + 3, p->S[j], t);
+    double nw = fx_v3_dot(n, w), w2 = fx_v3_dot(w, w);
+    double b = nw * (fx_v3_dot(w, rho) * p->L[j] + fx_v3_dot(w, tau) * p->S[j])
+             - w2 * (fx_v3_dot(n, rho) * p->L[j] + fx_v3_dot(n, tau) * p->S[j])
+             + p->M[j] * p->q[j] * (nw * nw - w2); /* centrifugal softening */
+    *r = -p->K[j] * p->q[j] - p->C[j] * p->qd[j] - b;
+}
+
+static int modal_apply(fx_elem *e, fx_world *w)
+{
+    fx_modal *md = (fx_modal *)e;
+    host_state hs;
+    read_host(md->host, &hs);
+    double A[36], bias[6], rhs[6], x[6] = {0};
+    rigid_block(md, &hs, A, bias);
+    const dReal *F = dBodyGetForce(md->host->id), *T = dBodyGetTorque(md->host->id);
+    double Fw[3] = {F[0], F[1], F[2]}, Tw[3] = {T[0], T[1], T[2]};
+    fx_m3_tmul(rhs, hs.R, Fw);
+    fx_m3_tmul(rhs + 3, hs.R, Tw);
+    for (int k = 0; k < 6; k++) rhs[k] -= bias[k];
+    for (int i = 0; i < md->np; i++) { /* Schur complement of the diagonal mode block */
+        panel *p = &md->pn[i];
+        if (!p->attached) continue;
+        for (int j = 0; j < p->p.modes; j++) {
+            double B[6], r;
+            mode_terms(md, p, j, hs.w_b, B, &r);
+            for (int a = 0; a < 6; a++) {
+                rhs[a] -= B[a] * r / p->M[j];
+                for (int c = 0; c < 6; c++) A[6 * a + c] -= B[a] * B[c] / p->M[j];
+            }
+        }
+    }
+    if (solve6(A, rhs, x))
+        return fx_errf(&w->err, FX_ENUMERIC, "step %ld (t = %.6g s): element %s: singular coupled mass matrix",
+                       w->steps, w->t, e->name);
+    for (int i = 0; i < md->np; i++) {
+        panel *p = &md->pn[i];
+        if (!p->attached) continue;
+        for (int j = 0; j < p->p.modes; j++) {
+            double B[6], r, s = 0;
+            mode_terms(md, p, j, hs.w_b, B, &r);
+            for (int a = 0; a < 6; a++) s += B[a] * x[a];
+            p->qdd[j] = (r - s) / p->M[j];
+        }
+    }
+    /* torque: what ODE's rigid Euler step (explicit gyroscopic term) needs for alpha */
+    double Iw[3], t1[3], tb[3], tw[3];
+    fx_m3_mul(tb, md->I_rigid, x + 3);
+    fx_m3_mul(Iw, md->I_rigid, hs.w_b);
+    fx_v3_cross(t1, hs.w_b, Iw);
+    fx_v3_add(tb, tb, t1);
+    fx_m3_mul(tw, hs.R, tb);
+    dBodyAddTorque(md->host->id, tw[0] - Tw[0], tw[1] - Tw[1], tw[2] - Tw[2]);
+    /* force: minus the change of elastic momentum, now -> predicted next step */
+    double h = w->h, Eb[3], Enb[3], Ew[3], Enw[3], wn_w[3], alpha_w[3], Rn[9];
+    elastic_momentum_b(md, hs.w_b, 0.0, h, Eb);
+    fx_m3_mul(Ew, hs.R, Eb);
+    fx_m3_mul(alpha_w, hs.R, x + 3);
+    fx_v3_copy(wn_w, hs.w_w);
+    fx_v3_axpy(wn_w, h, alpha_w);
+    for (int c = 0; c < 3; c++) { /* R' = R + h [w']x R, first order */
+        double col[3] = {hs.R[c], hs.R[3 + c], hs.R[6 + c]}, d[3];
+        fx_v3_cross(d, wn_w, col);
+        for (int r = 0; r < 3; r++) Rn[3 * r + c] = col[r] + h * d[r];
+    }
+    double wn_b[3];
+    fx_m3_tmul(wn_b, Rn, wn_w);
+    elastic_momentum_b(md, wn_b, 1.0, h, Enb);
+    fx_m3_mul(Enw, Rn, Enb);
+    double f[3];
+    for (int k = 0; k < 3; k++) f[k] = -(Enw[k] - Ew[k]) / h;
+    dBodyAddForce(md->host->id, f[0], f[1], f[2]);
+    return FX_OK;
+}
+
+/* Box inertia of a broken-off panel in its own axes (width, span, bend). */
+static void free_panel_body(fx_modal *md, panel *p, fx_world *w, int idx)
+{
+    const double thick = 0.02; /* m, drawing and inertia only */
+    host_state hs;
+    read_host(md->host, &hs);
+    const double *n = p->p.bend_b, *tau = p->p.span_b;
+    double rho[3], s_cm[3], u_cm[3], t1[3], H[3];
+    rho_of(md, p, rho);
+    sums s = panel_sums(p, p->q, p->qd);
+    double l = p->p.length, m = p->m;
+    fx_v3_copy(s_cm, rho);
+    fx_v3_axpy(s_cm, 0.5 * l, tau);
+    fx_v3_axpy(s_cm, s.W / m, n);
+    fx_v3_cross(u_cm, hs.w_b, s_cm);
+    fx_v3_axpy(u_cm, s.Wd / m, n);
+    /* angular momentum about the panel's CoM (host axes): sum m s x u - m s_cm x u_cm */
+    double Ip[9] = {0};
+    add_point_inertia(Ip, m * l * l / 12.0, tau);
+    double c0[3];
+    fx_v3_copy(c0, rho);
+    fx_v3_axpy(c0, 0.5 * l, tau);
+    add_point_inertia(Ip, m, c0);
+    add_delta_inertia(Ip, rho, p, &s);
+    fx_m3_mul(H, Ip, hs.w_b);
+    fx_v3_cross(t1, rho, n); fx_v3_axpy(H, s.Wd, t1);
+    fx_v3_cross(t1, tau, n); fx_v3_axpy(H, s.Xd, t1);
+    fx_v3_cross(t1, s_cm, u_cm); fx_v3_axpy(H, -m, t1);
+    /* the free body: axes (width, span, bend) as columns of Rp = R [wdir tau n] */
+    double P[9] = {p->wdir[0], tau[0], n[0], p->wdir[1], tau[1], n[1], p->wdir[2], tau[2], n[2]}, Rp[9];
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            Rp[3 * r + c] = hs.R[3 * r] * P[c] + hs.R[3 * r + 1] * P[3 + c] + hs.R[3 * r + 2] * P[6 + c];
+    double wd = p->p.width;
+    double Ib[3] = {m * (l * l + thick * thick) / 12, m * (wd * wd + thick * thick) / 12, m * (l * l + wd * wd) / 12};
+    double Hp[3], Hw[3];
+    fx_m3_mul(Hw, hs.R, H);
+    fx_m3_tmul(Hp, Rp, Hw);
+    fx_body_def d = fx_body_def_default();
+    char name[32];
+    snprintf(name, sizeof name, "panel%d_free", (idx + 1) % 100);
+    d.name = name;
+    d.mass = m;
+    d.inertia[0] = Ib[0]; d.inertia[4] = Ib[1]; d.inertia[8] = Ib[2];
+    double pos[3], vel[3];
+    fx_m3_mul(pos, hs.R, s_cm);
+    const dReal *x = dBodyGetPosition(md->host->id);
+    for (int k = 0; k < 3; k++) d.pos_w[k] = x[k] + pos[k];
+    fx_m3_mul(vel, hs.R, u_cm);
+    for (int k = 0; k < 3; k++) d.vel_w[k] = hs.v_w[k] + vel[k];
+    for (int k = 0; k < 3; k++) d.omega_b[k] = Hp[k] / Ib[k];
+    dMatrix3 Rd = {Rp[0], Rp[1], Rp[2], 0, Rp[3], Rp[4], Rp[5], 0, Rp[6], Rp[7], Rp[8], 0};
+    dQuaternion q;
+    dRtoQ(Rd, q);
+    for (int k = 0; k < 4; k++) d.quat[k] = q[k];
+    d.shape = FX_SHAPE_BOX;
+    fx_v3_set(d.dims, wd, l, thick);
+    p->free_body = fx_world_add_body(w, &d, NULL);
+}
+
+static int modal_advance(fx_elem *e, fx_world *w, double h)
+{
+    fx_modal *md = (fx_modal *)e;
+    for (int i = 0; i < md->np; i++) {
+        panel *p = &md->pn[i];
+        if (!p->attached) continue;
+        double tip = 0;
+        for (int j = 0; j < p->p.modes; j++) {
+            p->qd[j] += h * p->qdd[j];
+            p->q[j] += h * p->qd[j];
+            tip += p->q[j];
+        }
+        if (!isfinite(tip))
+            return fx_errf(&w->err, FX_ENUMERIC, "step %ld (t = %.6g s): element %s: panel %d deflection is not finite",
+                           w->steps, w->t + h, e->name, i + 1);
+        if (fabs(tip) > p->p.break_q) {
+            /* the event carries the time at the end of this step */
+            double t = w->t;
+            w->t += h;
+            fx_world_event(w, "panel_break", "panel=%d tip=%.6g", i + 1, tip);
+            w->t = t;
+            p->t_break = t + h;
+            free_panel_body(md, p, w, i);
+            p->attached = 0;
+            refresh_host_mass(md);
+        }
+    }
+    return FX_OK;
+}
+
+static double modal_energy(const fx_elem *e)
+{
+    const fx_modal *md = (const fx_modal *)e;
+    host_state hs;
+    read_host(md->host, &hs);
+    double Vb[3], c[3] = {0, 0, 0}, pw[3] = {0, 0, 0}, dI[9] = {0}, Iw[3], t[3];
+    const double *w = hs.w_b;
+    fx_m3_tmul(Vb, hs.R, hs.v_w);
+    double E = 0;
+    for (int i = 0; i < md->np; i++) {
+        const panel *p = &md->pn[i];
+        if (!p->attached) continue;
+        double rho[3];
+        rho_of(md, p, rho);
+        sums s = panel_sums(p, p->q, p->qd);
+        add_delta_inertia(dI, rho, p, &s);
+        fx_v3_axpy(c, s.W, p->p.bend_b);
+        fx_v3_axpy(pw, s.Wd, p->p.bend_b);
+        fx_v3_cross(t, rho, p->p.bend_b); E += s.Wd * fx_v3_dot(w, t);
+        fx_v3_cross(t, p->p.span_b, p->p.bend_b); E += s.Xd * fx_v3_dot(w, t);
+        for (int j = 0; j < p->p.modes; j++)
+            E += 0.5 * p->M[j] * p->qd[j] * p->qd[j] + 0.5 * p->K[j] * p->q[j] * p->q[j];
+    }
+    fx_v3_cross(t, w, c);
+    fx_v3_add(t, t, pw);
+    E += fx_v3_dot(Vb, t);
+    fx_m3_mul(Iw, dI, w);
+    E += 0.5 * fx_v3_dot(w, Iw);
+    return E;
+}
+
+static void modal_momentum(const fx_elem *e, double p_w[3])
+{
+    const fx_modal *md = (const fx_modal *)e;
+    host_state hs;
+    read_host(md->host, &hs);
+    double Eb[3];
+    elastic_momentum_b(md, hs.w_b, 0.0, 0.0, Eb);
+    fx_m3_mul(p_w, hs.R, Eb);
+}
+
+static void modal_draw(const fx_elem *e, fx_draw *out)
+{
+    enum { NS = 24 };
+    const fx_modal *md = (const fx_modal *)e;
+    if (!out->strip) return;
+    for (int i = 0; i < md->np; i++) {
+        const panel *p = &md->pn[i];
+        if (!p->attached) continue;
+        double a[3 * NS], b[3 * NS];
+        for (int k = 0; k < NS; k++) {
+            double sx = (double)k / (NS - 1), wdef = 0, pg[3];
+            for (int j = 0; j < p->p.modes; j++) wdef += fx_cantilever_shape(p->bm.k[j], sx, NULL) * p->q[j];
+            fx_v3_copy(pg, p->p.root_g);
+            fx_v3_axpy(pg, sx * p->p.length, p->p.span_b);
+            fx_v3_axpy(pg, wdef, p->p.bend_b);
+            double pa[3], pb[3];
+            fx_v3_copy(pa, pg); fx_v3_axpy(pa, 0.5 * p->p.width, p->wdir);
+            fx_v3_copy(pb, pg); fx_v3_axpy(pb, -0.5 * p->p.width, p->wdir);
+            fx_body_point_w(md->host, pa, a + 3 * k);
+            fx_body_point_w(md->host, pb, b + 3 * k);
+        }
+        out->strip(out->ctx, a, b, NS);
+    }
+}
+
+static const fx_elem_ops modal_ops = {
+    .kind = "modal_appendage",
+    .pass = 1,
+    .apply = modal_apply,
+    .advance = modal_advance,
+    .energy = modal_energy,
+    .momentum = modal_momentum,
+    .draw = modal_draw,
+};
+
+static int check_panel(const fx_panel_params *pp, int i, fx_err *err)
+{
+    if (!(pp->length > 0) || !(pp->ej > 0) || !(pp->mu > 0))
+        return fx_errf(err, FX_EINPUT, "panel %d: length, ej and mu must be > 0", i + 1);
+    if (!(pp->zeta >= 0)) return fx_errf(err, FX_EINPUT, "panel.zeta = %g: must be >= 0", pp->zeta);
+    if (!(pp->break_q > 0)) return fx_errf(err, FX_EINPUT, "panel.break_q = %g: must be > 0 (m)", pp->break_q);
+    double sn = fx_v3_norm(pp->span_b), bn = fx_v3_norm(pp->bend_b);
+    if (!(sn > 0) || !(bn > 0) || fabs(fx_v3_dot(pp->span_b, pp->bend_b)) > 1e-9 * sn * bn)
+        return fx_errf(err, FX_EINPUT, "panel %d: the bending direction must be normal to the span", i + 1);
+    return FX_OK;
+}
+
+static int init_panel(panel *p, const fx_panel_params *pp, fx_err *err)
+{
+    memset(p, 0, sizeof *p);
+    p->p = *pp;
+    fx_v3_scale(p->p.span_b, pp->span_b, 1.0 / fx_v3_norm(pp->span_b));
+    fx_v3_scale(p->p.bend_b, pp->bend_b, 1.0 / fx_v3_norm(pp->bend_b));
+    fx_v3_cross(p->wdir, p->p.span_b, p->p.bend_b);
+    int rc = fx_beam_modes_compute(&p->bm, pp->modes, pp->length, pp->ej, pp->mu, err);
+    if (rc) return rc;
+    p->m = pp->mu * pp->length;
+    for (int j = 0; j < pp->modes; j++) {
+        p->L[j] = pp->mu * p->bm.I_f[j];
+        p->S[j] = pp->mu * p->bm.I_xf[j];
+        p->M[j] = pp->mu * p->bm.I_ff[j];
+        p->K[j] = p->bm.omega[j] * p->bm.omega[j] * p->M[j];
+        p->C[j] = 2 * pp->zeta * p->bm.omega[j] * p->M[j];
+    }
+    p->attached = 1;
+    p->t_break = NAN;
+    return FX_OK;
+}
+
+fx_elem *fx_modal_create(fx_body *host, double bus_mass, const double bus_I[9], const double bus_com_g[3],
+                         const fx_panel_params *panels, int np, fx_err *err)
+{
+    if (np < 0 || np > FX_MAX_PANELS) {
+        fx_errf(err, FX_EINPUT, "panel.count = %d: must be 0..%d", np, FX_MAX_PANELS);
+        return NULL;
+    }
+    for (int i = 0; i < np; i++)
+        if (check_panel(&panels[i], i, err)) return NULL;
+    fx_modal *md = calloc(1, sizeof *md);
+    if (!md) return NULL;
+    md->base.ops = &modal_ops;
+    snprintf(md->base.name, sizeof md->base.name, "panels@%s", host->name);
+    md->host = host;
+    md->bus_mass = bus_mass;
+    memcpy(md->bus_I, bus_I, sizeof md->bus_I);
+    fx_v3_copy(md->bus_com_g, bus_com_g);
+    md->np = np;
+    for (int i = 0; i < np; i++)
+        if (init_panel(&md->pn[i], &panels[i], err)) { free(md); return NULL; }
+    refresh_host_mass(md);
+    return &md->base;
+}
+
+int fx_modal_npanels(const fx_elem *e) { return ((const fx_modal *)e)->np; }
+
+double fx_modal_q(const fx_elem *e, int i, int j)
+{
+    const fx_modal *md = (const fx_modal *)e;
+    return md->pn[i].q[j];
+}
+
+double fx_modal_tip(const fx_elem *e, int i)
+{
+    const panel *p = &((const fx_modal *)e)->pn[i];
+    double t = 0;
+    for (int j = 0; j < p->p.modes; j++) t += p->q[j];
+    return t;
+}
+
+double fx_modal_break_time(const fx_elem *e, int i) { return ((const fx_modal *)e)->pn[i].t_break; }
+fx_body *fx_modal_free_body(const fx_elem *e, int i) { return ((const fx_modal *)e)->pn[i].free_body; }
+const fx_beam_modes *fx_modal_modes(const fx_elem *e, int i) { return &((const fx_modal *)e)->pn[i].bm; }
+
+double fx_modal_strain_energy(const fx_elem *e)
+{
+    const fx_modal *md = (const fx_modal *)e;
+    double E = 0;
+    for (int i = 0; i < md->np; i++)
+        for (int j = 0; md->pn[i].attached && j < md->pn[i].p.modes; j++)
+            E += 0.5 * md->pn[i].K[j] * md->pn[i].q[j] * md->pn[i].q[j];
+    return E;
+}

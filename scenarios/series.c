@@ -1,0 +1,51 @@
+/* scenarios/series.c — sampled columns, streamed and kept. */
+#include "series.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+int fx_series_open(fx_series *s, const char *path, const char *const *names, int ncols, fx_err *err)
+{
+    memset(s, 0, sizeof *s);
+    if (ncols > FX_SERIES_MAX_COLS) return fx_errf(err, FX_EINPUT, "too many columns (%d)", ncols);
+    s->ncols = ncols;
+    for (int i = 0; i < ncols; i++) s->names[i] = names[i];
+    return fx_csv_open(&s->csv, path, names, ncols, err);
+}
+
+int fx_series_add(fx_series *s, const double *row, fx_err *err)
+{
+    if (s->nrows == s->cap) {
+        int nc = s->cap ? 2 * s->cap : 1024;
+        double *p = realloc(s->data, (size_t)nc * s->ncols * sizeof *p);
+        if (!p) return fx_errf(err, FX_ENOMEM, "out of memory for the time series");
+        s->data = p;
+        s->cap = nc;
+    }
+    memcpy(s->data + (size_t)s->nrows * s->ncols, row, (size_t)s->ncols * sizeof *row);
+    s->nrows++;
+    if (fx_csv_row(&s->csv, row)) return fx_errf(err, FX_EIO, "timeseries.csv: write failed");
+    return FX_OK;
+}
+
+int fx_series_col(const fx_series *s, const char *name)
+{
+    for (int i = 0; i < s->ncols; i++)
+        if (strcmp(s->names[i], name) == 0) return i;
+    return -1;
+}
+
+double *fx_series_get(const fx_series *s, int col)
+{
+    double *v = malloc((size_t)(s->nrows ? s->nrows : 1) * sizeof *v);
+    if (!v) return NULL;
+    for (int r = 0; r < s->nrows; r++) v[r] = s->data[(size_t)r * s->ncols + col];
+    return v;
+}
+
+void fx_series_close(fx_series *s)
+{
+    fx_csv_close(&s->csv);
+    free(s->data);
+    s->data = NULL;
+}

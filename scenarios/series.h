@@ -1,0 +1,26 @@
+/* scenarios/series.h — an in-memory table of the sampled columns, written to
+ * timeseries.csv as it grows and kept for the plots at the end. */
+#ifndef FX_SERIES_H
+#define FX_SERIES_H
+
+#include "record.h"
+
+#define FX_SERIES_MAX_COLS 64
+
+typedef struct fx_series {
+    int ncols;
+    const char *names[FX_SERIES_MAX_COLS];
+    double *data;  /* row-major, nrows x ncols */
+    int nrows, cap;
+    fx_csv csv;
+} fx_series;
+
+/* Names must outlive the series (string literals or a caller's buffer). */
+int fx_series_open(fx_series *s, const char *csv_path, const char *const *names, int ncols, fx_err *err);
+int fx_series_add(fx_series *s, const double *row, fx_err *err);
+/* Column c copied into a new array (caller frees); -1 if no such name. */
+int fx_series_col(const fx_series *s, const char *name);
+double *fx_series_get(const fx_series *s, int col);
+void fx_series_close(fx_series *s);
+
+#endif

@@ -1,0 +1,33 @@
+/* scenarios/tow.h — the tethered tow of seed 000 (physics.md §1): a tug pulls
+ * a debris bus with two cantilever panels through a tether. fx_tow_build()
+ * makes the world from a configuration; flexode-tow and flexode-fidelity both
+ * use it, so every tether model runs in the same scene. */
+#ifndef FX_TOW_H
+#define FX_TOW_H
+
+#include "config.h"
+#include "flex.h"
+#include "world.h"
+
+extern const fx_param_def fx_tow_keys[];
+/* Paper cases 1..3 as key=value rows (physics.md §1 table). */
+const char *const *fx_tow_case_rows(int n);
+
+typedef struct fx_tow {
+    fx_world *w;
+    fx_body *tug, *debris;
+    fx_elem *tether;     /* an fx_tether of the chosen model */
+    fx_elem *panels;     /* the modal appendage element, or NULL without panels */
+    fx_thruster *thrust;
+    double attach_g[3];  /* m, tether point on the debris (geometric frame = bus centre) */
+    int npanels, nmodes;
+} fx_tow;
+
+/* Builds the world (FX_EINPUT naming the key on a bad combination). */
+int fx_tow_build(fx_tow *tow, const fx_config *cfg, fx_err *err);
+void fx_tow_free(fx_tow *tow);
+
+/* Angle between the tether chord (A -> tug) and the debris x axis, rad. */
+double fx_tow_phi(const fx_tow *tow);
+
+#endif

@@ -1,0 +1,180 @@
+/* scenarios/tow_model.c — the tow's keys, cases and world (physics.md §1). */
+#include "tow.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "render.h"
+
+/* Defaults are the paper's Table 1 (case 1); physics.md §1 gives each number. */
+const fx_param_def fx_tow_keys[] = {
+    {"case", FX_T_INT, "1", 0, 1, 3, NULL, "", "paper case 1, 2 or 3 (sets tether.ct and panel.mount)"},
+    {"tug.mass", FX_T_DOUBLE, "500", FX_P_POS, 0, 0, NULL, "kg", "tug mass"},
+    {"tug.thrust", FX_T_VEC3, "20,0,0", 0, 0, 0, NULL, "N", "tug thrust, world frame"},
+    {"tug.burn_start", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "s", "thrust on from"},
+    {"tug.burn_end", FX_T_DOUBLE, "inf", FX_P_POS | FX_P_INF, 0, 0, NULL, "s", "thrust off at"},
+    {"debris.mass", FX_T_DOUBLE, "3000", FX_P_POS, 0, 0, NULL, "kg", "bus mass without panels"},
+    {"debris.inertia", FX_T_VEC3, "2000,8000,8000", FX_P_POS, 0, 0, NULL, "kg m^2", "bus principal inertia"},
+    {"debris.spin", FX_T_VEC3, "0.05,0,0", 0, 0, 0, NULL, "rad/s", "initial angular velocity, debris axes"},
+    {"tether.model", FX_T_STRING, "spring", 0, 0, 0, "spring|lumped|modal", "", "tether model"},
+    {"tether.l0", FX_T_DOUBLE, "50", FX_P_POS, 0, 0, NULL, "m", "free length"},
+    {"tether.ct", FX_T_DOUBLE, "15586", FX_P_POS, 0, 0, NULL, "N/m", "axial stiffness"},
+    {"tether.dt", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "N s/m", "axial damping"},
+    {"tether.attach", FX_T_VEC3, "1,0,0.3", 0, 0, 0, NULL, "m", "attachment point A, debris frame"},
+    {"tether.density", FX_T_DOUBLE, "0.01123", FX_P_POS, 0, 0, NULL, "kg/m", "linear density (lumped, modal)"},
+    {"tether.segments", FX_T_INT, "20", 0, 1, 2000, NULL, "", "lumped: number of segments"},
+    {"tether.modes", FX_T_INT, "5", 0, 1, 50, NULL, "", "modal: string modes per plane"},
+    {"tether.zeta", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "", "modal: string mode damping ratio"},
+    {"panel.count", FX_T_INT, "2", 0, 0, 2, NULL, "", "number of panels (1: +y only)"},
+    {"panel.length", FX_T_DOUBLE, "5", FX_P_POS, 0, 0, NULL, "m", "panel length"},
+    {"panel.ej", FX_T_DOUBLE, "1840", FX_P_POS, 0, 0, NULL, "N m^2", "bending stiffness"},
+    {"panel.mu", FX_T_DOUBLE, "10", FX_P_POS, 0, 0, NULL, "kg/m", "mass per length"},
+    {"panel.modes", FX_T_INT, "3", 0, 1, FX_MAX_MODES, NULL, "", "bending modes per panel"},
+    {"panel.zeta", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "", "structural damping ratio"},
+    {"panel.mount", FX_T_STRING, "fore", 0, 0, 0, "fore|aft", "", "roots at x = +root_x (fore) or -root_x (aft)"},
+    {"panel.root_x", FX_T_DOUBLE, "0.8", FX_P_NONNEG, 0, 0, NULL, "m", "root distance from the bus centre along x"},
+    {"panel.root_y", FX_T_DOUBLE, "1.0", FX_P_NONNEG, 0, 0, NULL, "m", "root offset along +-y"},
+    {"panel.bend", FX_T_STRING, "z", 0, 0, 0, "x|z", "", "bending direction, debris axes"},
+    {"panel.width", FX_T_DOUBLE, "1.0", FX_P_POS, 0, 0, NULL, "m", "panel width (drawing; the free body after a break)"},
+    {"panel.break_q", FX_T_DOUBLE, "0.01", FX_P_POS | FX_P_INF, 0, 0, NULL, "m", "tip deflection that breaks a panel; inf: never"},
+    {"run.duration", FX_T_DOUBLE, "200", FX_P_POS, 0, 0, NULL, "s", "simulated time"},
+    {"run.dt", FX_T_DOUBLE, "0.001", FX_P_POS, 0, 0.1, NULL, "s", "fixed step (convergence study in README)"},
+    {"run.sample_dt", FX_T_DOUBLE, "0.02", FX_P_POS, 0, 0, NULL, "s", "timeseries.csv sample interval"},
+    FX_RENDER_KEYS,
+    {0},
+};
+
+/* physics.md §1, cases table */
+static const char *const case1[] = {"tether.ct=15586", "panel.mount=fore", NULL};
+static const char *const case2[] = {"tether.ct=1558", "panel.mount=fore", NULL};
+static const char *const case3[] = {"tether.ct=1558", "panel.mount=aft", NULL};
+
+const char *const *fx_tow_case_rows(int n)
+{
+    static const char *const *rows[] = {case1, case2, case3};
+    return n >= 1 && n <= 3 ? rows[n - 1] : NULL;
+}
+
+static int add_tug(fx_tow *tow, const fx_config *cfg, const double A_w[3], fx_err *err)
+{
+    double m = fx_cfg_d(cfg, "tug.mass"), r = 0.5; /* a 0.5 m sphere: a small rigid body */
+    fx_body_def d = fx_body_def_default();
+    d.name = "tug";
+    d.mass = m;
+    d.inertia[0] = d.inertia[4] = d.inertia[8] = 0.4 * m * r * r;
+    /* physics.md §1: l(0) = l0 along x0, so the tug starts at A + (l0, 0, 0) */
+    fx_v3_set(d.pos_w, A_w[0] + fx_cfg_d(cfg, "tether.l0"), A_w[1], A_w[2]);
+    d.shape = FX_SHAPE_SPHERE;
+    d.dims[0] = r;
+    if (!(tow->tug = fx_world_add_body(tow->w, &d, err))) return FX_EINPUT;
+    fx_thruster th = {.body = tow->tug, .frame = FX_FRAME_WORLD};
+    snprintf(th.name, sizeof th.name, "tug");
+    fx_cfg_v3(cfg, "tug.thrust", th.force);
+    th.t_on = fx_cfg_d(cfg, "tug.burn_start");
+    th.t_off = fx_cfg_d(cfg, "tug.burn_end");
+    if (!(tow->thrust = fx_world_add_thruster(tow->w, &th))) return fx_errf(err, FX_ENOMEM, "out of memory");
+    return FX_OK;
+}
+
+static int add_debris(fx_tow *tow, const fx_config *cfg, fx_err *err)
+{
+    double J[3];
+    fx_cfg_v3(cfg, "debris.inertia", J);
+    fx_body_def d = fx_body_def_default();
+    d.name = "debris";
+    d.mass = fx_cfg_d(cfg, "debris.mass");
+    d.inertia[0] = J[0]; d.inertia[4] = J[1]; d.inertia[8] = J[2];
+    fx_cfg_v3(cfg, "debris.spin", d.omega_b);
+    d.shape = FX_SHAPE_BOX;
+    fx_v3_set(d.dims, 2.0, 1.6, 1.6); /* drawing only: a 2 x 1.6 x 1.6 m bus */
+    tow->debris = fx_world_add_body(tow->w, &d, err);
+    return tow->debris ? FX_OK : FX_EINPUT;
+}
+
+/* physics.md §1 geometry: panel 1 at (x_p, +root_y, 0) spanning +y, panel 2 at
+ * (x_p, -root_y, 0) spanning -y, bending along z (or x). */
+static int add_panels(fx_tow *tow, const fx_config *cfg, fx_err *err)
+{
+    fx_panel_params pp[2];
+    int n = fx_cfg_i(cfg, "panel.count");
+    double xp = fx_cfg_d(cfg, "panel.root_x") * (strcmp(fx_cfg_s(cfg, "panel.mount"), "aft") ? 1 : -1);
+    double J[3], Ib[9] = {0}, c0[3] = {0, 0, 0};
+    for (int i = 0; i < n; i++) {
+        double side = i == 0 ? 1.0 : -1.0;
+        fx_panel_params *p = &pp[i];
+        memset(p, 0, sizeof *p);
+        p->length = fx_cfg_d(cfg, "panel.length");
+        p->ej = fx_cfg_d(cfg, "panel.ej");
+        p->mu = fx_cfg_d(cfg, "panel.mu");
+        p->zeta = fx_cfg_d(cfg, "panel.zeta");
+        p->width = fx_cfg_d(cfg, "panel.width");
+        p->modes = fx_cfg_i(cfg, "panel.modes");
+        p->break_q = fx_cfg_d(cfg, "panel.break_q");
+        fx_v3_set(p->root_g, xp, side * fx_cfg_d(cfg, "panel.root_y"), 0);
+        fx_v3_set(p->span_b, 0, side, 0);
+        if (strcmp(fx_cfg_s(cfg, "panel.bend"), "x") == 0) fx_v3_set(p->bend_b, 1, 0, 0);
+        else fx_v3_set(p->bend_b, 0, 0, 1);
+    }
+    tow->npanels = n;
+    tow->nmodes = fx_cfg_i(cfg, "panel.modes");
+    if (n == 0) return FX_OK;
+    fx_cfg_v3(cfg, "debris.inertia", J);
+    Ib[0] = J[0]; Ib[4] = J[1]; Ib[8] = J[2];
+    tow->panels = fx_modal_create(tow->debris, fx_cfg_d(cfg, "debris.mass"), Ib, c0, pp, n, err);
+    if (!tow->panels) return FX_EINPUT;
+    return fx_world_add_elem(tow->w, tow->panels, err);
+}
+
+static int add_tether(fx_tow *tow, const fx_config *cfg, fx_err *err)
+{
+    fx_tether_params tp = {
+        .l0 = fx_cfg_d(cfg, "tether.l0"),
+        .ct = fx_cfg_d(cfg, "tether.ct"),
+        .dt = fx_cfg_d(cfg, "tether.dt"),
+        .density = fx_cfg_d(cfg, "tether.density"),
+        .segments = fx_cfg_i(cfg, "tether.segments"),
+        .modes = fx_cfg_i(cfg, "tether.modes"),
+        .zeta = fx_cfg_d(cfg, "tether.zeta"),
+    };
+    double tug_pt[3] = {0, 0, 0};
+    tow->tether = fx_tether_create(fx_cfg_s(cfg, "tether.model"), &tp, tow->debris, tow->attach_g, tow->tug, tug_pt, err);
+    if (!tow->tether) return FX_EINPUT;
+    return fx_world_add_elem(tow->w, tow->tether, err);
+}
+
+int fx_tow_build(fx_tow *tow, const fx_config *cfg, fx_err *err)
+{
+    memset(tow, 0, sizeof *tow);
+    tow->w = fx_world_create(fx_cfg_d(cfg, "run.dt"));
+    if (!tow->w) return fx_errf(err, FX_ENOMEM, "out of memory");
+    if (fx_cfg_d(cfg, "tug.burn_end") <= fx_cfg_d(cfg, "tug.burn_start"))
+        return fx_errf(err, FX_EINPUT, "tug.burn_end = %g: must be after tug.burn_start = %g",
+                       fx_cfg_d(cfg, "tug.burn_end"), fx_cfg_d(cfg, "tug.burn_start"));
+    fx_cfg_v3(cfg, "tether.attach", tow->attach_g);
+    int rc;
+    if ((rc = add_debris(tow, cfg, err))) return rc;
+    /* panels first: they move the debris's centre of mass, not its geometric origin */
+    if ((rc = add_panels(tow, cfg, err))) return rc;
+    double A_w[3];
+    fx_body_point_w(tow->debris, tow->attach_g, A_w);
+    if ((rc = add_tug(tow, cfg, A_w, err))) return rc;
+    return add_tether(tow, cfg, err);
+}
+
+void fx_tow_free(fx_tow *tow)
+{
+    fx_world_destroy(tow->w);
+    tow->w = NULL;
+}
+
+double fx_tow_phi(const fx_tow *tow)
+{
+    double A[3], B[3], d[3], R[9], xb[3];
+    fx_body_point_w(tow->debris, tow->attach_g, A);
+    fx_body_point_w(tow->tug, (double[3]){0, 0, 0}, B);
+    fx_v3_sub(d, B, A);
+    fx_body_rot(tow->debris, R);
+    fx_v3_set(xb, R[0], R[3], R[6]);
+    double c = fx_v3_dot(d, xb) / fx_v3_norm(d);
+    return acos(c > 1 ? 1 : c < -1 ? -1 : c);
+}
