@@ -1,0 +1,191 @@
+/* tests/sweep/test_sweep_unit.c — flexode-sweep's pieces without processes:
+ * Wilson interval, the fail_if language, ranges, Monte Carlo draws, spec errors. */
+#include <cjson/cJSON.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "check.h"
+#include "sweep.h"
+
+static const double Z95 = 1.959964; /* two-sided 95 % normal quantile */
+
+static void test_wilson(void)
+{
+    double lo, hi, lo2, hi2;
+    /* Wilson (1927), k = 0: the interval is [0, z²/(n + z²)] in closed form */
+    sw_wilson(0, 10, Z95, &lo, &hi);
+    CHECK_NEAR(lo, 0.0, 1e-15, "wilson k=0 n=10 lo");
+    CHECK_NEAR(hi, Z95 * Z95 / (10 + Z95 * Z95), 1e-12, "wilson k=0 n=10 hi = z^2/(n+z^2)");
+    /* k = n: [n/(n + z²), 1] */
+    sw_wilson(10, 10, Z95, &lo, &hi);
+    CHECK_NEAR(lo, 10 / (10 + Z95 * Z95), 1e-12, "wilson k=n lo = n/(n+z^2)");
+    CHECK_NEAR(hi, 1.0, 1e-15, "wilson k=n hi");
+    /* symmetry k <-> n-k, and k = n/2 centred on 1/2 */
+    sw_wilson(3, 20, Z95, &lo, &hi);
+    sw_wilson(17, 20, Z95, &lo2, &hi2);
+    CHECK_NEAR(lo, 1 - hi2, 1e-12, "wilson symmetric in k <-> n-k");
+    sw_wilson(50, 100, Z95, &lo, &hi);
+    CHECK_NEAR(0.5 * (lo + hi), 0.5, 1e-12, "wilson k=n/2 centred");
+    /* large n: half-width tends to Wald's z sqrt(p(1-p)/n) = 0.0030990 at n = 1e5, p = 1/2 */
+    sw_wilson(50000, 100000, Z95, &lo, &hi);
+    CHECK_NEAR(0.5 * (hi - lo), Z95 * sqrt(0.25 / 1e5), 1e-7, "wilson -> wald for large n");
+}
+
+static int eval(const char *expr, const char *json)
+{
+    sw_expr *e;
+    fx_err err;
+    if (sw_expr_parse(&e, expr, &err) != 0) return -9;
+    cJSON *j = cJSON_Parse(json);
+    int r = sw_expr_eval(e, j);
+    cJSON_Delete(j);
+    sw_expr_free(e);
+    return r;
+}
+
+static void test_expr(void)
+{
+    const char *sum = "{\"a\": 2, \"b\": 0.5, \"arr\": [1.5, null], \"p\": {\"q\": 3}, \"t.dot\": 7, \"ok\": true}";
+    /* expected values: the grammar and three-valued logic of expr.c's header */
+    CHECK(eval("a > 1", sum) == 1, "a > 1");
+    CHECK(eval("a <= 1", sum) == 0, "a <= 1");
+    CHECK(eval("arr[0] != null", sum) == 1, "arr[0] != null");
+    CHECK(eval("arr[1] != null", sum) == 0, "arr[1] is null");
+    CHECK(eval("arr[0] != null || arr[1] != null", sum) == 1, "or");
+    CHECK(eval("arr[5] == null", sum) == 1, "out of range reads null");
+    CHECK(eval("missing > 1", sum) == -1, "unknown");
+    CHECK(eval("missing > 1 || a > 1", sum) == 1, "unknown || true = true");
+    CHECK(eval("missing > 1 && a > 5", sum) == 0, "unknown && false = false");
+    CHECK(eval("a > 5 || b > 0.1 && a < 3", sum) == 1, "&& binds tighter than ||");
+    CHECK(eval("(a > 5 || b > 0.1) && a > 3", sum) == 0, "parentheses");
+    CHECK(eval("p.q == 3", sum) == 1, "dots descend into objects");
+    CHECK(eval("t.dot == 7", sum) == 1, "a key spelled with dots");
+    CHECK(eval("ok == 1", sum) == 1, "bool as 0/1");
+    CHECK(eval("a < inf", sum) == 1, "inf");
+    const char *bad[] = {"a >", "a ~ 1", "(a > 1", "a > null", "a > 1 b", "x[", "> 1", "a > 1 |", ""};
+    for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) CHECK(eval(bad[i], sum) == -9, "rejects \"%s\"", bad[i]);
+    const char *name;
+    double level;
+    sw_expr *e;
+    fx_err err;
+    sw_expr_parse(&e, "max_abs_q > 0.01", &err);
+    CHECK(sw_expr_threshold(e, &name, &level) && !strcmp(name, "max_abs_q") && level == 0.01, "threshold found");
+    sw_expr_free(e);
+}
+
+/* Writes a spec and loads it; returns the load's code, err filled. */
+static int load(sw_spec *s, const char *text, fx_err *err)
+{
+    char path[] = "/tmp/sweep_unit_XXXXXX";
+    int fd = mkstemp(path);
+    if (fd < 0 || write(fd, text, strlen(text)) != (ssize_t)strlen(text)) return -99;
+    close(fd);
+    int rc = sw_spec_load(s, path, NULL, 1, err);
+    unlink(path);
+    return rc;
+}
+
+static void test_ranges(void)
+{
+    sw_spec s;
+    fx_err err;
+    int rc = load(&s, "scenario = \"/bin/true\"; collect = [\"f\"];\n"
+                      "grid = ({ key = \"a\"; scale = \"log\"; from = 1.0; to = 100.0; n = 3; },\n"
+                      "        { key = \"b\"; scale = \"linear\"; from = 0; to = 1; n = 5; },\n"
+                      "        { key = \"c\"; template = \"{},0,0\"; values = (1, \"x\"); });", &err);
+    CHECK(rc == 0, "range spec loads: %s", rc ? err.msg : "");
+    if (rc) return;
+    /* log range: geometric, from*(to/from)^(i/(n-1)): 1, 10, 100; linear: steps of 1/4 */
+    CHECK_NEAR(s.axes[0].num[1], 10.0, 1e-12, "log range middle");
+    CHECK(s.axes[0].num[2] == 100.0 && !strcmp(s.axes[0].val[2], "100"), "log range exact end point");
+    CHECK_NEAR(s.axes[1].num[3], 0.75, 1e-15, "linear range");
+    CHECK(!strcmp(s.axes[2].val[1], "x") && isnan(s.axes[2].num[1]), "string value kept");
+    sw_plan p;
+    rc = sw_plan_build(&p, &s, &err);
+    CHECK(rc == 0 && p.npoints == 30, "full grid 3 x 5 x 2 = 30 points");
+    /* row-major, last axis fastest: point 1 is (a0, b0, c1), point 2 is (a0, b1, c0) */
+    CHECK(!strcmp(p.val[1 * 3 + 2], "x") && !strcmp(p.val[2 * 3 + 1], "0.25"), "last axis varies fastest");
+    char **argv;
+    sw_plan_argv(&p, 1, "/tmp/pt", &argv, &err);
+    CHECK(!strcmp(argv[6], "c=x,0,0"), "template applied: %s", argv[6]);
+    sw_argv_free(argv);
+    sw_plan_free(&p);
+    sw_spec_free(&s);
+}
+
+static void test_draws(void)
+{
+    sw_spec s;
+    sw_plan p;
+    fx_err err;
+    int rc = load(&s, "scenario = \"/bin/true\"; collect = [\"f\"];\n"
+                      "montecarlo = { seed = 7; draws = 50; keys = (\n"
+                      "  { key = \"u\"; dist = \"uniform\"; min = 2.0; max = 4.0; },\n"
+                      "  { key = \"n\"; dist = \"normal\"; mean = 1.0; sd = 0.1; },\n"
+                      "  { key = \"l\"; dist = \"lognormal\"; median = 5.0; sigma = 0.2; }); };", &err);
+    CHECK(rc == 0, "mc spec loads: %s", rc ? err.msg : "");
+    if (rc) return;
+    rc = sw_plan_build(&p, &s, &err);
+    CHECK(rc == 0 && p.npoints == 50, "50 draws");
+    /* oracle: GSL's mt19937 seeded 7, consumed in the documented order
+     * (draw 0: u, n, l; draw 1: ...), values printed to round-trip */
+    gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(r, 7);
+    int same = 1;
+    for (int d = 0; d < 50; d++) {
+        double u = 2.0 + 2.0 * gsl_rng_uniform(r), n = 1.0 + gsl_ran_gaussian(r, 0.1);
+        double l = gsl_ran_lognormal(r, log(5.0), 0.2);
+        same &= strtod(p.val[d * 3], NULL) == u && strtod(p.val[d * 3 + 1], NULL) == n
+                && strtod(p.val[d * 3 + 2], NULL) == l;
+    }
+    CHECK(same, "draws equal gsl_rng_mt19937(7) in order u, n, l per draw");
+    gsl_rng_free(r);
+    sw_plan_free(&p);
+    sw_spec_free(&s);
+}
+
+static void test_errors(void)
+{
+    /* issue 6: unknown key, empty range, bad distribution -> FX_EINPUT naming the key */
+    static const char *const cases[][2] = {
+        {"grdi = ();", "grdi: unknown key"},
+        {"grid = ({ key = \"a\"; scael = \"log\"; });", "grid[0].scael: unknown key"},
+        {"grid = ({ key = \"a\"; scale = \"log\"; from = 1.0; to = 2.0; n = 0; });", "grid[0].n = 0: empty range"},
+        {"grid = ({ key = \"a\"; values = []; });", "grid[0].values = []: empty range"},
+        {"grid = ({ key = \"a\"; scale = \"log\"; from = 0.0; to = 2.0; n = 3; });", "grid[0].from = 0: a log range"},
+        {"montecarlo = { seed = 1; draws = 5; keys = ({ key = \"a\"; dist = \"gauss\"; }); };",
+         "montecarlo.keys[0].dist = \"gauss\": bad distribution"},
+        {"montecarlo = { seed = 1; draws = 5; keys = ({ key = \"a\"; dist = \"normal\"; mean = 1.0; sd = -1.0; }); };",
+         "montecarlo.keys[0].sd = -1: bad distribution"},
+        {"montecarlo = { seed = 1; draws = 5; keys = ({ key = \"a\"; dist = \"uniform\"; min = 1.0; max = 1.0; }); };",
+         "montecarlo.keys[0].max = 1: bad distribution"},
+        {"montecarlo = { seed = 1; draws = 0; keys = ({ key = \"a\"; dist = \"uniform\"; min = 0; max = 1; }); };",
+         "montecarlo.draws = 0"},
+        {"grid = ({ key = \"a\"; values = [1]; }, { key = \"a\"; values = [2]; });", "key \"a\" is swept twice"},
+        {"grid = ({ key = \"a\"; values = [1]; }); fail_if = \"f >\";", "fail_if = \"f >\""},
+        {"grid = ({ key = \"a\"; template = \"x,y\"; values = [1]; });", "grid[0].template = \"x,y\""},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
+        char text[1024];
+        sw_spec s;
+        fx_err err = {""};
+        snprintf(text, sizeof text, "scenario = \"/bin/true\"; collect = [\"f\"];\n%s", cases[i][0]);
+        int rc = load(&s, text, &err);
+        CHECK(rc == FX_EINPUT && strstr(err.msg, cases[i][1]) && !strchr(err.msg, '\n'),
+              "spec error \"%s\": got \"%s\"", cases[i][1], err.msg);
+        if (rc == 0) sw_spec_free(&s);
+    }
+}
+
+int main(void)
+{
+    test_wilson();
+    test_expr();
+    test_ranges();
+    test_draws();
+    test_errors();
+    return fx_check_report();
+}
