@@ -106,7 +106,8 @@ static int write_cmd(const char *pdir, char **argv, fx_err *err)
     return rc;
 }
 
-/* In the child: files, environment, signal mask, then exec (never returns). */
+/* In the child: files, environment, signal mask, then exec (never returns).
+ * $FLEXODE_SWEEP_POINT is the point's index, or "check" for the spec check. */
 static void child_exec(const char *pdir, int i, char **argv, const sigset_t *mask)
 {
     char path[SW_PATH_MAX], idx[32];
@@ -119,7 +120,8 @@ static void child_exec(const char *pdir, int i, char **argv, const sigset_t *mas
     dup2(in, 0);
     dup2(out, 1);
     dup2(er, 2);
-    snprintf(idx, sizeof idx, "%d", i);
+    if (i >= 0) snprintf(idx, sizeof idx, "%d", i);
+    else snprintf(idx, sizeof idx, "check");
     setenv("FLEXODE_SWEEP_POINT", idx, 1);
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
@@ -148,7 +150,7 @@ static int point_start(const sw_plan *p, const char *pdir, int i, char *const *e
     for (int a = 0; a <= k && k > 0; a++) argv[n + a] = a < k ? sw_strdup(extra[a]) : NULL;
     if ((rc = write_cmd(pdir, argv, err))) goto out_argv;
     *pid = fork();
-    if (*pid == 0) child_exec(pdir, i, argv, mask);
+    if (*pid == 0) child_exec(pdir, extra ? -1 : i, argv, mask);
     if (*pid < 0) rc = fx_errf(err, FX_EIO, "fork: %s", strerror(errno));
 out_argv:
     sw_argv_free(argv);

@@ -141,9 +141,9 @@ static int check_point(const sw_spec *s, const sw_plan *p, int i, const char *tm
     }
     if (r.status == SW_OK) return check_collect(s, pdir, err);
     if (r.status == SW_FAILED && r.code == 2)
-        return fx_errf(err, FX_EINPUT, "%s: point %d (%s ): the scenario rejects it: %s", s->path, i, what + 1, r.msg);
+        return fx_errf(err, FX_EINPUT, "%s: point %d (%s): the scenario rejects it: %s", s->path, i, what + 1, r.msg);
     if (!quiet)
-        fprintf(stderr, "flexode-sweep: warning: check run of point %d (%s ) %s (%d): %s\n", i, what + 1,
+        fprintf(stderr, "flexode-sweep: warning: check run of point %d (%s) %s (%d): %s\n", i, what + 1,
                 sw_status_name(r.status), r.code, r.msg);
     return FX_OK;
 }
