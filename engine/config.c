@@ -40,7 +40,7 @@ static int check_number(const fx_param_def *d, double v, const char *text, fx_er
     const char *u = d->unit && *d->unit ? d->unit : "";
     if (isnan(v)) return fx_errf(err, FX_EINPUT, "%s = %s: not a number", d->key, text);
     if (isinf(v) && !((d->flags & FX_P_INF) && v > 0))
-        return fx_errf(err, FX_EINPUT, "%s = %s: must be finite%s%s", d->key, text, *u ? " " : "", *u ? u : "");
+        return fx_errf(err, FX_EINPUT, "%s = %s: must be finite%s%s%s", d->key, text, *u ? " (" : "", u, *u ? ")" : "");
     if ((d->flags & FX_P_POS) && !(v > 0))
         return fx_errf(err, FX_EINPUT, "%s = %s: must be > 0%s%s%s", d->key, text, *u ? " (" : "", u, *u ? ")" : "");
     if ((d->flags & FX_P_NONNEG) && !(v >= 0))

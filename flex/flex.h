@@ -57,6 +57,8 @@ fx_elem *fx_modal_create(fx_body *host, double bus_mass, const double bus_inerti
                          const fx_panel_params *panels, int npanels, fx_err *err);
 
 int fx_modal_npanels(const fx_elem *e);
+/* Sets mode j of panel i (initial conditions, tests). */
+void fx_modal_set_state(fx_elem *e, int panel, int mode, double q, double qd);
 /* Modal coordinate j of panel i (tip deflection of that mode, m); after a
  * break, the value at the break. */
 double fx_modal_q(const fx_elem *e, int panel, int mode);
@@ -77,7 +79,11 @@ typedef struct fx_tether_params {
     int segments;    /* lumped: number of segments */
     int modes;       /* modal: transverse string modes per plane */
     double zeta;     /* modal: damping ratio of the string modes */
+    int scheme;      /* lumped: FX_LUMPED_AUTO (0), _EXPLICIT or _IMPLICIT */
 } fx_tether_params;
+
+/* Lumped-chain integrators (flex/tether_lumped.c opens with the design note). */
+enum { FX_LUMPED_AUTO = 0, FX_LUMPED_EXPLICIT = 1, FX_LUMPED_IMPLICIT = 2 };
 
 /* Every tether model starts with this struct (after its fx_elem). Ends a and b
  * are points given in the bodies' geometric frames. */
@@ -91,6 +97,7 @@ typedef struct fx_tether {
     int slack;                   /* 1 while it carries no tension */
     int nslack;                  /* segments slack (lumped) */
     double midspan;              /* m, transverse offset of the mid-span point from the chord (0: spring) */
+    double midspan_w[3];         /* m, that offset as a world vector (normal to the chord) */
 } fx_tether;
 
 /* model: "spring", "lumped" or "modal". */
@@ -98,6 +105,33 @@ fx_elem *fx_tether_create(const char *model, const fx_tether_params *p, fx_body 
                           fx_body *b, const double pb_g[3], fx_err *err);
 fx_elem *fx_tether_spring_create(const fx_tether_params *p, fx_body *a, const double pa_g[3], fx_body *b,
                                  const double pb_g[3], fx_err *err);
+/* The lumped-mass chain (physics.md §3): p->segments segments, interior
+ * nodes of density * l0 / segments each, tension-only segments of stiffness
+ * segments * ct and damping segments * dt. */
+fx_elem *fx_tether_lumped_create(const fx_tether_params *p, fx_body *a, const double pa_g[3], fx_body *b,
+                                 const double pb_g[3], fx_err *err);
+/* Nodes 0..segments (0 and segments are the attachment points), world frame. */
+int fx_lumped_nnodes(const fx_elem *e);
+void fx_lumped_node(const fx_elem *e, int i, double pos_w[3], double vel_w[3]);
+/* Moves interior node i (1..segments-1); for initial conditions. */
+void fx_lumped_set_node(fx_elem *e, int i, const double pos_w[3], const double vel_w[3]);
+int fx_lumped_substeps(const fx_elem *e);  /* explicit sub-steps per world step (0: implicit) */
+int fx_lumped_scheme(const fx_elem *e);    /* FX_LUMPED_EXPLICIT or _IMPLICIT in use */
+
+/* The string-mode tether (physics.md §3): massless axial spring plus p->modes
+ * transverse modes per plane normal to the chord. */
+fx_elem *fx_tether_modal_create(const fx_tether_params *p, fx_body *a, const double pa_g[3], fx_body *b,
+                                const double pb_g[3], fx_err *err);
+/* Mass-normalized string mode n (>= 1) at s = x / l: sqrt(2/(rho l)) sin(n pi s). */
+double fx_string_phi(int n, double s, double rho, double l);
+/* Sets the modal amplitude (world vector, made normal to the chord) and rate of mode n (1..modes). */
+void fx_modal_tether_set(fx_elem *e, int n, const double tau_w[3], const double taudot_w[3]);
+/* Projects a transverse displacement eta(s) (world vector at s = x / l, s in [0, 1])
+ * onto the modes (tau_n = int rho phi_n eta dx, Gauss-Legendre) and sets it, rates zero. */
+void fx_modal_tether_project(fx_elem *e, void (*eta)(double s, double out_w[3], void *ctx), void *ctx);
+/* Current angular frequency of mode n, rad/s: (n pi / l) sqrt(T / rho_s). */
+double fx_modal_tether_omega(const fx_elem *e, int n);
+
 /* Is e a tether (of any model)? */
 int fx_is_tether(const fx_elem *e);
 /* Initializes the shared part of a tether; used by the model constructors. */

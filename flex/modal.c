@@ -37,6 +37,8 @@ typedef struct panel {
     double C[FX_MAX_MODES]; /* N s/m,  2 zeta omega M */
     double q[FX_MAX_MODES], qd[FX_MAX_MODES], qdd[FX_MAX_MODES];
     double wdir[3];         /* width direction span x bend */
+    double rho[3];          /* m, root from the host CoM (host axes), refreshed with the mass */
+    double B[FX_MAX_MODES][6]; /* coupling column of each mode with (A, alpha), host axes */
     int attached;
     double t_break;
     fx_body *free_body;
@@ -47,6 +49,9 @@ typedef struct fx_modal {
     fx_body *host;
     double bus_mass, bus_I[9], bus_com_g[3];
     double I_rigid[9];      /* composite inertia the ODE body carries, host axes */
+    double mass;            /* kg, composite mass the ODE body carries */
+    double Kinv[36];        /* inverse Schur complement of the undeformed system */
+    double x_prev[6];       /* last step's (A, alpha): lags the O(q) mass terms */
     int np;
     panel pn[FX_MAX_PANELS];
 } fx_modal;
@@ -109,12 +114,33 @@ static double composite(const fx_modal *md, double com_g[3], double I[9])
     return m;
 }
 
+static int invert6(const double A[36], double inv[36]);
+static void mode_column(const panel *p, int j, double B[6]);
+
+/* After any change of the attached set: the host's ODE mass, every panel's
+ * root offset and coupling columns, and the inverse of the undeformed Schur
+ * complement M6 - sum B B^T / M (constant between breaks). */
 static void refresh_host_mass(fx_modal *md)
 {
-    double com[3], I[9];
-    double m = composite(md, com, I);
+    double com[3], I[9], A[36] = {0};
+    md->mass = composite(md, com, I);
     memcpy(md->I_rigid, I, sizeof I);
-    fx_body_set_mass(md->host, m, I, com);
+    fx_body_set_mass(md->host, md->mass, I, com);
+    for (int r = 0; r < 3; r++) {
+        A[6 * r + r] = md->mass;
+        for (int k = 0; k < 3; k++) A[6 * (3 + r) + 3 + k] = I[3 * r + k];
+    }
+    for (int i = 0; i < md->np; i++) {
+        panel *p = &md->pn[i];
+        if (!p->attached) continue;
+        fx_v3_sub(p->rho, p->p.root_g, com);
+        for (int j = 0; j < p->p.modes; j++) {
+            mode_column(p, j, p->B[j]);
+            for (int a = 0; a < 6; a++)
+                for (int c = 0; c < 6; c++) A[6 * a + c] -= p->B[j][a] * p->B[j][c] / p->M[j];
+        }
+    }
+    invert6(A, md->Kinv);
 }
 
 /* Host state in host axes. */
@@ -133,24 +159,28 @@ static void read_host(const fx_body *b, host_state *hs)
 
 static void rho_of(const fx_modal *md, const panel *p, double rho[3])
 {
-    fx_v3_sub(rho, p->p.root_g, md->host->com_g);
+    (void)md;
+    fx_v3_copy(rho, p->rho);
 }
 
-/* Elastic momentum of the attached panels in host axes: w x c + sum n W'. */
-static void elastic_momentum_b(const fx_modal *md, const double w_b[3], double qsel, double h, double out[3])
+/* Elastic momentum of the attached panels in host axes: w x c + sum n W',
+ * c = sum n W; with ahead = 1 from the predicted next state (q' = q' + h q'',
+ * q = q + h q'_new), else from the current one. */
+static void elastic_momentum_b(const fx_modal *md, const double w_b[3], int ahead, double h, double out[3])
 {
     double c[3] = {0, 0, 0}, nd[3] = {0, 0, 0};
     for (int i = 0; i < md->np; i++) {
         const panel *p = &md->pn[i];
         if (!p->attached) continue;
-        double q[FX_MAX_MODES], qd[FX_MAX_MODES];
+        double W = 0, Wd = 0;
         for (int j = 0; j < p->p.modes; j++) {
-            qd[j] = p->qd[j] + qsel * h * p->qdd[j]; /* qsel = 1: predicted next state */
-            q[j] = p->q[j] + qsel * h * qd[j];
+            double qd = ahead ? p->qd[j] + h * p->qdd[j] : p->qd[j];
+            double q = ahead ? p->q[j] + h * qd : p->q[j];
+            W += p->L[j] * q;
+            Wd += p->L[j] * qd;
         }
-        sums s = panel_sums(p, q, qd);
-        fx_v3_axpy(c, s.W, p->p.bend_b);
-        fx_v3_axpy(nd, s.Wd, p->p.bend_b);
+        fx_v3_axpy(c, W, p->p.bend_b);
+        fx_v3_axpy(nd, Wd, p->p.bend_b);
     }
     fx_v3_cross(out, w_b, c);
     fx_v3_add(out, out, nd);
@@ -169,84 +199,164 @@ static void add_delta_inertia(double I[9], const double rho[3], const panel *p, 
             I[3 * r + c] += (r == c ? tr : 0) - (n[r] * v[c] + v[r] * n[c]) - s->Q2 * n[r] * n[c];
 }
 
-/* Solves A x = b (6x6, partial pivoting); A and b are overwritten. */
-static int solve6(double A[36], double b[6], double x[6])
+/* inv = A^-1 by Gauss-Jordan with partial pivoting; -1 if singular. */
+static int invert6(const double A0[36], double inv[36])
 {
+    double A[36];
+    memcpy(A, A0, sizeof A);
+    for (int i = 0; i < 36; i++) inv[i] = (i % 7 == 0);
     for (int k = 0; k < 6; k++) {
         int piv = k;
         for (int r = k + 1; r < 6; r++)
             if (fabs(A[6 * r + k]) > fabs(A[6 * piv + k])) piv = r;
         if (!(fabs(A[6 * piv + k]) > 0)) return -1;
-        if (piv != k) {
-            for (int c = 0; c < 6; c++) { double t = A[6 * k + c]; A[6 * k + c] = A[6 * piv + c]; A[6 * piv + c] = t; }
-            double t = b[k]; b[k] = b[piv]; b[piv] = t;
+        for (int c = 0; c < 6; c++) {
+            double t = A[6 * k + c]; A[6 * k + c] = A[6 * piv + c]; A[6 * piv + c] = t;
+            t = inv[6 * k + c]; inv[6 * k + c] = inv[6 * piv + c]; inv[6 * piv + c] = t;
         }
-        for (int r = k + 1; r < 6; r++) {
-            double f = A[6 * r + k] / A[6 * k + k];
-            for (int c = k; c < 6; c++) A[6 * r + c] -= f * A[6 * k + c];
-            b[r] -= f * b[k];
+        double d = 1.0 / A[6 * k + k];
+        for (int c = 0; c < 6; c++) { A[6 * k + c] *= d; inv[6 * k + c] *= d; }
+        for (int r = 0; r < 6; r++) {
+            if (r == k) continue;
+            double f = A[6 * r + k];
+            for (int c = 0; c < 6; c++) { A[6 * r + c] -= f * A[6 * k + c]; inv[6 * r + c] -= f * inv[6 * k + c]; }
         }
-    }
-    for (int k = 5; k >= 0; k--) {
-        double s = b[k];
-        for (int c = k + 1; c < 6; c++) s -= A[6 * k + c] * x[c];
-        x[k] = s / A[6 * k + k];
     }
     return 0;
 }
 
-/* The 6x6 rigid block (host axes) with deformation, and its velocity bias. */
-static void rigid_block(const fx_modal *md, const host_state *hs, double A[36], double bias[6])
+/* B_j = [n L_j ; (rho x n) L_j + (tau x n) S_j]: the mode's coupling with the
+ * host's (A, alpha), constant in host axes while the panel is attached. */
+static void mode_column(const panel *p, int j, double B[6])
 {
-    double m = fx_body_mass(md->host), I[9], c[3] = {0, 0, 0}, bA[3] = {0, 0, 0}, bw[3] = {0, 0, 0};
-    const double *w = hs->w_b;
-    memcpy(I, md->I_rigid, sizeof I);
+    const double *n = p->p.bend_b;
+    double t[3];
+    fx_v3_scale(B, n, p->L[j]);
+    fx_v3_cross(t, p->rho, n);
+    fx_v3_scale(B + 3, t, p->L[j]);
+    fx_v3_cross(t, p->p.span_b, n);
+    fx_v3_axpy(B + 3, p->S[j], t);
+}
+
+/* Right-hand side of the 6 host equations (host axes): external force and
+ * torque minus the velocity bias and the deformation mass terms,
+ *   A rows:     F - w x (w x c) - 2 sum w x n W' + [c]x alpha_prev
+ *   alpha rows: T - w x (I_def w) - 2 sum [rho x (w x n) W' + tau x (w x n) X'
+ *               + n x (w x n) P2] - [c]x A_prev - dI alpha_prev
+ * with c = sum n W the first moment of the deformation. The O(q) mass terms
+ * ride on the previous step's accelerations: they are ~1e-4 of the rigid ones. */
+static void host_rhs(const fx_modal *md, const host_state *hs, const double F_b[3], const double T_b[3], double rhs[6])
+{
+    const double *w = hs->w_b, *xa = md->x_prev, *xw = md->x_prev + 3;
+    double c[3] = {0, 0, 0}, bA[3] = {0, 0, 0}, bw[3] = {0, 0, 0}, t1[3], t2[3];
+    double Iw[3];
+    fx_m3_mul(Iw, md->I_rigid, w);
+    double dIw[3] = {0, 0, 0}, dIa[3] = {0, 0, 0};
     for (int i = 0; i < md->np; i++) {
         const panel *p = &md->pn[i];
         if (!p->attached) continue;
-        double rho[3], t1[3], wn[3];
-        rho_of(md, p, rho);
+        const double *n = p->p.bend_b;
         sums s = panel_sums(p, p->q, p->qd);
-        add_delta_inertia(I, rho, p, &s);
-        fx_v3_axpy(c, s.W, p->p.bend_b);
-        fx_v3_cross(wn, w, p->p.bend_b);             /* w x n */
-        fx_v3_axpy(bA, 2 * s.Wd, wn);                 /* 2 w x n W' */
-        fx_v3_cross(t1, rho, wn); fx_v3_axpy(bw, 2 * s.Wd, t1);
+        fx_v3_axpy(c, s.W, n);
+        double wn[3];
+        fx_v3_cross(wn, w, n);
+        fx_v3_axpy(bA, 2 * s.Wd, wn);
+        fx_v3_cross(t1, p->rho, wn); fx_v3_axpy(bw, 2 * s.Wd, t1);
         fx_v3_cross(t1, p->p.span_b, wn); fx_v3_axpy(bw, 2 * s.Xd, t1);
-        fx_v3_cross(t1, p->p.bend_b, wn); fx_v3_axpy(bw, 2 * s.P2, t1);
-    }
-    double t1[3], t2[3];
-    fx_v3_cross(t1, w, c); fx_v3_cross(t2, w, t1); fx_v3_add(bA, bA, t2);   /* w x (w x c) */
-    fx_m3_mul(t1, I, w); fx_v3_cross(t2, w, t1); fx_v3_add(bw, bw, t2);     /* w x (I w) */
-    memset(A, 0, 36 * sizeof *A);
-    for (int r = 0; r < 3; r++) {
-        A[6 * r + r] = m;
-        for (int k = 0; k < 3; k++) A[6 * (3 + r) + 3 + k] = I[3 * r + k];
-    }
-    /* [[m I, -[c]x], [[c]x, I]]: [c]x = [[0,-c2,c1],[c2,0,-c0],[-c1,c0,0]] */
-    double cx[9] = {0, -c[2], c[1], c[2], 0, -c[0], -c[1], c[0], 0};
-    for (int r = 0; r < 3; r++)
-        for (int k = 0; k < 3; k++) {
-            A[6 * r + 3 + k] = -cx[3 * r + k];
-            A[6 * (3 + r) + k] = cx[3 * r + k];
+        fx_v3_cross(t1, n, wn); fx_v3_axpy(bw, 2 * s.P2, t1);
+        /* dI y = tr y - n (v.y) - v (n.y) - Q2 n (n.y), v = rho W + tau X */
+        double v[3];
+        fx_v3_scale(v, p->rho, s.W);
+        fx_v3_axpy(v, s.X, p->p.span_b);
+        double tr = 2 * fx_v3_dot(n, v) + s.Q2;
+        const double *ys[2] = {w, xw};
+        double *outs[2] = {dIw, dIa};
+        for (int k = 0; k < 2; k++) {
+            double ny = fx_v3_dot(n, ys[k]), vy = fx_v3_dot(v, ys[k]);
+            fx_v3_axpy(outs[k], tr, ys[k]);
+            fx_v3_axpy(outs[k], -vy - s.Q2 * ny, n);
+            fx_v3_axpy(outs[k], -ny, v);
         }
-    for (int k = 0; k < 3; k++) { bias[k] = bA[k]; bias[3 + k] = bw[k]; }
+    }
+    fx_v3_cross(t1, w, c); fx_v3_cross(t2, w, t1); fx_v3_add(bA, bA, t2);
+    fx_v3_add(Iw, Iw, dIw);
+    fx_v3_cross(t2, w, Iw); fx_v3_add(bw, bw, t2);
+    double ca[3], cA[3];
+    fx_v3_cross(ca, c, xw); /* [c]x alpha */
+    fx_v3_cross(cA, c, xa); /* [c]x A */
+    for (int k = 0; k < 3; k++) {
+        rhs[k] = F_b[k] - bA[k] + ca[k];
+        rhs[3 + k] = T_b[k] - bw[k] - cA[k] - dIa[k];
+    }
 }
 
-/* Coupling column B_j of mode j and its right-hand side r_j. */
-static void mode_terms(const fx_modal *md, const panel *p, int j, const double w[3], double B[6], double *r)
+/* r_j: the mode's own right-hand side (stiffness, damping, rotation bias). */
+static double mode_rhs(const panel *p, int j, const double w[3])
 {
     const double *n = p->p.bend_b, *tau = p->p.span_b;
-    double rho[3], t[3];
-    rho_of(md, p, rho);
-    fx_v3_scale(B, n, p->L[j]);
-    fx_v3_cross(t, rho, n); fx_v3_scale(B + 3, t, p->L[j]);
-    fx_v3_cross(t, tau, n); fx_v3_axpy(B + 3, p->S[j], t);
     double nw = fx_v3_dot(n, w), w2 = fx_v3_dot(w, w);
-    double b = nw * (fx_v3_dot(w, rho) * p->L[j] + fx_v3_dot(w, tau) * p->S[j])
-             - w2 * (fx_v3_dot(n, rho) * p->L[j] + fx_v3_dot(n, tau) * p->S[j])
+    double b = nw * (fx_v3_dot(w, p->rho) * p->L[j] + fx_v3_dot(w, tau) * p->S[j])
+             - w2 * (fx_v3_dot(n, p->rho) * p->L[j] + fx_v3_dot(n, tau) * p->S[j])
              + p->M[j] * p->q[j] * (nw * nw - w2); /* centrifugal softening */
-    *r = -p->K[j] * p->q[j] - p->C[j] * p->qd[j] - b;
+    return -p->K[j] * p->q[j] - p->C[j] * p->qd[j] - b;
+}
+
+/* Solves for (A, alpha) and every q'' (Schur complement on the diagonal mode block). */
+static void solve_coupled(fx_modal *md, const host_state *hs, const double F_b[3], const double T_b[3], double x[6])
+{
+    double rhs[6], r[FX_MAX_PANELS][FX_MAX_MODES];
+    host_rhs(md, hs, F_b, T_b, rhs);
+    for (int i = 0; i < md->np; i++) {
+        panel *p = &md->pn[i];
+        if (!p->attached) continue;
+        for (int j = 0; j < p->p.modes; j++) {
+            r[i][j] = mode_rhs(p, j, hs->w_b);
+            double f = r[i][j] / p->M[j];
+            for (int a = 0; a < 6; a++) rhs[a] -= p->B[j][a] * f;
+        }
+    }
+    for (int a = 0; a < 6; a++) {
+        double s = 0;
+        for (int c = 0; c < 6; c++) s += md->Kinv[6 * a + c] * rhs[c];
+        x[a] = s;
+    }
+    for (int i = 0; i < md->np; i++) {
+        panel *p = &md->pn[i];
+        if (!p->attached) continue;
+        for (int j = 0; j < p->p.modes; j++) {
+            double s = 0;
+            for (int a = 0; a < 6; a++) s += p->B[j][a] * x[a];
+            p->qdd[j] = (r[i][j] - s) / p->M[j];
+        }
+    }
+    memcpy(md->x_prev, x, sizeof md->x_prev);
+}
+
+/* The force that changes the host's momentum by the thrust impulse minus the
+ * change of elastic momentum from now to the predicted next step. */
+static void momentum_force(const fx_modal *md, const host_state *hs, const double alpha_b[3], double h, double f[3])
+{
+    double Eb[3], Enb[3], Ew[3], Enw[3], wn_w[3], alpha_w[3], Rn[9], wn_b[3];
+    elastic_momentum_b(md, hs->w_b, 0, h, Eb);
+    fx_m3_mul(Ew, hs->R, Eb);
+    fx_m3_mul(alpha_w, hs->R, alpha_b);
+    fx_v3_copy(wn_w, hs->w_w);
+    fx_v3_axpy(wn_w, h, alpha_w);
+    /* R' as ODE's dxStepBody makes it: q' = normalize(q + h dq(w', q)) */
+    const dReal *q = dBodyGetQuaternion(md->host->id);
+    dQuaternion qn, dq;
+    dVector3 wv = {wn_w[0], wn_w[1], wn_w[2], 0};
+    dDQfromW(dq, wv, q);
+    for (int k = 0; k < 4; k++) qn[k] = q[k] + h * dq[k];
+    dNormalize4(qn);
+    dMatrix3 Rd;
+    dRfromQ(Rd, qn);
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++) Rn[3 * r + c] = Rd[4 * r + c];
+    fx_m3_tmul(wn_b, Rn, wn_w);
+    elastic_momentum_b(md, wn_b, 1, h, Enb);
+    fx_m3_mul(Enw, Rn, Enb);
+    for (int k = 0; k < 3; k++) f[k] = -(Enw[k] - Ew[k]) / h;
 }
 
 static int modal_apply(fx_elem *e, fx_world *w)
@@ -254,64 +364,23 @@ static int modal_apply(fx_elem *e, fx_world *w)
     fx_modal *md = (fx_modal *)e;
     host_state hs;
     read_host(md->host, &hs);
-    double A[36], bias[6], rhs[6], x[6] = {0};
-    rigid_block(md, &hs, A, bias);
     const dReal *F = dBodyGetForce(md->host->id), *T = dBodyGetTorque(md->host->id);
-    double Fw[3] = {F[0], F[1], F[2]}, Tw[3] = {T[0], T[1], T[2]};
-    fx_m3_tmul(rhs, hs.R, Fw);
-    fx_m3_tmul(rhs + 3, hs.R, Tw);
-    for (int k = 0; k < 6; k++) rhs[k] -= bias[k];
-    for (int i = 0; i < md->np; i++) { /* Schur complement of the diagonal mode block */
-        panel *p = &md->pn[i];
-        if (!p->attached) continue;
-        for (int j = 0; j < p->p.modes; j++) {
-            double B[6], r;
-            mode_terms(md, p, j, hs.w_b, B, &r);
-            for (int a = 0; a < 6; a++) {
-                rhs[a] -= B[a] * r / p->M[j];
-                for (int c = 0; c < 6; c++) A[6 * a + c] -= B[a] * B[c] / p->M[j];
-            }
-        }
-    }
-    if (solve6(A, rhs, x))
-        return fx_errf(&w->err, FX_ENUMERIC, "step %ld (t = %.6g s): element %s: singular coupled mass matrix",
+    double Fw[3] = {F[0], F[1], F[2]}, Tw[3] = {T[0], T[1], T[2]}, Fb[3], Tb[3], x[6];
+    fx_m3_tmul(Fb, hs.R, Fw);
+    fx_m3_tmul(Tb, hs.R, Tw);
+    solve_coupled(md, &hs, Fb, Tb, x);
+    if (!isfinite(x[0] + x[1] + x[2] + x[3] + x[4] + x[5]))
+        return fx_errf(&w->err, FX_ENUMERIC, "step %ld (t = %.6g s): element %s: coupled accelerations not finite",
                        w->steps, w->t, e->name);
-    for (int i = 0; i < md->np; i++) {
-        panel *p = &md->pn[i];
-        if (!p->attached) continue;
-        for (int j = 0; j < p->p.modes; j++) {
-            double B[6], r, s = 0;
-            mode_terms(md, p, j, hs.w_b, B, &r);
-            for (int a = 0; a < 6; a++) s += B[a] * x[a];
-            p->qdd[j] = (r - s) / p->M[j];
-        }
-    }
     /* torque: what ODE's rigid Euler step (explicit gyroscopic term) needs for alpha */
-    double Iw[3], t1[3], tb[3], tw[3];
+    double Iw[3], t1[3], tb[3], tw[3], f[3];
     fx_m3_mul(tb, md->I_rigid, x + 3);
     fx_m3_mul(Iw, md->I_rigid, hs.w_b);
     fx_v3_cross(t1, hs.w_b, Iw);
     fx_v3_add(tb, tb, t1);
     fx_m3_mul(tw, hs.R, tb);
     dBodyAddTorque(md->host->id, tw[0] - Tw[0], tw[1] - Tw[1], tw[2] - Tw[2]);
-    /* force: minus the change of elastic momentum, now -> predicted next step */
-    double h = w->h, Eb[3], Enb[3], Ew[3], Enw[3], wn_w[3], alpha_w[3], Rn[9];
-    elastic_momentum_b(md, hs.w_b, 0.0, h, Eb);
-    fx_m3_mul(Ew, hs.R, Eb);
-    fx_m3_mul(alpha_w, hs.R, x + 3);
-    fx_v3_copy(wn_w, hs.w_w);
-    fx_v3_axpy(wn_w, h, alpha_w);
-    for (int c = 0; c < 3; c++) { /* R' = R + h [w']x R, first order */
-        double col[3] = {hs.R[c], hs.R[3 + c], hs.R[6 + c]}, d[3];
-        fx_v3_cross(d, wn_w, col);
-        for (int r = 0; r < 3; r++) Rn[3 * r + c] = col[r] + h * d[r];
-    }
-    double wn_b[3];
-    fx_m3_tmul(wn_b, Rn, wn_w);
-    elastic_momentum_b(md, wn_b, 1.0, h, Enb);
-    fx_m3_mul(Enw, Rn, Enb);
-    double f[3];
-    for (int k = 0; k < 3; k++) f[k] = -(Enw[k] - Ew[k]) / h;
+    momentum_force(md, &hs, x + 3, w->h, f);
     dBodyAddForce(md->host->id, f[0], f[1], f[2]);
     return FX_OK;
 }
@@ -443,7 +512,7 @@ static void modal_momentum(const fx_elem *e, double p_w[3])
     host_state hs;
     read_host(md->host, &hs);
     double Eb[3];
-    elastic_momentum_b(md, hs.w_b, 0.0, 0.0, Eb);
+    elastic_momentum_b(md, hs.w_b, 0, 0.0, Eb);
     fx_m3_mul(p_w, hs.R, Eb);
 }
 
@@ -528,7 +597,7 @@ fx_elem *fx_modal_create(fx_body *host, double bus_mass, const double bus_I[9], 
     fx_modal *md = calloc(1, sizeof *md);
     if (!md) return NULL;
     md->base.ops = &modal_ops;
-    snprintf(md->base.name, sizeof md->base.name, "panels@%s", host->name);
+    snprintf(md->base.name, sizeof md->base.name, "panels@%.20s", host->name);
     md->host = host;
     md->bus_mass = bus_mass;
     memcpy(md->bus_I, bus_I, sizeof md->bus_I);
@@ -538,6 +607,13 @@ fx_elem *fx_modal_create(fx_body *host, double bus_mass, const double bus_I[9], 
         if (init_panel(&md->pn[i], &panels[i], err)) { free(md); return NULL; }
     refresh_host_mass(md);
     return &md->base;
+}
+
+void fx_modal_set_state(fx_elem *e, int i, int j, double q, double qd)
+{
+    fx_modal *md = (fx_modal *)e;
+    md->pn[i].q[j] = q;
+    md->pn[i].qd[j] = qd;
 }
 
 int fx_modal_npanels(const fx_elem *e) { return ((const fx_modal *)e)->np; }

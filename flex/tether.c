@@ -41,13 +41,14 @@ int fx_is_tether(const fx_elem *e)
 static int spring_apply(fx_elem *e, fx_world *w)
 {
     fx_tether *t = (fx_tether *)e;
-    double A[3], B[3], vA[3], vB[3], d[3], dv[3];
-    fx_body_point_w(t->a, t->pa_g, A);
-    fx_body_point_w(t->b, t->pb_g, B);
-    fx_body_point_vel_w(t->a, t->pa_g, vA);
-    fx_body_point_vel_w(t->b, t->pb_g, vB);
-    fx_v3_sub(d, B, A);
-    fx_v3_sub(dv, vB, vA);
+    dVector3 A, B, vA, vB;
+    /* ODE's own point queries: the body origin is the CoM, so shift by com_g */
+    const double *ca = t->a->com_g, *cb = t->b->com_g, *pa = t->pa_g, *pb = t->pb_g;
+    dBodyGetRelPointPos(t->a->id, pa[0] - ca[0], pa[1] - ca[1], pa[2] - ca[2], A);
+    dBodyGetRelPointPos(t->b->id, pb[0] - cb[0], pb[1] - cb[1], pb[2] - cb[2], B);
+    dBodyGetRelPointVel(t->a->id, pa[0] - ca[0], pa[1] - ca[1], pa[2] - ca[2], vA);
+    dBodyGetRelPointVel(t->b->id, pb[0] - cb[0], pb[1] - cb[1], pb[2] - cb[2], vB);
+    double d[3] = {B[0] - A[0], B[1] - A[1], B[2] - A[2]}, dv[3] = {vB[0] - vA[0], vB[1] - vA[1], vB[2] - vA[2]};
     double l = fx_v3_norm(d), T = 0;
     t->length = l;
     if (l > t->p.l0) {
@@ -58,11 +59,9 @@ static int spring_apply(fx_elem *e, fx_world *w)
     t->tension_a = t->tension_b = T;
     fx_tether_update_slack(t, w, T <= 0);
     if (T > 0) {
-        double f[3];
-        fx_v3_scale(f, d, T / l);
-        fx_body_add_force_at(t->a, f, t->pa_g);
-        fx_v3_scale(f, f, -1);
-        fx_body_add_force_at(t->b, f, t->pb_g);
+        double s = T / l;
+        dBodyAddForceAtPos(t->a->id, s * d[0], s * d[1], s * d[2], A[0], A[1], A[2]);
+        dBodyAddForceAtPos(t->b->id, -s * d[0], -s * d[1], -s * d[2], B[0], B[1], B[2]);
     }
     return FX_OK;
 }

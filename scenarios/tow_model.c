@@ -38,7 +38,7 @@ const fx_param_def fx_tow_keys[] = {
     {"panel.width", FX_T_DOUBLE, "1.0", FX_P_POS, 0, 0, NULL, "m", "panel width (drawing; the free body after a break)"},
     {"panel.break_q", FX_T_DOUBLE, "0.01", FX_P_POS | FX_P_INF, 0, 0, NULL, "m", "tip deflection that breaks a panel; inf: never"},
     {"run.duration", FX_T_DOUBLE, "200", FX_P_POS, 0, 0, NULL, "s", "simulated time"},
-    {"run.dt", FX_T_DOUBLE, "0.001", FX_P_POS, 0, 0.1, NULL, "s", "fixed step (convergence study in README)"},
+    {"run.dt", FX_T_DOUBLE, "0.002", FX_P_POS, 0, 0.1, NULL, "s", "fixed step (h = 2 ms: see the convergence study in README)"},
     {"run.sample_dt", FX_T_DOUBLE, "0.02", FX_P_POS, 0, 0, NULL, "s", "timeseries.csv sample interval"},
     FX_RENDER_KEYS,
     {0},

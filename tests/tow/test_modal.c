@@ -1,0 +1,113 @@
+/* tests/tow/test_modal.c — the modal appendage against physics.md §2:
+ * constants, fixed-base vibration, the coupled frequency on a free host. */
+#include "util.h"
+
+/* physics.md §2 tables; the oracle asks 1e-5 relative */
+static void constants(void)
+{
+    const double k[3] = {1.875104, 4.694091, 7.854757};
+    const double w[3] = {1.90774, 11.9556, 33.4761};
+    const double If[3] = {1.95748, -1.08484, 0.63606}, Ixf[3] = {7.11032, -1.13458, 0.40520};
+    const double meff[3] = {30.654, 9.415, 3.237}, Kmod[3] = {45.494, 1786.71, 14008.1}; /* kg; N/m */
+    /* tolerance: 1e-5 relative, or half a unit of the table's last digit where
+     * physics.md rounds coarser than that (e.g. 45.494, 3.237) */
+#define TOL(v, ulp) fmax(1e-5 * fabs(v), 0.5 * (ulp))
+    const double If_u = 1e-5, Ixf_u = 1e-5, meff_u = 1e-3;
+    fx_beam_modes bm;
+    fx_err err;
+    CHECK(fx_beam_modes_compute(&bm, 3, 5, 1840, 10, &err) == FX_OK, "%s", err.msg);
+    for (int j = 0; j < 3; j++) {
+        char what[64];
+        /* the table gives 7 digits for k: 1e-5 relative is above its rounding */
+        snprintf(what, sizeof what, "k%d (cosh k cos k = -1)", j + 1);
+        CHECK_NEAR(bm.k[j], k[j], 1e-5 * k[j], what);
+        snprintf(what, sizeof what, "omega%d rad/s", j + 1);
+        CHECK_NEAR(bm.omega[j], w[j], 1e-5 * w[j], what);
+        snprintf(what, sizeof what, "int f%d", j + 1);
+        CHECK_NEAR(bm.I_f[j], If[j], TOL(If[j], If_u), what);
+        snprintf(what, sizeof what, "int f%d^2 = l/4", j + 1);
+        CHECK_NEAR(bm.I_ff[j], 1.25, 1e-5 * 1.25, what);
+        snprintf(what, sizeof what, "int xi f%d", j + 1);
+        CHECK_NEAR(bm.I_xf[j], Ixf[j], TOL(Ixf[j], Ixf_u), what);
+        double me = 10 * bm.I_f[j] * bm.I_f[j] / bm.I_ff[j];
+        snprintf(what, sizeof what, "effective mass %d kg", j + 1);
+        CHECK_NEAR(me, meff[j], TOL(meff[j], meff_u), what);
+        snprintf(what, sizeof what, "modal stiffness %d N/m", j + 1);
+        /* physics.md's K column is omega^2 M from its rounded omega (45.494 for
+         * 1.90774^2 x 12.5 = 45.4935): compare with that product at 1e-5 */
+        CHECK_NEAR(bm.omega[j] * bm.omega[j] * 10 * bm.I_ff[j], w[j] * w[j] * 12.5, 1e-5 * Kmod[j], what);
+    }
+    /* the stable shape: f(1) = 1 and f''(1) = 0 at the free tip, even for mode 12 */
+    double d2;
+    double f = fx_cantilever_shape(fx_cantilever_root(12), 1.0, &d2);
+    CHECK_NEAR(f, 1.0, 1e-9, "mode 12 tip value");
+    CHECK_NEAR(d2, 0.0, 1e-6, "mode 12 tip curvature (free end)");
+}
+
+/* Runs a host + one panel, mode j displaced by q0, and returns the measured
+ * frequency; amp_ratio gets max|q| over the last tenth / q0. */
+static double run_mode(double m_bus, double J, int modes, int j, double T, double h, double *amp_ratio)
+{
+    fx_world *w = fx_world_create(h);
+    fx_body *host;
+    fx_panel_params pp = test_panel(0.5, 1, modes);
+    fx_elem *e = test_host(w, &host, m_bus, J, &pp, 1);
+    double q0 = 0.01;
+    fx_modal_set_state(e, 0, j, q0, 0);
+    int n = (int)(T / h + 0.5);
+    double *q = malloc((size_t)n * sizeof *q), amax = 0;
+    for (int i = 0; i < n; i++) {
+        q[i] = fx_modal_q(e, 0, j);
+        if (i > n - n / 10 && fabs(q[i]) > amax) amax = fabs(q[i]);
+        fx_world_step(w);
+    }
+    double om = test_freq(q, n, h);
+    *amp_ratio = amax / q0;
+    free(q);
+    fx_world_destroy(w);
+    return om;
+}
+
+/* physics.md §2 oracle: fixed base, free vibration at omega_j within 0.2 %, no drift */
+static void fixed_base(void)
+{
+    const double w[3] = {1.90774, 11.9556, 33.4761};
+    for (int j = 0; j < 3; j++) {
+        double amp, om = run_mode(1e12, 1e12, 3, j, 60.0, 0.001, &amp);
+        char what[64];
+        snprintf(what, sizeof what, "fixed base omega%d", j + 1);
+        CHECK_NEAR(om, w[j], 0.002 * w[j], what);
+        /* no drift: the amplitude after 60 s is the initial one (symplectic: 0.2 %) */
+        snprintf(what, sizeof what, "fixed base amplitude ratio mode %d", j + 1);
+        CHECK_NEAR(amp, 1.0, 0.002, what);
+    }
+}
+
+/* physics.md §2 oracle: translating free host (rotation locked by a huge inertia),
+ * one mode, host mass M_h carrying the undeformed panel:
+ * omega = omega_1 / sqrt(1 - m_eff / M_h), within 1 %. The last ratio makes the
+ * panel 30 % of its host (the stability requirement of issue 2). */
+static void free_host(void)
+{
+    const double m_panel = 50, m_eff = 30.654, w1 = 1.90774;
+    const double M_h[4] = {3100, 500, 250, m_panel / 0.3};
+    for (int i = 0; i < 4; i++) {
+        double amp, om = run_mode(M_h[i] - m_panel, 1e12, 1, 0, 120.0, 0.002, &amp);
+        double want = w1 / sqrt(1 - m_eff / M_h[i]);
+        char what[80];
+        snprintf(what, sizeof what, "free host M_h = %.0f kg: coupled omega1", M_h[i]);
+        CHECK_NEAR(om, want, 0.01 * want, what);
+        snprintf(what, sizeof what, "free host M_h = %.0f kg: stays bounded", M_h[i]);
+        CHECK(amp < 1.01 && amp > 0.9, "%s: amplitude ratio %g", what, amp);
+    }
+}
+
+int main(void)
+{
+    dInitODE2(0);
+    constants();
+    fixed_base();
+    free_host();
+    dCloseODE();
+    return fx_check_report();
+}
