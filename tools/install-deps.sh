@@ -14,6 +14,8 @@ PKGS=(
   libosmesa6-dev libglu1-mesa-dev  # offscreen OpenGL renderer
   libpng-dev                       # PNG frames
   libfreetype-dev fonts-dejavu-core # on-frame text
+  slurm-wlm munge                  # flexode-sweep --slurm and its single-node cluster test
+  jq                               # sweep tests read summary.json
 )
 OPTIONAL=(ffmpeg)                  # video assembly; runs work without it
 

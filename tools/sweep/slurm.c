@@ -11,9 +11,10 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
-/* Runs argv, its stdout into out (n bytes, NUL-terminated); returns the wait status or -1. */
+/* Runs argv, its stdout and stderr into out (n bytes, NUL-terminated); returns the wait status or -1. */
 static int run_capture(char *const argv[], char *out, size_t n)
 {
     int fd[2];
@@ -22,6 +23,7 @@ static int run_capture(char *const argv[], char *out, size_t n)
     if (pid < 0) return -1;
     if (pid == 0) {
         dup2(fd[1], 1);
+        dup2(fd[1], 2);
         close(fd[0]);
         close(fd[1]);
         execvp(argv[0], argv);
@@ -70,6 +72,46 @@ static int write_script(const char *path, const sw_plan *p, const char *dir, con
     return rc;
 }
 
+static int count_done(const sw_plan *p, const char *dir)
+{
+    int n = 0;
+    for (int i = 0; i < p->npoints; i++) {
+        char pdir[SW_PATH_MAX];
+        sw_result r;
+        sw_point_dir(pdir, sizeof pdir, dir, i);
+        n += sw_result_read(pdir, &r) == 0;
+    }
+    return n;
+}
+
+/* Polls squeue until the job has left the queue; progress from the markers.
+ * (sbatch --wait polls too, but only every few seconds and says nothing.) */
+static int wait_job(const char *jobid, const sw_plan *p, const char *dir, int quiet, fx_err *err)
+{
+    char *argv[] = {"squeue", "-h", "-j", (char *)jobid, "-o", "%i %t", NULL};
+    char out[8192];
+    double last = sw_now();
+    for (int errors = 0;;) {
+        int ws = run_capture(argv, out, sizeof out);
+        int ok = ws >= 0 && WIFEXITED(ws) && WEXITSTATUS(ws) == 0;
+        if ((ok && !out[0]) || strstr(out, "Invalid job id")) break; /* ended (and maybe purged) */
+        if (!ok && ++errors > 30)
+            return fx_errf(err, FX_EIO, "--slurm: squeue -j %s keeps failing: %s", jobid, out);
+        if (!quiet && sw_now() - last >= 5.0) {
+            last = sw_now();
+            fprintf(stderr, "flexode-sweep: job %s: %d/%d points done\n", jobid, count_done(p, dir), p->npoints);
+        }
+        struct timespec ts = {0, 500000000};
+        nanosleep(&ts, NULL);
+    }
+    int done = count_done(p, dir);
+    if (done == p->npoints) return FX_OK;
+    if (!quiet)
+        fprintf(stderr, "flexode-sweep: job %s ended with %d of %d points not done (see %s/slurm/task_*.out); "
+                "rerun the same command to run only those\n", jobid, p->npoints - done, p->npoints, dir);
+    return 1;
+}
+
 int sw_slurm_submit(const sw_plan *p, const char *dir, const char *self, const sw_slurm_opts *o, fx_err *err)
 {
     char sdir[SW_PATH_MAX], script[SW_PATH_MAX], out[4096];
@@ -78,26 +120,29 @@ int sw_slurm_submit(const sw_plan *p, const char *dir, const char *self, const s
     int rc = sw_mkdir_p(sdir, err);
     if (!rc) rc = write_script(script, p, dir, self, o, err);
     if (rc) return rc;
-    char *argv[] = {"sbatch", "--parsable", o->wait ? "--wait" : "--quiet", script, NULL};
+    char *argv[] = {"sbatch", "--parsable", script, NULL};
     if (!o->quiet)
-        fprintf(stderr, "flexode-sweep: submitting %s (%d points, chunks of %d)%s\n", script, p->npoints, o->chunk,
-                o->wait ? "; waiting for the job array" : "");
+        fprintf(stderr, "flexode-sweep: submitting %s (%d points, chunks of %d)\n", script, p->npoints, o->chunk);
     double t0 = sw_now();
     int ws = run_capture(argv, out, sizeof out);
-    out[strcspn(out, ";\n")] = '\0'; /* --parsable: "jobid[;cluster]" */
     if (ws < 0 || !WIFEXITED(ws) || WEXITSTATUS(ws) == 127)
         return fx_errf(err, FX_EINPUT, "--slurm: cannot run sbatch (is Slurm installed and on PATH?)");
-    if (!out[0])
-        return fx_errf(err, FX_EIO, "--slurm: sbatch %s failed (exit %d); see its message above", script, WEXITSTATUS(ws));
+    out[strcspn(out, "\n")] = '\0';
+    if (WEXITSTATUS(ws) != 0 || !out[0] || out[strspn(out, "0123456789;")] != '\0')
+        return fx_errf(err, FX_EIO, "--slurm: sbatch %s: exit %d: %s", script, WEXITSTATUS(ws), out);
+    out[strcspn(out, ";")] = '\0'; /* --parsable: "jobid[;cluster]" */
     char jpath[SW_PATH_MAX];
     sw_join(jpath, sizeof jpath, sdir, "jobid");
     sw_buf b = {0};
     if (sw_buf_printf(&b, "%s\n", out) == FX_OK) rc = sw_write_atomic(jpath, b.s, b.n, err);
     sw_buf_free(&b);
-    if (!o->quiet && o->wait)
-        fprintf(stderr, "flexode-sweep: job %s ended after %.1f s (sbatch exit %d)\n", out, sw_now() - t0,
-                WEXITSTATUS(ws));
-    if (!o->quiet && !o->wait)
-        fprintf(stderr, "flexode-sweep: submitted job %s; when it has ended: flexode-sweep %s --collect\n", out, dir);
+    if (!o->quiet)
+        fprintf(stderr, "flexode-sweep: submitted job %s%s\n", out,
+                o->wait ? "; waiting for it (Ctrl-C stops waiting, not the job)" : "");
+    if (!rc && !o->wait && !o->quiet)
+        fprintf(stderr, "flexode-sweep: when it has ended: flexode-sweep %s --collect\n", dir);
+    if (rc || !o->wait) return rc;
+    rc = wait_job(out, p, dir, o->quiet, err);
+    if (!o->quiet && rc >= 0) fprintf(stderr, "flexode-sweep: job %s ended after %.1f s\n", out, sw_now() - t0);
     return rc;
 }
