@@ -5,7 +5,7 @@
  *   one grid key:   plots/line.png — outcome (or P(fail)) against the key;
  *   Monte Carlo:    plots/montecarlo.png — histogram of the outcome with the
  *                   threshold and P(fail) with its Wilson 95 % interval, and the
- *                   outcome against the first uncertain key. */
+ *                   outcome against each uncertain key (the first three). */
 #include "sweep.h"
 
 #include <math.h>
@@ -180,29 +180,29 @@ static int histogram(const sw_spec *s, const sw_table *t, double *counts, int nb
     return n;
 }
 
-/* Outcome against the first uncertain key: safe points and failing points. */
-static void scatter(fx_plot *pl, const sw_spec *s, const sw_table *t, double *x, double *y)
+/* Outcome against uncertain key k (panel 1 + k): safe points and failing points. */
+static void scatter(fx_plot *pl, const sw_spec *s, const sw_table *t, int k, double *x, double *y)
 {
     int nf = 0, ns = 0, n = t->npoints;
     for (int i = 0; i < n; i++) {
-        double xv = t->colnum[(size_t)i * t->ncols + s->naxes], yv = shown(s, t->outcome[i]);
+        double xv = t->colnum[(size_t)i * t->ncols + s->naxes + k], yv = shown(s, t->outcome[i]);
         if (t->fail[i] == 1) { x[n + nf] = xv; y[n + nf++] = yv; }
         else { x[ns] = xv; y[ns++] = yv; }
     }
     char yl[SW_KEY_MAX + 64];
     outcome_label(yl, sizeof yl, s);
-    fx_plot_panel(pl, 1, "each draw", s->mc[0].key, yl);
-    fx_plot_series(pl, 1, x, y, ns, "safe", 0, FX_PLOT_DOTS);
-    fx_plot_series(pl, 1, x + n, y + n, nf, "fail_if true", RED, FX_PLOT_DOTS);
+    fx_plot_panel(pl, 1 + k, "each draw", s->mc[k].key, yl);
+    fx_plot_series(pl, 1 + k, x, y, ns, "safe", 0, FX_PLOT_DOTS);
+    fx_plot_series(pl, 1 + k, x + n, y + n, nf, "fail_if true", RED, FX_PLOT_DOTS);
 }
 
 static int plot_mc(const sw_spec *s, const sw_table *t, const char *path, const sw_expr *fx, fx_err *err)
 {
-    int nb = (int)sqrt((double)t->npoints), nk = 0, nf = 0, rc;
+    int nb = (int)sqrt((double)t->npoints), nk = 0, nf = 0, rc, nkeys = s->nmc < 3 ? s->nmc : 3;
     nb = nb < 5 ? 5 : nb > 40 ? 40 : nb;
     double *counts = calloc((size_t)nb, sizeof *counts), lo, hi, plo, phi, level;
     double *xy = calloc((size_t)t->npoints * 4, sizeof *xy);
-    fx_plot *pl = fx_plot_new(1400, 600, 1, 2);
+    fx_plot *pl = fx_plot_new(700 * (1 + nkeys), 600, 1, 1 + nkeys);
     if (!counts || !xy || !pl) { rc = FX_ENOMEM; goto out; }
     for (int i = 0; i < t->npoints; i++) {
         nk += t->fail[i] >= 0;
@@ -221,7 +221,7 @@ static int plot_mc(const sw_spec *s, const sw_table *t, const char *path, const 
     const char *name;
     if (fx && sw_expr_threshold(fx, &name, &level) && strcmp(name, s->outcome) == 0 && isfinite(shown(s, level)))
         fx_plot_vline(pl, 0, shown(s, level), "fail_if threshold");
-    scatter(pl, s, t, xy, xy + 2 * t->npoints);
+    for (int k = 0; k < nkeys; k++) scatter(pl, s, t, k, xy, xy + 2 * t->npoints);
     rc = fx_plot_save(pl, path, err);
 out:
     fx_plot_free(pl);
