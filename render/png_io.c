@@ -1,0 +1,82 @@
+/* render/png_io.c — libpng writer (row by row, no copy of the image) and a
+ * reader through libpng's simplified API (any colour type -> RGBA). */
+#include <errno.h>
+#include <png.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "png_io.h"
+
+static void png_fail(png_structp png, png_const_charp msg)
+{
+    fx_err *err = png_get_error_ptr(png);
+    fx_errf(err, FX_EIO, "libpng: %s", msg);
+    png_longjmp(png, 1);
+}
+
+static void png_warn(png_structp png, png_const_charp msg) { (void)png; (void)msg; }
+
+/* The libpng part; setjmp lives here, with nothing after it that needs volatile. */
+static int encode(FILE *fp, const unsigned char *rgba, int w, int h, int level, int filter, fx_err *err)
+{
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, err, png_fail, png_warn);
+    png_infop info = png ? png_create_info_struct(png) : NULL;
+    if (!info) {
+        png_destroy_write_struct(&png, NULL);
+        return fx_errf(err, FX_ENOMEM, "out of memory");
+    }
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        return FX_EIO;
+    }
+    png_init_io(png, fp);
+    png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_compression_level(png, level);
+    if (filter) png_set_filter(png, 0, filter & PNG_ALL_FILTERS);
+    png_write_info(png, info);
+    png_set_filler(png, 0, PNG_FILLER_AFTER); /* rows are RGBA in memory, RGB in the file */
+    for (int y = 0; y < h; y++) png_write_row(png, rgba + (size_t)y * w * 4);
+    png_write_end(png, info);
+    png_destroy_write_struct(&png, &info);
+    return FX_OK;
+}
+
+int fx_png_write(const char *path, const unsigned char *rgba, int w, int h, int level, int filter, fx_err *err)
+{
+    char tmp[1024];
+    if (snprintf(tmp, sizeof tmp, "%s.tmp", path) >= (int)sizeof tmp)
+        return fx_errf(err, FX_EIO, "%s: path too long", path);
+    FILE *fp = fopen(tmp, "wb");
+    if (!fp) return fx_errf(err, FX_EIO, "%s: cannot write (%s)", tmp, strerror(errno));
+    int rc = encode(fp, rgba, w, h, level, filter, err);
+    if (fclose(fp) != 0 && rc == FX_OK) rc = fx_errf(err, FX_EIO, "%s: write failed (%s)", tmp, strerror(errno));
+    if (rc == FX_OK && rename(tmp, path) != 0) rc = fx_errf(err, FX_EIO, "%s: cannot rename into place (%s)", path, strerror(errno));
+    if (rc != FX_OK) remove(tmp);
+    return rc;
+}
+
+int fx_png_read(const char *path, unsigned char **rgba, int *w, int *h, fx_err *err)
+{
+    png_image im;
+    memset(&im, 0, sizeof im);
+    im.version = PNG_IMAGE_VERSION;
+    *rgba = NULL;
+    if (!png_image_begin_read_from_file(&im, path))
+        return fx_errf(err, FX_EINPUT, "%s: not a readable PNG (%s)", path, im.message);
+    im.format = PNG_FORMAT_RGBA;
+    unsigned char *buf = malloc(PNG_IMAGE_SIZE(im));
+    if (!buf) {
+        png_image_free(&im);
+        return fx_errf(err, FX_ENOMEM, "%s: out of memory", path);
+    }
+    if (!png_image_finish_read(&im, NULL, buf, 0, NULL)) {
+        free(buf);
+        return fx_errf(err, FX_EINPUT, "%s: corrupt PNG (%s)", path, im.message);
+    }
+    *rgba = buf;
+    *w = (int)im.width;
+    *h = (int)im.height;
+    return FX_OK;
+}

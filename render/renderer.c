@@ -1,0 +1,257 @@
+/* render/renderer.c — the OSMesa context, the supersampled framebuffer, and
+ * one frame: draw (GL) -> read back -> box downsample -> CPU overlay.
+ *
+ * Design note: OSMesa wants a client buffer for its window; we give it a 4x4
+ * dummy and draw into a framebuffer object of width*aa x height*aa instead, so
+ * the read-back is an explicit glReadPixels (measured on its own by the
+ * benchmark) and the supersampled image never needs a y-flip pass of its own
+ * (the downsample reads rows bottom-up). Antialiasing is supersampling with a
+ * box filter: exact, deterministic, and the same on every Mesa version. */
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "render_int.h"
+#include "run.h"
+
+#define RD_DEFAULT_FONT "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
+
+fx_render_opts fx_render_opts_default(void)
+{
+    fx_render_opts o = {
+        .width = 640, .height = 480, .aa = 2, .camera = FX_CAM_AUTO,
+        .eye = {30, -60, 25}, .target = {25, 0, 0}, .follow = "debris", .fov_deg = 35,
+        .deflection_scale = 50, .tension_scale = 40, .thrust_scale = 0.15, .trail_s = 20,
+        .inset = 1, .text = 1,
+    };
+    return o;
+}
+
+int fx_render_opts_from_config(fx_render_opts *o, const fx_config *cfg, const fx_cli *cli, fx_err *err)
+{
+    *o = fx_render_opts_default();
+    if (cli) { o->width = cli->width; o->height = cli->height; }
+    const char *cam = fx_cfg_s(cfg, "render.camera"), *fol = fx_cfg_s(cfg, "render.follow");
+    o->camera = !strcmp(cam, "fixed") ? FX_CAM_FIXED : !strcmp(cam, "follow") ? FX_CAM_FOLLOW : FX_CAM_AUTO;
+    fx_cfg_v3(cfg, "render.eye", o->eye);
+    fx_cfg_v3(cfg, "render.target", o->target);
+    if (strlen(fol) >= sizeof o->follow)
+        return fx_errf(err, FX_EINPUT, "render.follow = %s: longer than %zu characters", fol, sizeof o->follow - 1);
+    snprintf(o->follow, sizeof o->follow, "%s", fol);
+    o->aa = fx_cfg_i(cfg, "render.aa");
+    o->deflection_scale = fx_cfg_d(cfg, "render.deflection_scale");
+    o->tension_scale = fx_cfg_d(cfg, "render.tension_scale");
+    o->thrust_scale = fx_cfg_d(cfg, "render.thrust_scale");
+    o->trail_s = fx_cfg_d(cfg, "render.trail");
+    o->inset = fx_cfg_i(cfg, "render.inset");
+    return FX_OK;
+}
+
+static int check_opts(const fx_render_opts *o, fx_err *err)
+{
+    if (o->width < 16 || o->height < 16 || o->width > 8192 || o->height > 8192)
+        return fx_errf(err, FX_EINPUT, "--size %dx%d: expected 16..8192 pixels each", o->width, o->height);
+    if (o->aa < 1 || o->aa > 4) return fx_errf(err, FX_EINPUT, "render.aa = %d: must be 1..4", o->aa);
+    if (!(o->fov_deg > 1 && o->fov_deg < 170)) return fx_errf(err, FX_EINPUT, "fov %g deg: must be in (1, 170)", o->fov_deg);
+    if (!(o->deflection_scale > 0)) return fx_errf(err, FX_EINPUT, "render.deflection_scale = %g: must be > 0", o->deflection_scale);
+    if (!(o->tension_scale > 0)) return fx_errf(err, FX_EINPUT, "render.tension_scale = %g: must be > 0 (N)", o->tension_scale);
+    return FX_OK;
+}
+
+static int make_fbo(fx_renderer *r, fx_err *err)
+{
+    GLint max = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max);
+    if (r->sw > max || r->sh > max)
+        return fx_errf(err, FX_EINPUT, "render.aa = %d: %dx%d supersampled exceeds the rasterizer's %d px; lower render.aa or --size",
+                       r->o.aa, r->sw, r->sh, (int)max);
+    glGenFramebuffers(1, &r->fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, r->fbo);
+    glGenRenderbuffers(1, &r->rb_color);
+    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_color);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, r->sw, r->sh);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_color);
+    glGenRenderbuffers(1, &r->rb_depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, r->sw, r->sh);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, r->rb_depth);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        return fx_errf(err, FX_EIO, "renderer: OSMesa framebuffer %dx%d incomplete", r->sw, r->sh);
+    return FX_OK;
+}
+
+static int make_context(fx_renderer *r, fx_err *err)
+{
+    /* Must precede the first context: llvmpipe reads it when its screen is made. */
+    setenv("LP_NUM_THREADS", "1", 0);
+    r->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    if (!r->ctx) return fx_errf(err, FX_EIO, "renderer: cannot create an OSMesa context (libosmesa6)");
+    if (!OSMesaMakeCurrent(r->ctx, r->dummy, GL_UNSIGNED_BYTE, 4, 4))
+        return fx_errf(err, FX_EIO, "renderer: OSMesaMakeCurrent failed");
+    return make_fbo(r, err);
+}
+
+fx_renderer *fx_renderer_create(const fx_render_opts *o, fx_err *err)
+{
+    if (check_opts(o, err)) return NULL;
+    fx_renderer *r = calloc(1, sizeof *r);
+    if (!r) { fx_errf(err, FX_ENOMEM, "out of memory"); return NULL; }
+    r->o = *o;
+    snprintf(r->follow, sizeof r->follow, "%s", o->follow);
+    snprintf(r->font_path, sizeof r->font_path, "%s", o->font ? o->font : RD_DEFAULT_FONT);
+    r->o.font = r->font_path;
+    r->sw = o->width * o->aa;
+    r->sh = o->height * o->aa;
+    if (!(r->ss = malloc((size_t)r->sw * r->sh * 4))) { fx_errf(err, FX_ENOMEM, "out of memory"); goto fail; }
+    if (make_context(r, err)) goto fail;
+    /* 1/36 of the height reads at 640x480 and stays legible at 320x240 */
+    int px = o->height / 36 > 9 ? o->height / 36 : 9;
+    if (rd_font_open(&r->font, r->font_path, px, err)) goto fail;
+    rd_scene_init(r);
+    return r;
+fail:
+    fx_renderer_destroy(r);
+    return NULL;
+}
+
+void fx_renderer_destroy(fx_renderer *r)
+{
+    if (!r) return;
+    if (r->ctx) {
+        if (OSMesaMakeCurrent(r->ctx, r->dummy, GL_UNSIGNED_BYTE, 4, 4)) {
+            if (r->fbo) glDeleteFramebuffers(1, &r->fbo);
+            if (r->rb_color) glDeleteRenderbuffers(1, &r->rb_color);
+            if (r->rb_depth) glDeleteRenderbuffers(1, &r->rb_depth);
+        }
+        OSMesaDestroyContext(r->ctx);
+    }
+    rd_font_close(&r->font);
+    free(r->ss);
+    free(r->trails);
+    free(r);
+}
+
+/* Time constant of the auto camera (s of world time): its box grows at once
+ * (nothing leaves the frame) and shrinks slowly (no pumping when a tether
+ * oscillates, a smooth pan as the tow moves). */
+#define RD_AUTO_TAU_SHRINK 4.0
+
+void fx_renderer_track(fx_renderer *r, const fx_world *w)
+{
+    rd_bounds b;
+    rd_trails_track(r, w);
+    rd_world_bounds(w, &b);
+    const fx_body *fb = rd_find_body(w, r->follow);
+    if (fb) {
+        double c[3];
+        r->inset_reach = fmax(r->inset_reach, rd_inset_reach(w, fb, c));
+        rd_inset_dir(r, w, r->inset_dir, c);
+        fx_v3_copy(r->inset_dir, c);
+    }
+    if (!r->auto_init) {
+        r->auto_box = b;
+        r->auto_t = w->t;
+        r->auto_init = 1;
+        return;
+    }
+    double ks = 1 - exp(-fabs(w->t - r->auto_t) / RD_AUTO_TAU_SHRINK);
+    r->auto_t = w->t;
+    for (int k = 0; k < 3; k++) {
+        double lo = r->auto_box.lo[k] + ks * (b.lo[k] - r->auto_box.lo[k]);
+        double hi = r->auto_box.hi[k] + ks * (b.hi[k] - r->auto_box.hi[k]);
+        r->auto_box.lo[k] = fmin(lo, b.lo[k]);
+        r->auto_box.hi[k] = fmax(hi, b.hi[k]);
+    }
+}
+
+fx_render_timing fx_renderer_timing(const fx_renderer *r) { return r->timing; }
+
+/* Box filter aa x aa -> 1, reading the GL image bottom row first so the
+ * output is top row first; alpha is opaque. */
+static void downsample(const fx_renderer *r, unsigned char *out)
+{
+    const int a = r->o.aa, W = r->o.width, H = r->o.height, n = a * a;
+    uint16_t acc[3 * 64]; /* one run of 64 output pixels: 16 * 255 fits */
+    for (int y = 0; y < H; y++) {
+        for (int x0 = 0; x0 < W; x0 += 64) {
+            int nx = W - x0 < 64 ? W - x0 : 64;
+            memset(acc, 0, sizeof acc);
+            for (int j = 0; j < a; j++) {
+                const unsigned char *s = r->ss + ((size_t)(r->sh - 1 - (y * a + j)) * r->sw + (size_t)x0 * a) * 4;
+                for (int x = 0; x < nx; x++)
+                    for (int i = 0; i < a; i++, s += 4) {
+                        acc[3 * x] += s[0]; acc[3 * x + 1] += s[1]; acc[3 * x + 2] += s[2];
+                    }
+            }
+            unsigned char *o = out + ((size_t)y * W + x0) * 4;
+            for (int x = 0; x < nx; x++, o += 4) {
+                o[0] = (unsigned char)((acc[3 * x] + n / 2) / n);
+                o[1] = (unsigned char)((acc[3 * x + 1] + n / 2) / n);
+                o[2] = (unsigned char)((acc[3 * x + 2] + n / 2) / n);
+                o[3] = 255;
+            }
+        }
+    }
+}
+
+/* The close-up in the bottom-right corner: its own background and camera. */
+static void draw_inset(fx_renderer *r, const fx_world *w)
+{
+    rd_camera c;
+    r->inset_on = 0;
+    if (!r->o.inset || !rd_inset_camera(r, w, &c)) return;
+    int H = r->o.height, a = r->o.aa, s = (int)(0.38 * H), m = r->font.px / 2;
+    rd_view *v = &r->inset_view;
+    v->vx = r->o.width - s - m; v->vy = H - s - m; v->vw = s; v->vh = s;
+    glViewport(v->vx * a, (H - v->vy - s) * a, s * a, s * a);
+    glScissor(v->vx * a, (H - v->vy - s) * a, s * a, s * a);
+    glEnable(GL_SCISSOR_TEST);
+    glClearColor(0.05f, 0.06f, 0.1f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    rd_draw_world(r, w, &c, a);
+    glDisable(GL_SCISSOR_TEST);
+    r->inset_on = 1;
+}
+
+static void draw_gl(fx_renderer *r, const fx_world *w)
+{
+    int a = r->o.aa;
+    glBindFramebuffer(GL_FRAMEBUFFER, r->fbo);
+    glViewport(0, 0, r->sw, r->sh);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    rd_draw_background(r);
+    r->max_tension = NAN;
+    rd_draw_world(r, w, &r->cam, a);
+    draw_inset(r, w);
+    if (r->o.text) {
+        int cx, cy, half;
+        rd_axes_layout(r, &cx, &cy, &half);
+        rd_draw_axes(r, &r->cam, (cx - half) * a, (r->o.height - cy - half) * a, 2 * half * a);
+    }
+    glFinish();
+}
+
+int fx_renderer_draw(fx_renderer *r, const fx_world *w, const char *const *lines, int nlines, unsigned char *rgba,
+                     fx_err *err)
+{
+    double t0 = fx_wall_now();
+    if (!OSMesaMakeCurrent(r->ctx, r->dummy, GL_UNSIGNED_BYTE, 4, 4))
+        return fx_errf(err, FX_EIO, "renderer: OSMesaMakeCurrent failed");
+    int rc = rd_main_camera(r, w, &r->cam, err);
+    if (rc) return rc;
+    rd_view_make(&r->view, &r->cam, 0, 0, r->o.width, r->o.height);
+    draw_gl(r, w);
+    double t1 = fx_wall_now();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, r->sw, r->sh, GL_RGBA, GL_UNSIGNED_BYTE, r->ss);
+    double t2 = fx_wall_now();
+    downsample(r, rgba);
+    double t3 = fx_wall_now();
+    if (r->o.text) rd_overlay(r, w, rgba, lines, nlines);
+    double t4 = fx_wall_now();
+    r->timing = (fx_render_timing){.draw = t1 - t0, .readback = t2 - t1, .aa = t3 - t2, .overlay = t4 - t3};
+    if (glGetError() != GL_NO_ERROR) return fx_errf(err, FX_EIO, "renderer: OpenGL reported an error");
+    return FX_OK;
+}
