@@ -164,23 +164,16 @@ static void rho_of(const fx_modal *md, const panel *p, double rho[3])
 }
 
 /* Elastic momentum of the attached panels in host axes: w x c + sum n W',
- * c = sum n W; with ahead = 1 from the predicted next state (q' = q' + h q'',
- * q = q + h q'_new), else from the current one. */
-static void elastic_momentum_b(const fx_modal *md, const double w_b[3], int ahead, double h, double out[3])
+ * with c = sum n W the first moment of the deformation. */
+static void elastic_momentum_b(const fx_modal *md, const double w_b[3], double out[3])
 {
     double c[3] = {0, 0, 0}, nd[3] = {0, 0, 0};
     for (int i = 0; i < md->np; i++) {
         const panel *p = &md->pn[i];
         if (!p->attached) continue;
-        double W = 0, Wd = 0;
-        for (int j = 0; j < p->p.modes; j++) {
-            double qd = ahead ? p->qd[j] + h * p->qdd[j] : p->qd[j];
-            double q = ahead ? p->q[j] + h * qd : p->q[j];
-            W += p->L[j] * q;
-            Wd += p->L[j] * qd;
-        }
-        fx_v3_axpy(c, W, p->p.bend_b);
-        fx_v3_axpy(nd, Wd, p->p.bend_b);
+        sums s = panel_sums(p, p->q, p->qd);
+        fx_v3_axpy(c, s.W, p->p.bend_b);
+        fx_v3_axpy(nd, s.Wd, p->p.bend_b);
     }
     fx_v3_cross(out, w_b, c);
     fx_v3_add(out, out, nd);
@@ -245,7 +238,8 @@ static void mode_column(const panel *p, int j, double B[6])
  *               + n x (w x n) P2] - [c]x A_prev - dI alpha_prev
  * with c = sum n W the first moment of the deformation. The O(q) mass terms
  * ride on the previous step's accelerations: they are ~1e-4 of the rigid ones. */
-static void host_rhs(const fx_modal *md, const host_state *hs, const double F_b[3], const double T_b[3], double rhs[6])
+static void host_rhs(const fx_modal *md, const host_state *hs, const sums *sm, const double F_b[3],
+                     const double T_b[3], double rhs[6])
 {
     const double *w = hs->w_b, *xa = md->x_prev, *xw = md->x_prev + 3;
     double c[3] = {0, 0, 0}, bA[3] = {0, 0, 0}, bw[3] = {0, 0, 0}, t1[3], t2[3];
@@ -256,25 +250,27 @@ static void host_rhs(const fx_modal *md, const host_state *hs, const double F_b[
         const panel *p = &md->pn[i];
         if (!p->attached) continue;
         const double *n = p->p.bend_b;
-        sums s = panel_sums(p, p->q, p->qd);
-        fx_v3_axpy(c, s.W, n);
+        const sums *s = &sm[i];
+        fx_v3_axpy(c, s->W, n);
         double wn[3];
         fx_v3_cross(wn, w, n);
-        fx_v3_axpy(bA, 2 * s.Wd, wn);
-        fx_v3_cross(t1, p->rho, wn); fx_v3_axpy(bw, 2 * s.Wd, t1);
-        fx_v3_cross(t1, p->p.span_b, wn); fx_v3_axpy(bw, 2 * s.Xd, t1);
-        fx_v3_cross(t1, n, wn); fx_v3_axpy(bw, 2 * s.P2, t1);
+        fx_v3_axpy(bA, 2 * s->Wd, wn);
+        /* 2 [rho x (w x n) W' + tau x (w x n) X' + n x (w x n) P2] by a x (b x c) =
+         * b (a.c) - c (a.b), with tau . n = 0 and n . n = 1 */
+        double nw = fx_v3_dot(n, w);
+        fx_v3_axpy(bw, 2 * (s->Wd * fx_v3_dot(p->rho, n) + s->P2), w);
+        fx_v3_axpy(bw, -2 * (s->Wd * fx_v3_dot(p->rho, w) + s->Xd * fx_v3_dot(p->p.span_b, w) + s->P2 * nw), n);
         /* dI y = tr y - n (v.y) - v (n.y) - Q2 n (n.y), v = rho W + tau X */
         double v[3];
-        fx_v3_scale(v, p->rho, s.W);
-        fx_v3_axpy(v, s.X, p->p.span_b);
-        double tr = 2 * fx_v3_dot(n, v) + s.Q2;
+        fx_v3_scale(v, p->rho, s->W);
+        fx_v3_axpy(v, s->X, p->p.span_b);
+        double tr = 2 * fx_v3_dot(n, v) + s->Q2;
         const double *ys[2] = {w, xw};
         double *outs[2] = {dIw, dIa};
         for (int k = 0; k < 2; k++) {
             double ny = fx_v3_dot(n, ys[k]), vy = fx_v3_dot(v, ys[k]);
             fx_v3_axpy(outs[k], tr, ys[k]);
-            fx_v3_axpy(outs[k], -vy - s.Q2 * ny, n);
+            fx_v3_axpy(outs[k], -vy - s->Q2 * ny, n);
             fx_v3_axpy(outs[k], -ny, v);
         }
     }
@@ -290,27 +286,32 @@ static void host_rhs(const fx_modal *md, const host_state *hs, const double F_b[
     }
 }
 
-/* r_j: the mode's own right-hand side (stiffness, damping, rotation bias). */
-static double mode_rhs(const panel *p, int j, const double w[3])
+/* r_j, each mode's own right-hand side: stiffness, damping and the rotation
+ * bias n . (w x (w x s)) integrated with f_j (centrifugal softening included). */
+static void mode_rhs(const panel *p, const double w[3], double *r)
 {
     const double *n = p->p.bend_b, *tau = p->p.span_b;
     double nw = fx_v3_dot(n, w), w2 = fx_v3_dot(w, w);
-    double b = nw * (fx_v3_dot(w, p->rho) * p->L[j] + fx_v3_dot(w, tau) * p->S[j])
-             - w2 * (fx_v3_dot(n, p->rho) * p->L[j] + fx_v3_dot(n, tau) * p->S[j])
-             + p->M[j] * p->q[j] * (nw * nw - w2); /* centrifugal softening */
-    return -p->K[j] * p->q[j] - p->C[j] * p->qd[j] - b;
+    double a_L = nw * fx_v3_dot(w, p->rho) - w2 * fx_v3_dot(n, p->rho);
+    double a_S = nw * fx_v3_dot(w, tau) - w2 * fx_v3_dot(n, tau);
+    double soft = nw * nw - w2;
+    for (int j = 0; j < p->p.modes; j++) {
+        double b = a_L * p->L[j] + a_S * p->S[j] + p->M[j] * p->q[j] * soft;
+        r[j] = -p->K[j] * p->q[j] - p->C[j] * p->qd[j] - b;
+    }
 }
 
 /* Solves for (A, alpha) and every q'' (Schur complement on the diagonal mode block). */
-static void solve_coupled(fx_modal *md, const host_state *hs, const double F_b[3], const double T_b[3], double x[6])
+static void solve_coupled(fx_modal *md, const host_state *hs, const sums *sm, const double F_b[3],
+                          const double T_b[3], double x[6])
 {
     double rhs[6], r[FX_MAX_PANELS][FX_MAX_MODES];
-    host_rhs(md, hs, F_b, T_b, rhs);
+    host_rhs(md, hs, sm, F_b, T_b, rhs);
     for (int i = 0; i < md->np; i++) {
         panel *p = &md->pn[i];
         if (!p->attached) continue;
+        mode_rhs(p, hs->w_b, r[i]);
         for (int j = 0; j < p->p.modes; j++) {
-            r[i][j] = mode_rhs(p, j, hs->w_b);
             double f = r[i][j] / p->M[j];
             for (int a = 0; a < 6; a++) rhs[a] -= p->B[j][a] * f;
         }
@@ -332,31 +333,62 @@ static void solve_coupled(fx_modal *md, const host_state *hs, const double F_b[3
     memcpy(md->x_prev, x, sizeof md->x_prev);
 }
 
-/* The force that changes the host's momentum by the thrust impulse minus the
- * change of elastic momentum from now to the predicted next step. */
-static void momentum_force(const fx_modal *md, const host_state *hs, const double alpha_b[3], double h, double f[3])
+/* out = q v q* for a unit quaternion (w, x, y, z). */
+static void quat_rotate(const double q[4], const double v[3], double out[3])
 {
-    double Eb[3], Enb[3], Ew[3], Enw[3], wn_w[3], alpha_w[3], Rn[9], wn_b[3];
-    elastic_momentum_b(md, hs->w_b, 0, h, Eb);
-    fx_m3_mul(Ew, hs->R, Eb);
-    fx_m3_mul(alpha_w, hs->R, alpha_b);
-    fx_v3_copy(wn_w, hs->w_w);
-    fx_v3_axpy(wn_w, h, alpha_w);
-    /* R' as ODE's dxStepBody makes it: q' = normalize(q + h dq(w', q)) */
+    double u[3] = {q[1], q[2], q[3]}, t[3], t2[3];
+    fx_v3_cross(t, u, v);
+    fx_v3_scale(t, t, 2.0);
+    fx_v3_cross(t2, u, t);
+    for (int k = 0; k < 3; k++) out[k] = v[k] + q[0] * t[k] + t2[k];
+}
+
+/* The force that changes the host's momentum by the external impulse minus
+ * the change of the panels' elastic momentum E = w x (R c) + R d (c = sum n W,
+ * d = sum n W') from now to the predicted next step. The next orientation is
+ * ODE's own (dxStepBody: q' = normalize(q + h dq(w', q))), so the prediction
+ * error is round-off. */
+static void momentum_force(const fx_modal *md, const host_state *hs, const sums *sm, const double alpha_b[3],
+                           double h, double f[3])
+{
+    double c[3] = {0, 0, 0}, d[3] = {0, 0, 0}, cn[3] = {0, 0, 0}, dn[3] = {0, 0, 0};
+    for (int i = 0; i < md->np; i++) {
+        const panel *p = &md->pn[i];
+        if (!p->attached) continue;
+        double Wn = 0, Wdn = 0;
+        for (int j = 0; j < p->p.modes; j++) {
+            double qd = p->qd[j] + h * p->qdd[j];
+            Wdn += p->L[j] * qd;
+            Wn += p->L[j] * (p->q[j] + h * qd);
+        }
+        fx_v3_axpy(c, sm[i].W, p->p.bend_b);
+        fx_v3_axpy(d, sm[i].Wd, p->p.bend_b);
+        fx_v3_axpy(cn, Wn, p->p.bend_b);
+        fx_v3_axpy(dn, Wdn, p->p.bend_b);
+    }
+    double E[3], Rc[3], Rd[3], wn[3], dw[3];
+    fx_m3_mul(Rc, hs->R, c);
+    fx_m3_mul(Rd, hs->R, d);
+    fx_v3_cross(E, hs->w_w, Rc);
+    fx_v3_add(E, E, Rd);
+    fx_m3_mul(dw, hs->R, alpha_b);
+    fx_v3_copy(wn, hs->w_w);
+    fx_v3_axpy(wn, h, dw);
     const dReal *q = dBodyGetQuaternion(md->host->id);
-    dQuaternion qn, dq;
-    dVector3 wv = {wn_w[0], wn_w[1], wn_w[2], 0};
-    dDQfromW(dq, wv, q);
-    for (int k = 0; k < 4; k++) qn[k] = q[k] + h * dq[k];
-    dNormalize4(qn);
-    dMatrix3 Rd;
-    dRfromQ(Rd, qn);
-    for (int r = 0; r < 3; r++)
-        for (int c = 0; c < 3; c++) Rn[3 * r + c] = Rd[4 * r + c];
-    fx_m3_tmul(wn_b, Rn, wn_w);
-    elastic_momentum_b(md, wn_b, 1, h, Enb);
-    fx_m3_mul(Enw, Rn, Enb);
-    for (int k = 0; k < 3; k++) f[k] = -(Enw[k] - Ew[k]) / h;
+    double qn[4] = {
+        q[0] + h * 0.5 * (-wn[0] * q[1] - wn[1] * q[2] - wn[2] * q[3]),
+        q[1] + h * 0.5 * (wn[0] * q[0] + wn[1] * q[3] - wn[2] * q[2]),
+        q[2] + h * 0.5 * (-wn[0] * q[3] + wn[1] * q[0] + wn[2] * q[1]),
+        q[3] + h * 0.5 * (wn[0] * q[2] - wn[1] * q[1] + wn[2] * q[0]),
+    };
+    double l = 1.0 / sqrt(qn[0] * qn[0] + qn[1] * qn[1] + qn[2] * qn[2] + qn[3] * qn[3]);
+    for (int k = 0; k < 4; k++) qn[k] *= l;
+    double En[3];
+    quat_rotate(qn, cn, Rc);
+    quat_rotate(qn, dn, Rd);
+    fx_v3_cross(En, wn, Rc);
+    fx_v3_add(En, En, Rd);
+    for (int k = 0; k < 3; k++) f[k] = -(En[k] - E[k]) / h;
 }
 
 static int modal_apply(fx_elem *e, fx_world *w)
@@ -366,9 +398,12 @@ static int modal_apply(fx_elem *e, fx_world *w)
     read_host(md->host, &hs);
     const dReal *F = dBodyGetForce(md->host->id), *T = dBodyGetTorque(md->host->id);
     double Fw[3] = {F[0], F[1], F[2]}, Tw[3] = {T[0], T[1], T[2]}, Fb[3], Tb[3], x[6];
+    sums sm[FX_MAX_PANELS];
+    for (int i = 0; i < md->np; i++)
+        if (md->pn[i].attached) sm[i] = panel_sums(&md->pn[i], md->pn[i].q, md->pn[i].qd);
     fx_m3_tmul(Fb, hs.R, Fw);
     fx_m3_tmul(Tb, hs.R, Tw);
-    solve_coupled(md, &hs, Fb, Tb, x);
+    solve_coupled(md, &hs, sm, Fb, Tb, x);
     if (!isfinite(x[0] + x[1] + x[2] + x[3] + x[4] + x[5]))
         return fx_errf(&w->err, FX_ENUMERIC, "step %ld (t = %.6g s): element %s: coupled accelerations not finite",
                        w->steps, w->t, e->name);
@@ -380,7 +415,7 @@ static int modal_apply(fx_elem *e, fx_world *w)
     fx_v3_add(tb, tb, t1);
     fx_m3_mul(tw, hs.R, tb);
     dBodyAddTorque(md->host->id, tw[0] - Tw[0], tw[1] - Tw[1], tw[2] - Tw[2]);
-    momentum_force(md, &hs, x + 3, w->h, f);
+    momentum_force(md, &hs, sm, x + 3, w->h, f);
     dBodyAddForce(md->host->id, f[0], f[1], f[2]);
     return FX_OK;
 }
@@ -512,7 +547,7 @@ static void modal_momentum(const fx_elem *e, double p_w[3])
     host_state hs;
     read_host(md->host, &hs);
     double Eb[3];
-    elastic_momentum_b(md, hs.w_b, 0, 0.0, Eb);
+    elastic_momentum_b(md, hs.w_b, Eb);
     fx_m3_mul(p_w, hs.R, Eb);
 }
 
