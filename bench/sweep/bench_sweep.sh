@@ -4,20 +4,24 @@
 #  1. points per minute on a slice of the tow safety map (the shipped spec's
 #     settings: case 2, unbreakable panels, 100 s simulated) with --jobs 1 and
 #     --jobs 2, and the speed-up;
-#  2. the per-point overhead of the sweep machinery against running the same
-#     scenario commands alone, one after the other: both on 60 points of a
-#     short tow run (--duration 0.01, so start-up dominates and the difference
-#     is the machinery), --jobs 1. Reported with and without the up-front check
-#     (2 extra scenario runs) and always including collect + plots.
+#  2. the per-point overhead of the sweep machinery (--jobs 1, --no-check,
+#     including collect and plots) against a bash loop that runs the same
+#     scenario commands directly: on the fake scenario fixture (about 1 ms a
+#     run, so the difference is the machinery) and on short tow runs.
+#     Best of $REPS (default 3) repeats: the machine may be shared.
 # Goal (issue 6): overhead < 20 ms per point, speed-up close to the core count.
 set -euo pipefail
 B=$(realpath "${1:-build}")
 SWEEP=$B/bin/flexode-sweep
 TOW=$B/bin/flexode-tow
+FAKE=$B/tests/sweep/sweep_fake_scenario
+REPS=${REPS:-3}
 W=$(mktemp -d /tmp/bench-sweep.XXXXXX)
 trap 'rm -rf "$W"' EXIT
 now() { date +%s.%N; }
 since() { awk -v a=$1 -v b=$(now) 'BEGIN { printf "%.3f", b - a }'; }
+min() { printf '%s\n' "$@" | sort -g | head -1; }
+echo "load before: $(cut -d' ' -f1-3 /proc/loadavg) (other work on the machine inflates every figure; best of $REPS)"
 
 cat > $W/map.cfg <<CFG
 scenario = "$TOW";
@@ -29,24 +33,39 @@ collect = ["max_abs_q"];
 CFG
 n=24
 for j in 1 2; do
-  t=$(now); "$SWEEP" $W/map.cfg --out $W/map$j --jobs $j --quiet; s=$(since $t)
+  ts=()
+  for r in $(seq $REPS); do
+    t=$(now); "$SWEEP" $W/map.cfg --out $W/map$j.$r --jobs $j --quiet; ts+=($(since $t))
+  done
+  s=$(min "${ts[@]}")
   eval "t$j=$s"
   echo "tow map, $n points, --jobs $j: $s s, $(awk -v n=$n -v s=$s 'BEGIN { printf "%.1f", 60 * n / s }') points/min"
 done
 echo "speed-up jobs 2 / jobs 1: $(awk -v a=$t1 -v b=$t2 'BEGIN { printf "%.2f", a / b }') (on $(nproc) cores)"
 
-N=60
-cat > $W/short.cfg <<CFG
-scenario = "$TOW";
-duration = 0.01;
-grid = ( { key = "tether.ct"; scale = "log"; from = 1000.0; to = 2000.0; n = $N; } );
-collect = ["max_abs_q"];
+# overhead: SCENARIO NPOINTS DURATION NAME — the sweep (--jobs 1, --no-check, incl.
+# collect + plots) against a bash loop running the same commands directly
+overhead() {
+  local exe=$1 np=$2 dur=$3 name=$4 sw=() al=()
+  cat > $W/o.cfg <<CFG
+scenario = "$exe";
+duration = $dur;
+grid = ( { key = "$5"; scale = "linear"; from = 1.0; to = 2.0; n = $np; } );
+collect = ["$6"];
 CFG
-t=$(now); "$SWEEP" $W/short.cfg --out $W/short --jobs 1 --quiet --no-check; sweep_nc=$(since $t)
-t=$(now); "$SWEEP" $W/short.cfg --out $W/short2 --jobs 1 --quiet; sweep_c=$(since $t)
-# the same commands alone (each point's cmd.sh holds its exact command line)
-t=$(now); for d in $W/short/points/*/; do sh $d/cmd.sh > /dev/null 2>&1; done; alone=$(since $t)
-per() { awk -v a=$1 -v b=$alone -v n=$N 'BEGIN { printf "%.1f", 1000 * (a - b) / n }'; }
-echo "short tow runs, $N points, --jobs 1: alone $alone s ($(awk -v a=$alone -v n=$N 'BEGIN { printf "%.1f", 1000 * a / n }') ms each)"
-echo "  sweep --no-check $sweep_nc s: overhead $(per $sweep_nc) ms/point (goal < 20)"
-echo "  sweep with check $sweep_c s: overhead $(per $sweep_c) ms/point (incl. 2 check runs)"
+  for r in $(seq $REPS); do
+    t=$(now); "$SWEEP" $W/o.cfg --out $W/o$name$r --jobs 1 --quiet --no-check; sw+=($(since $t))
+    mkdir -p $W/a$name$r
+    t=$(now)
+    for v in $(awk -F, 'NR > 1 { print $2 }' $W/o${name}1/points.csv); do
+      "$exe" --duration $dur --set $5=$v --out $W/a$name$r --quiet > /dev/null 2>&1
+    done
+    al+=($(since $t))
+  done
+  local s a
+  s=$(min "${sw[@]}"); a=$(min "${al[@]}")
+  echo "$name, $np points: alone $a s ($(awk -v a=$a -v n=$np 'BEGIN { printf "%.1f", 1000 * a / n }') ms each), sweep $s s:" \
+       "overhead $(awk -v s=$s -v a=$a -v n=$np 'BEGIN { printf "%.1f", 1000 * (s - a) / n }') ms/point (goal < 20)"
+}
+[ -x "$FAKE" ] && overhead "$FAKE" 200 1.0 "fake scenario (machinery only)" x f
+overhead "$TOW" 40 0.01 "tow, 0.01 s simulated" tether.ct max_abs_q

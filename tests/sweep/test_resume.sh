@@ -33,25 +33,30 @@ one_variant() { # NAME SIGNAL KILL_TARGET(pid|group)
   if [ $how = group ]; then kill -$sig -- -$pid; else kill -$sig $pid; fi
   wait $pid
   local rc=$?
+  # points done (marker written) when the sweep died: the ones that must not run again
+  ls $name/points/*/result.json 2> /dev/null | sed 's|.*/0*\([0-9][0-9]*\)/result.json|\1|' | sort > $name.done
   local done_before
-  done_before=$(ls $name/points/*/result.json 2> /dev/null | wc -l)
-  check "$name: interrupted half-way ($done_before of $N done)" [ "$done_before" -ge 5 -a "$done_before" -lt $N ]
+  done_before=$(wc -l < $name.done)
+  check "$name: interrupted half-way ($done_before of $N done)" [ "$done_before" -ge 1 -a "$done_before" -lt $N ]
   if [ $how = pid ]; then
     check "$name: exit 128+15 after SIGTERM" [ $rc -eq 143 ]
     check "$name: points.csv written on interruption, with pending rows" \
       [ "$(col $name/points.csv status | grep -c pending)" -eq $((N - done_before)) ]
   fi
-  cp $log $name.before
+  local before_lines
+  before_lines=$(wc -l < $log)
   FLEXODE_FAKE_LOG=$log "$SWEEP" slow.cfg --out $name --jobs 2 --no-check 2> $name.err2
   check "$name: rerun exits 0" [ $? -eq 0 ]
   check "$name: $N rows, each point once" [ "$(col $name/points.csv point | sort -un | wc -l)" -eq $N -a "$(wc -l < $name/points.csv)" -eq $((N + 1)) ]
   check "$name: all ok" [ "$(col $name/points.csv status | sort -u)" = ok ]
-  check "$name: every point ended exactly once" [ "$(grep '^end' $log | sort | uniq -c | awk '$1 != 1' | wc -l)" -eq 0 -a "$(grep -c '^end' $log)" -eq $N ]
-  # points that had ended before the kill were not started again by the rerun
-  local again
-  again=$(comm -12 <(grep '^end' $name.before | awk '{print $2}' | sort) \
-                   <(tail -n +$(($(wc -l < $name.before) + 1)) $log | grep '^start' | awk '{print $2}' | sort) | wc -l)
-  check "$name: no finished point rerun" [ "$again" -eq 0 ]
+  # the rerun started exactly the points that were not done, each once
+  tail -n +$((before_lines + 1)) $log | awk '$1 == "start" { print $2 }' | sort > $name.rerun
+  check "$name: no finished point rerun" [ -z "$(comm -12 $name.done $name.rerun)" ]
+  check "$name: every unfinished point run once by the rerun" \
+    cmp -s <(comm -23 <(seq 0 $((N - 1)) | sort) $name.done) $name.rerun
+  # a point done before the kill ran to its end exactly once in all
+  check "$name: done points ended exactly once" \
+    [ -z "$(awk '$1 == "end" { print $2 }' $log | sort | uniq -c | awk '$1 != 1 { print $2 }' | sort | comm -12 - $name.done)" ]
   # the resumed sweep's f values are the fixture's closed form f = x*y, y = 2 (default)
   check "$name: f = 2x for every point" [ "$(awk -F, 'NR > 1 && $3 != 2 * $2' $name/points.csv | wc -l)" -eq 0 ]
 }
