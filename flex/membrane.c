@@ -1,0 +1,582 @@
+/* flex/membrane.c — lumped-mass membrane / string on a rigid frame, with
+ * compliant node contact (physics.md §4–5).
+ *
+ * Design note. Node (i, j) sits at origin + (i dx - lx/2) u + (j dy - ly/2) v
+ * in the frame's geometric frame. Each grid edge is a tension-only spring
+ * representing a strip of the membrane: along u, stiffness et dy/dx and
+ * tension N dy at its flat length dx (free length dx (1 - N/et)), so the
+ * transverse wave speed is c = sqrt(N/sigma) and the lumped first frequency is
+ * 2 sqrt(N/sigma) sqrt(sin^2(pi/2Nx)/dx^2 + sin^2(pi/2Ny)/dy^2) (physics.md §3's
+ * chain formula in two directions). Shear stiffness comes from the
+ * pretension alone (a woven mesh). Each edge also carries a dashpot on the
+ * full relative velocity, c = beta (N dy/dx) with beta = 2 zeta/omega1: the
+ * transverse damping matrix is then beta times the geometric stiffness, a
+ * stiffness-proportional damping with ratio zeta on the first mode.
+ *
+ * Boundary nodes ride on the frame. Interior nodes take symplectic-Euler
+ * sub-steps (like ODE) through the world step, while the rigid bodies move
+ * as ODE just moved them (x0 + tau v, R0 + tau [w]x R0: exactly the ODE step's
+ * translation). What the nodes exchange with each body (frame springs,
+ * contact, friction) is summed as an impulse and given to the body in the next
+ * apply as a constant force over the next step: a one-step lag that keeps
+ * total momentum exact (fx_elem momentum counts the impulse not yet applied).
+ *
+ * Contact planes are found once per world step by dCollide of a probe sphere
+ * (node radius + margin) against each body's geom at the step's start pose;
+ * within the sub-steps the plane moves with the body. */
+#include "membrane.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct cbody {
+    fx_body *b;
+    fx_contact_model m;   /* unused for the frame */
+    double rbound;        /* m, bound on the shape's distance from the CoM */
+    double x0[3], R0[9];  /* CoM and rotation at the start of the step */
+    double v[3], w[3];    /* the step's velocity (read after ODE moved the body) */
+    double J[3], L[3];    /* impulse and angular impulse about the CoM, this step */
+    double Jp[3], Lp[3];  /* last step's, applied in apply */
+    double Jc[3];         /* cumulative contact impulse */
+} cbody;
+
+typedef struct fx_membrane {
+    fx_elem base;
+    fx_membrane_params p;
+    cbody fr;                      /* the frame */
+    cbody cb[FX_MEMBRANE_MAX_BODIES];
+    int ncb;
+    int n, nl, nb, nsub;
+    double dx, dy, mnode, mboundary, omega1;
+    double *x, *v, *f, *a, *p0;   /* 3n each: position, velocity, force, accel, flat point (geometric frame) */
+    double *br0;                   /* 3nb: boundary offsets from the frame CoM at step start, world */
+    int *bidx;                     /* nb boundary node indices */
+    unsigned char *fixed;
+    int *li, *lj;                  /* links */
+    double *lk, *ll0, *lc;
+    signed char *plane;            /* contact body per node, -1: none */
+    unsigned char *touch;
+    double *sb, *nb_, *chi, *depth;/* plane point and normal in body axes (from CoM), chi, last depth */
+    dGeomID probe;
+    double margin;
+    fx_membrane_accel_fn accel;
+    void *accel_data;
+    fx_membrane_stats st;
+} fx_membrane;
+
+static const fx_elem_ops membrane_ops;
+
+/* ---- rigid pose over the step ---- */
+
+static void snapshot(cbody *c)
+{
+    const dReal *x = dBodyGetPosition(c->b->id);
+    fx_v3_set(c->x0, x[0], x[1], x[2]);
+    fx_body_rot(c->b, c->R0);
+}
+
+static void read_vel(cbody *c)
+{
+    const dReal *v = dBodyGetLinearVel(c->b->id), *w = dBodyGetAngularVel(c->b->id);
+    fx_v3_set(c->v, v[0], v[1], v[2]);
+    fx_v3_set(c->w, w[0], w[1], w[2]);
+}
+
+/* r0: offset from the CoM at the step's start (world); out: that point at tau,
+ * its arm r from the CoM at tau, and its velocity. */
+static void ride(const cbody *c, const double r0[3], double tau, double x[3], double r[3], double vp[3])
+{
+    double wr[3];
+    fx_v3_cross(wr, c->w, r0);
+    for (int k = 0; k < 3; k++) r[k] = r0[k] + tau * wr[k];
+    fx_v3_cross(wr, c->w, r);
+    for (int k = 0; k < 3; k++) {
+        x[k] = c->x0[k] + tau * c->v[k] + r[k];
+        vp[k] = c->v[k] + wr[k];
+    }
+}
+
+static void add_impulse(cbody *c, const double r[3], const double J[3])
+{
+    double t[3];
+    fx_v3_add(c->J, c->J, J);
+    fx_v3_cross(t, r, J);
+    fx_v3_add(c->L, c->L, t);
+}
+
+/* ---- construction ---- */
+
+static int check_params(const fx_membrane_params *p, fx_err *err)
+{
+    if (p->nx < 3) return fx_errf(err, FX_EINPUT, "membrane.nodes = %d along u: must be >= 3", p->nx);
+    if (p->ny != 1 && p->ny < 3) return fx_errf(err, FX_EINPUT, "membrane.nodes = %d along v: must be 1 (string) or >= 3", p->ny);
+    if (!(p->lx > 0) || (p->ny > 1 && !(p->ly > 0)))
+        return fx_errf(err, FX_EINPUT, "membrane span %g x %g: must be > 0 (m)", p->lx, p->ly);
+    if (!(p->sigma > 0)) return fx_errf(err, FX_EINPUT, "membrane.density = %g: must be > 0", p->sigma);
+    if (!(p->tension > 0)) return fx_errf(err, FX_EINPUT, "membrane.tension = %g: must be > 0", p->tension);
+    if (!(p->et > p->tension))
+        return fx_errf(err, FX_EINPUT, "membrane.et = %g: must exceed membrane.tension = %g (free length > 0)", p->et, p->tension);
+    if (!(p->zeta >= 0)) return fx_errf(err, FX_EINPUT, "membrane.zeta = %g: must be >= 0", p->zeta);
+    if (!(p->node_radius > 0)) return fx_errf(err, FX_EINPUT, "membrane.node_radius = %g: must be > 0 (m)", p->node_radius);
+    if (fabs(fx_v3_norm(p->u_b) - 1) > 1e-9 || fabs(fx_v3_norm(p->v_b) - 1) > 1e-9 || fabs(fx_v3_dot(p->u_b, p->v_b)) > 1e-9)
+        return fx_errf(err, FX_EINPUT, "membrane axes: u and v must be orthonormal");
+    return FX_OK;
+}
+
+static int alloc_arrays(fx_membrane *m, size_t nl)
+{
+    size_t n = (size_t)m->n;
+    m->x = calloc(3 * n, sizeof *m->x); m->v = calloc(3 * n, sizeof *m->v);
+    m->f = calloc(3 * n, sizeof *m->f); m->a = calloc(3 * n, sizeof *m->a);
+    m->p0 = calloc(3 * n, sizeof *m->p0); m->sb = calloc(3 * n, sizeof *m->sb);
+    m->nb_ = calloc(3 * n, sizeof *m->nb_); m->chi = calloc(n, sizeof *m->chi);
+    m->depth = calloc(n, sizeof *m->depth); m->fixed = calloc(n, 1);
+    m->plane = malloc(n); m->touch = calloc(n, 1);
+    m->bidx = calloc(n, sizeof *m->bidx); m->br0 = calloc(3 * n, sizeof *m->br0);
+    m->li = calloc(nl, sizeof *m->li); m->lj = calloc(nl, sizeof *m->lj);
+    m->lk = calloc(nl, sizeof *m->lk); m->ll0 = calloc(nl, sizeof *m->ll0); m->lc = calloc(nl, sizeof *m->lc);
+    if (!m->x || !m->v || !m->f || !m->a || !m->p0 || !m->sb || !m->nb_ || !m->chi || !m->depth || !m->fixed ||
+        !m->plane || !m->touch || !m->bidx || !m->br0 || !m->li || !m->lj || !m->lk || !m->ll0 || !m->lc)
+        return FX_ENOMEM;
+    memset(m->plane, -1, n);
+    return FX_OK;
+}
+
+static void add_link(fx_membrane *m, int i, int j, double tension, double k, double l, double c)
+{
+    int q = m->nl++;
+    m->li[q] = i;
+    m->lj[q] = j;
+    m->lk[q] = k;
+    m->ll0[q] = l - tension / k;
+    m->lc[q] = c;
+}
+
+/* physics.md §3 lumped chain, in each direction of the grid */
+static double lumped_omega1(const fx_membrane_params *p, double dx, double dy)
+{
+    double sx = sin(M_PI / (2.0 * (p->nx - 1))) / dx;
+    if (p->ny == 1) return 2.0 * sqrt(p->tension / p->sigma) * sx;
+    double sy = sin(M_PI / (2.0 * (p->ny - 1))) / dy;
+    return 2.0 * sqrt(p->tension / p->sigma) * sqrt(sx * sx + sy * sy);
+}
+
+static void build_links(fx_membrane *m)
+{
+    const fx_membrane_params *p = &m->p;
+    int ny = p->ny;
+    double beta = m->omega1 > 0 ? 2.0 * p->zeta / m->omega1 : 0.0;
+    if (ny == 1) {
+        double k = p->et / m->dx;
+        for (int i = 0; i + 1 < p->nx; i++) add_link(m, i, i + 1, p->tension, k, m->dx, beta * p->tension / m->dx);
+        return;
+    }
+    for (int j = 0; j < ny; j++)
+        for (int i = 0; i < p->nx; i++) {
+            int a = j * p->nx + i;
+            int bu = i + 1 < p->nx && j > 0 && j < ny - 1;  /* edges along the frame carry nothing */
+            int bv = j + 1 < ny && i > 0 && i < p->nx - 1;
+            if (bu) add_link(m, a, a + 1, p->tension * m->dy, p->et * m->dy / m->dx, m->dx, beta * p->tension * m->dy / m->dx);
+            if (bv) add_link(m, a, a + p->nx, p->tension * m->dx, p->et * m->dx / m->dy, m->dy, beta * p->tension * m->dx / m->dy);
+        }
+}
+
+static void place_nodes(fx_membrane *m, fx_body *frame)
+{
+    const fx_membrane_params *p = &m->p;
+    for (int j = 0; j < p->ny; j++)
+        for (int i = 0; i < p->nx; i++) {
+            int q = j * p->nx + i;
+            double a = i * m->dx - 0.5 * p->lx, b = p->ny == 1 ? 0.0 : j * m->dy - 0.5 * p->ly;
+            double *g = m->p0 + 3 * q;
+            for (int k = 0; k < 3; k++) g[k] = p->origin_g[k] + a * p->u_b[k] + b * p->v_b[k];
+            fx_body_point_w(frame, g, m->x + 3 * q);
+            fx_body_point_vel_w(frame, g, m->v + 3 * q);
+            int edge = i == 0 || i == p->nx - 1 || (p->ny > 1 && (j == 0 || j == p->ny - 1));
+            m->fixed[q] = (unsigned char)edge;
+            if (edge) m->bidx[m->nb++] = q;
+        }
+}
+
+static void membrane_destroy(fx_elem *e)
+{
+    fx_membrane *m = (fx_membrane *)e;
+    free(m->x); free(m->v); free(m->f); free(m->a); free(m->p0); free(m->sb); free(m->nb_);
+    free(m->chi); free(m->depth); free(m->fixed); free(m->plane); free(m->touch); free(m->bidx);
+    free(m->br0); free(m->li); free(m->lj); free(m->lk); free(m->ll0); free(m->lc);
+    if (m->probe) dGeomDestroy(m->probe);
+}
+
+fx_elem *fx_membrane_create(const fx_membrane_params *p, fx_body *frame, fx_err *err)
+{
+    if (check_params(p, err)) return NULL;
+    fx_membrane *m = calloc(1, sizeof *m);
+    if (!m) { fx_errf(err, FX_ENOMEM, "out of memory for the membrane"); return NULL; }
+    m->base.ops = &membrane_ops;
+    snprintf(m->base.name, sizeof m->base.name, "%s", p->ny == 1 ? "string" : "membrane");
+    m->p = *p;
+    m->fr.b = frame;
+    m->n = p->nx * p->ny;
+    m->nl = 0;
+    m->dx = p->lx / (p->nx - 1);
+    m->dy = p->ny == 1 ? 1.0 : p->ly / (p->ny - 1);
+    m->mnode = p->sigma * m->dx * (p->ny == 1 ? 1.0 : m->dy);
+    m->omega1 = lumped_omega1(p, m->dx, m->dy);
+    if (alloc_arrays(m, 2 * (size_t)m->n)) { /* at most two links start at a node */
+        membrane_destroy(&m->base);
+        free(m);
+        fx_errf(err, FX_ENOMEM, "out of memory for the membrane");
+        return NULL;
+    }
+    place_nodes(m, frame);
+    build_links(m);
+    /* boundary mass: the tributary area of the edge nodes (half / quarter cells) */
+    m->mboundary = p->ny == 1 ? m->mnode : p->sigma * (p->lx * p->ly) - (p->nx - 2) * (p->ny - 2) * m->mnode;
+    m->margin = p->node_radius;
+    m->probe = dCreateSphere(0, p->node_radius + m->margin);
+    return &m->base;
+}
+
+int fx_membrane_add_contact(fx_elem *e, fx_body *body, const fx_contact_model *cm, fx_err *err)
+{
+    fx_membrane *m = (fx_membrane *)e;
+    if (m->ncb == FX_MEMBRANE_MAX_BODIES) return fx_errf(err, FX_EINPUT, "membrane: more than %d contact bodies", FX_MEMBRANE_MAX_BODIES);
+    if (!body->geom) return fx_errf(err, FX_EINPUT, "membrane contact with %s: the body has no collision geom", body->name);
+    cbody *c = &m->cb[m->ncb++];
+    memset(c, 0, sizeof *c);
+    c->b = body;
+    c->m = *cm;
+    dReal aabb[6];
+    dGeomGetAABB(body->geom, aabb);
+    const dReal *x = dBodyGetPosition(body->id);
+    double r2 = 0;
+    for (int k = 0; k < 8; k++) {
+        double d[3] = {aabb[(k & 1)] - x[0], aabb[2 + ((k >> 1) & 1)] - x[1], aabb[4 + ((k >> 2) & 1)] - x[2]};
+        if (fx_v3_dot(d, d) > r2) r2 = fx_v3_dot(d, d);
+    }
+    c->rbound = sqrt(r2);
+    m->nsub = 0; /* recomputed with the contact stiffness */
+    return FX_OK;
+}
+
+void fx_membrane_set_accel(fx_elem *e, fx_membrane_accel_fn fn, void *data)
+{
+    fx_membrane *m = (fx_membrane *)e;
+    m->accel = fn;
+    m->accel_data = data;
+}
+
+/* Sub-steps so that omega h_sub <= 1 for the stiffest of: the in-plane chain
+ * 2 sqrt(k/m), and each contact at the design depth sqrt(1.5 k d^0.5 / m). */
+static int substeps_for(const fx_membrane *m, double h)
+{
+    if (m->p.substeps > 0) return m->p.substeps;
+    double kmax = 0;
+    for (int q = 0; q < m->nl; q++) if (m->lk[q] > kmax) kmax = m->lk[q];
+    double w2 = 4.0 * kmax / m->mnode;
+    for (int c = 0; c < m->ncb; c++) {
+        double wc2 = 1.5 * m->cb[c].m.p.k * sqrt(m->p.depth_design) / m->mnode;
+        if (wc2 > w2) w2 = wc2;
+    }
+    int n = (int)ceil(h * sqrt(w2));
+    return n < 1 ? 1 : n;
+}
+
+/* ---- the step ---- */
+
+static void apply_pending(cbody *c, double h)
+{
+    dBodyAddForce(c->b->id, c->Jp[0] / h, c->Jp[1] / h, c->Jp[2] / h);
+    dBodyAddTorque(c->b->id, c->Lp[0] / h, c->Lp[1] / h, c->Lp[2] / h);
+}
+
+/* Deepest plane among the contact bodies for node q at the step's start. */
+static void detect_node(fx_membrane *m, int q)
+{
+    const double *x = m->x + 3 * q;
+    double best = -INFINITY;
+    m->plane[q] = -1;
+    for (int c = 0; c < m->ncb; c++) {
+        cbody *cb = &m->cb[c];
+        double d[3], lim = cb->rbound + m->p.node_radius + m->margin;
+        fx_v3_sub(d, x, cb->x0);
+        if (fx_v3_dot(d, d) > lim * lim) continue;
+        dContactGeom g;
+        dGeomSetPosition(m->probe, x[0], x[1], x[2]);
+        if (dCollide(m->probe, cb->b->geom, 1, &g, sizeof g) < 1 || g.depth <= best) continue;
+        best = g.depth;
+        double s[3], nw[3] = {g.normal[0], g.normal[1], g.normal[2]};
+        for (int k = 0; k < 3; k++) s[k] = x[k] - (m->p.node_radius + m->margin - g.depth) * nw[k] - cb->x0[k];
+        fx_m3_tmul(m->sb + 3 * q, cb->R0, s);
+        fx_m3_tmul(m->nb_ + 3 * q, cb->R0, nw);
+        m->plane[q] = (signed char)c;
+    }
+    if (m->plane[q] < 0) m->touch[q] = 0;
+}
+
+static int membrane_apply(fx_elem *e, fx_world *w)
+{
+    fx_membrane *m = (fx_membrane *)e;
+    if (!m->nsub) m->nsub = substeps_for(m, w->h);
+    apply_pending(&m->fr, w->h);
+    snapshot(&m->fr);
+    for (int c = 0; c < m->ncb; c++) {
+        apply_pending(&m->cb[c], w->h);
+        snapshot(&m->cb[c]);
+    }
+    for (int b = 0; b < m->nb; b++) {
+        double r[3];
+        fx_v3_sub(r, m->p0 + 3 * m->bidx[b], m->fr.b->com_g);
+        fx_m3_mul(m->br0 + 3 * b, m->fr.R0, r);
+    }
+    for (int q = 0; q < m->n; q++)
+        if (!m->fixed[q]) detect_node(m, q);
+    return FX_OK;
+}
+
+static void link_forces(fx_membrane *m)
+{
+    double *x = m->x, *v = m->v, *f = m->f;
+    for (int q = 0; q < m->nl; q++) {
+        int i = 3 * m->li[q], j = 3 * m->lj[q];
+        double d0 = x[j] - x[i], d1 = x[j + 1] - x[i + 1], d2 = x[j + 2] - x[i + 2];
+        double l = sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+        double T = m->lk[q] * (l - m->ll0[q]);
+        double s = T > 0 ? T / l : 0.0, c = m->lc[q]; /* tension only: a membrane wrinkles */
+        double f0 = s * d0 + c * (v[j] - v[i]), f1 = s * d1 + c * (v[j + 1] - v[i + 1]), f2 = s * d2 + c * (v[j + 2] - v[i + 2]);
+        f[i] += f0; f[i + 1] += f1; f[i + 2] += f2;
+        f[j] -= f0; f[j + 1] -= f1; f[j + 2] -= f2;
+    }
+}
+
+static void ride_boundary(fx_membrane *m, double tau)
+{
+    for (int b = 0; b < m->nb; b++) {
+        int q = m->bidx[b];
+        double r[3];
+        ride(&m->fr, m->br0 + 3 * b, tau, m->x + 3 * q, r, m->v + 3 * q);
+    }
+}
+
+static void frame_reaction(fx_membrane *m, double tau, double hs)
+{
+    for (int b = 0; b < m->nb; b++) {
+        int q = m->bidx[b];
+        double r[3], xq[3], vq[3], J[3];
+        ride(&m->fr, m->br0 + 3 * b, tau, xq, r, vq);
+        fx_v3_scale(J, m->f + 3 * q, hs);
+        add_impulse(&m->fr, r, J);
+    }
+}
+
+/* Node q in contact with its plane at tau: implicit contact update of v. */
+static void contact_node(fx_membrane *m, int q, double tau, double hs, const double vold[3])
+{
+    cbody *cb = &m->cb[(int)m->plane[q]];
+    double r0[3], nw[3], s[3], r[3], vs[3], fc[3], J[3];
+    fx_m3_mul(r0, cb->R0, m->sb + 3 * q);
+    ride(cb, r0, tau, s, r, vs);
+    fx_m3_mul(r0, cb->R0, m->nb_ + 3 * q);
+    double wr[3];
+    fx_v3_cross(wr, cb->w, r0);
+    for (int k = 0; k < 3; k++) nw[k] = r0[k] + tau * wr[k];
+    double *x = m->x + 3 * q, *v = m->v + 3 * q, d[3];
+    fx_v3_sub(d, x, s);
+    double depth = m->p.node_radius - fx_v3_dot(d, nw);
+    m->depth[q] = depth;
+    if (depth <= 0) { m->touch[q] = 0; return; }
+    if (!m->touch[q]) {
+        double rel[3];
+        fx_v3_sub(rel, vold, vs);
+        m->chi[q] = fx_contact_chi(&cb->m, -fx_v3_dot(rel, nw));
+        m->touch[q] = 1;
+    }
+    if (depth > m->st.depth_max) m->st.depth_max = depth;
+    fx_contact_node_update(&cb->m, m->mnode, hs, depth, m->chi[q], nw, vs, v, fc);
+    fx_v3_scale(J, fc, -hs);
+    add_impulse(cb, r, J);
+    fx_v3_axpy(cb->Jc, 1.0, J);
+}
+
+static void substep(fx_membrane *m, double tau, double hs)
+{
+    int n = m->n;
+    ride_boundary(m, tau);
+    memset(m->f, 0, 3 * (size_t)n * sizeof *m->f);
+    if (m->accel) {
+        m->accel(m->accel_data, n, m->x, m->v, m->a);
+        /* boundary nodes' mass is the frame's: the frame's own field moves them */
+        for (int k = 0; k < 3 * n; k++) m->f[k] = m->fixed[k / 3] ? 0.0 : m->mnode * m->a[k];
+    }
+    link_forces(m);
+    frame_reaction(m, tau, hs);
+    double hm = hs / m->mnode;
+    for (int q = 0; q < n; q++) {
+        if (m->fixed[q]) continue;
+        double *x = m->x + 3 * q, *v = m->v + 3 * q, *f = m->f + 3 * q, vold[3] = {v[0], v[1], v[2]};
+        v[0] += hm * f[0]; v[1] += hm * f[1]; v[2] += hm * f[2];
+        if (m->plane[q] >= 0) contact_node(m, q, tau, hs, vold);
+        x[0] += hs * v[0]; x[1] += hs * v[1]; x[2] += hs * v[2];
+    }
+}
+
+static void finish_body(cbody *c, double h, double f_out[3])
+{
+    fx_v3_copy(c->Jp, c->J);
+    fx_v3_copy(c->Lp, c->L);
+    if (f_out) fx_v3_axpy(f_out, 1.0 / h, c->J);
+    fx_v3_set(c->J, 0, 0, 0);
+    fx_v3_set(c->L, 0, 0, 0);
+}
+
+static int membrane_advance(fx_elem *e, fx_world *w, double h)
+{
+    fx_membrane *m = (fx_membrane *)e;
+    read_vel(&m->fr);
+    for (int c = 0; c < m->ncb; c++) read_vel(&m->cb[c]);
+    double hs = h / m->nsub;
+    m->st.depth_max = 0;
+    for (int k = 0; k < m->nsub; k++) substep(m, k * hs, hs);
+    ride_boundary(m, h); /* boundary nodes at the end of the step */
+    memset(&m->st.f_contact, 0, sizeof m->st.f_contact);
+    memset(&m->st.f_frame, 0, sizeof m->st.f_frame);
+    finish_body(&m->fr, h, m->st.f_frame);
+    for (int c = 0; c < m->ncb; c++) finish_body(&m->cb[c], h, m->st.f_contact);
+    m->st.ncontact = 0;
+    for (int q = 0; q < m->n; q++) m->st.ncontact += m->touch[q];
+    for (int k = 0; k < 3 * m->n; k++)
+        if (!isfinite(m->x[k]) || !isfinite(m->v[k]))
+            return fx_errf(&w->err, FX_ENUMERIC, "step %ld (t = %.6g s): element %s: node %d is not finite (sub-steps %d too few?)",
+                           w->steps, w->t, e->name, k / 3, m->nsub);
+    return FX_OK;
+}
+
+/* ---- energy, momentum, drawing ---- */
+
+static double membrane_energy(const fx_elem *e)
+{
+    const fx_membrane *m = (const fx_membrane *)e;
+    double E = 0;
+    for (int q = 0; q < m->n; q++)
+        if (!m->fixed[q]) E += 0.5 * m->mnode * fx_v3_dot(m->v + 3 * q, m->v + 3 * q);
+    for (int q = 0; q < m->nl; q++) {
+        double d[3];
+        fx_v3_sub(d, m->x + 3 * m->lj[q], m->x + 3 * m->li[q]);
+        double s = fx_v3_norm(d) - m->ll0[q];
+        if (s > 0) E += 0.5 * m->lk[q] * s * s;
+    }
+    for (int q = 0; q < m->n; q++)
+        if (m->touch[q]) E += fx_contact_energy(&m->cb[(int)m->plane[q]].m, m->depth[q]);
+    return E;
+}
+
+static void membrane_momentum(const fx_elem *e, double p[3])
+{
+    const fx_membrane *m = (const fx_membrane *)e;
+    fx_v3_set(p, 0, 0, 0);
+    for (int q = 0; q < m->n; q++)
+        if (!m->fixed[q]) fx_v3_axpy(p, m->mnode, m->v + 3 * q);
+    /* impulse taken from the nodes but not yet given to the bodies */
+    fx_v3_add(p, p, m->fr.Jp);
+    for (int c = 0; c < m->ncb; c++) fx_v3_add(p, p, m->cb[c].Jp);
+}
+
+static void membrane_draw(const fx_elem *e, fx_draw *out)
+{
+    const fx_membrane *m = (const fx_membrane *)e;
+    if (m->p.ny == 1) {
+        if (out->polyline) out->polyline(out->ctx, m->x, m->n, m->p.tension);
+    } else if (out->mesh) {
+        out->mesh(out->ctx, m->x, m->p.nx, m->p.ny);
+    }
+}
+
+static const fx_elem_ops membrane_ops = {
+    .kind = "membrane",
+    .pass = 0,
+    .apply = membrane_apply,
+    .advance = membrane_advance,
+    .energy = membrane_energy,
+    .momentum = membrane_momentum,
+    .draw = membrane_draw,
+    .destroy = membrane_destroy,
+};
+
+/* ---- accessors ---- */
+
+#define M(e) ((const fx_membrane *)(e))
+double fx_membrane_boundary_mass(const fx_elem *e) { return M(e)->mboundary; }
+int fx_membrane_nnodes(const fx_elem *e) { return M(e)->n; }
+int fx_membrane_substeps(const fx_elem *e) { return M(e)->nsub; }
+const double *fx_membrane_x(const fx_elem *e) { return M(e)->x; }
+const double *fx_membrane_v(const fx_elem *e) { return M(e)->v; }
+double *fx_membrane_x_mut(fx_elem *e) { return ((fx_membrane *)e)->x; }
+double *fx_membrane_v_mut(fx_elem *e) { return ((fx_membrane *)e)->v; }
+int fx_membrane_is_boundary(const fx_elem *e, int q) { return M(e)->fixed[q]; }
+int fx_membrane_centre_node(const fx_elem *e) { return (M(e)->p.ny / 2) * M(e)->p.nx + M(e)->p.nx / 2; }
+void fx_membrane_stats_get(const fx_elem *e, fx_membrane_stats *s) { *s = M(e)->st; }
+
+double fx_membrane_mass(const fx_elem *e)
+{
+    const fx_membrane *m = M(e);
+    int ni = m->p.ny == 1 ? m->p.nx - 2 : (m->p.nx - 2) * (m->p.ny - 2);
+    return ni * m->mnode + m->mboundary;
+}
+
+double fx_membrane_omega1(const fx_elem *e, int continuum)
+{
+    const fx_membrane_params *p = &M(e)->p;
+    if (!continuum) return M(e)->omega1;
+    double c = sqrt(p->tension / p->sigma);
+    if (p->ny == 1) return M_PI / p->lx * c;
+    return 2 * M_PI * 0.5 * c * sqrt(1 / (p->lx * p->lx) + 1 / (p->ly * p->ly));
+}
+
+void fx_membrane_contact_impulse(const fx_elem *e, const fx_body *body, double J[3])
+{
+    const fx_membrane *m = M(e);
+    fx_v3_set(J, 0, 0, 0);
+    for (int c = 0; c < m->ncb; c++)
+        if (m->cb[c].b == body) fx_v3_sub(J, m->cb[c].Jc, m->cb[c].Jp);
+}
+
+void fx_membrane_normal_w(const fx_elem *e, double n[3])
+{
+    const fx_membrane *m = M(e);
+    double nb[3], R[9];
+    fx_v3_cross(nb, m->p.u_b, m->p.v_b);
+    fx_body_rot(m->fr.b, R);
+    fx_m3_mul(n, R, nb);
+}
+
+void fx_membrane_centre_w(const fx_elem *e, double c[3])
+{
+    fx_body_point_w(M(e)->fr.b, M(e)->p.origin_g, c);
+}
+
+double fx_membrane_deflection(const fx_elem *e, int q)
+{
+    const fx_membrane *m = M(e);
+    double flat[3], n[3], d[3];
+    fx_body_point_w(m->fr.b, m->p0 + 3 * q, flat);
+    fx_membrane_normal_w(e, n);
+    fx_v3_sub(d, m->x + 3 * q, flat);
+    return fx_v3_dot(d, n);
+}
+
+/* Every flat point lies in the plane through the centre, so the deflection
+ * is n . (x - centre): one dot product per node. */
+double fx_membrane_max_deflection(const fx_elem *e)
+{
+    const fx_membrane *m = M(e);
+    double n[3], c[3], mx = 0;
+    fx_membrane_normal_w(e, n);
+    fx_membrane_centre_w(e, c);
+    for (int q = 0; q < m->n; q++) {
+        if (m->fixed[q]) continue;
+        const double *x = m->x + 3 * q;
+        double a = fabs(n[0] * (x[0] - c[0]) + n[1] * (x[1] - c[1]) + n[2] * (x[2] - c[2]));
+        if (a > mx) mx = a;
+    }
+    return mx;
+}

@@ -1,0 +1,78 @@
+/* flex/membrane.h — a pretensioned lumped-mass membrane (or string) spanning a
+ * rigid frame body, with compliant contact against rigid bodies
+ * (physics.md §4–5, the sweeper of seed 001).
+ *
+ * Owns its nodes (contiguous arrays, not ODE bodies) and their contact state.
+ * Boundary nodes ride on the frame body (their mass belongs to the frame's ODE
+ * mass: fx_membrane_boundary_mass tells the scenario how much); interior nodes
+ * are integrated by the element in sub-steps. Forces reach ODE bodies one step
+ * late, as the exact impulse the nodes exchanged with them over the previous
+ * step (so momentum is exact). Never steps ODE and never moves a body. */
+#ifndef FX_MEMBRANE_H
+#define FX_MEMBRANE_H
+
+#include "contact.h"
+#include "world.h"
+
+#define FX_MEMBRANE_MAX_BODIES 4
+
+typedef struct fx_membrane_params {
+    int nx, ny;          /* nodes along u and v including the boundary (>= 3); ny = 1: a string along u */
+    double lx, ly;       /* m, span between boundary nodes along u and v (ly unused for a string) */
+    double sigma;        /* kg/m^2 areal density (string: kg/m) */
+    double tension;      /* N/m isotropic pretension (string: N) */
+    double et;           /* N/m in-plane stiffness E t (string: EA, N) */
+    double zeta;         /* damping ratio of the first transverse mode (stiffness-proportional) */
+    double node_radius;  /* m, radius of each node's contact sphere */
+    double depth_design; /* m, deepest node penetration the sub-step count must resolve */
+    int substeps;        /* per world step; 0: from the stiffest frequency (omega h_sub <= 1) */
+    double origin_g[3];  /* m, membrane centre in the frame's geometric frame */
+    double u_b[3], v_b[3]; /* in-plane unit axes, frame body axes; the normal is u x v */
+} fx_membrane_params;
+
+/* A field of accelerations on the nodes (relative gravity): a[3i] from x, v. */
+typedef void (*fx_membrane_accel_fn)(void *data, int n, const double *x_w, const double *v_w, double *a_w);
+
+/* Checks p (messages name membrane.* keys) and builds the flat membrane on frame. */
+fx_elem *fx_membrane_create(const fx_membrane_params *p, fx_body *frame, fx_err *err);
+/* Lets the nodes touch body (through its ODE geom) with contact model m. */
+int fx_membrane_add_contact(fx_elem *e, fx_body *body, const fx_contact_model *m, fx_err *err);
+void fx_membrane_set_accel(fx_elem *e, fx_membrane_accel_fn fn, void *data);
+
+/* Mass of the boundary nodes (kg) and their points in the frame's geometric
+ * frame, so the scenario can add them to the frame's rigid mass. */
+double fx_membrane_boundary_mass(const fx_elem *e);
+int fx_membrane_nnodes(const fx_elem *e);
+double fx_membrane_mass(const fx_elem *e);       /* kg, all nodes */
+int fx_membrane_substeps(const fx_elem *e);
+/* Lumped first transverse frequency of the grid (rad/s) and the continuum
+ * value (c/2) sqrt((1/a)^2 + (1/b)^2) 2 pi (string: (pi/l) sqrt(T/rho)). */
+double fx_membrane_omega1(const fx_elem *e, int continuum);
+const double *fx_membrane_x(const fx_elem *e);  /* node positions, world, 3 per node */
+const double *fx_membrane_v(const fx_elem *e);
+double *fx_membrane_x_mut(fx_elem *e);          /* for tests: set an initial shape */
+double *fx_membrane_v_mut(fx_elem *e);
+int fx_membrane_is_boundary(const fx_elem *e, int node);
+int fx_membrane_centre_node(const fx_elem *e);
+
+typedef struct fx_membrane_stats {
+    double f_contact[3]; /* N, mean contact force on the touched bodies over the last step (world) */
+    double f_frame[3];   /* N, mean force of the membrane on the frame over the last step */
+    double depth_max;    /* m, deepest penetration over the last step */
+    int ncontact;        /* nodes in contact at the end of the last step */
+} fx_membrane_stats;
+
+void fx_membrane_stats_get(const fx_elem *e, fx_membrane_stats *s);
+/* Contact impulse given to body so far (N s, world; the last step's share
+ * reaches it in the next apply); zero if not a contact body. */
+void fx_membrane_contact_impulse(const fx_elem *e, const fx_body *body, double J_w[3]);
+/* Displacement of node i along the frame's membrane normal from its flat
+ * position (m); max over all nodes of |that|. */
+double fx_membrane_deflection(const fx_elem *e, int node);
+double fx_membrane_max_deflection(const fx_elem *e);
+/* Unit normal of the membrane plane in the world (u x v). */
+void fx_membrane_normal_w(const fx_elem *e, double n_w[3]);
+/* Centre of the flat membrane in the world (frame point origin_g). */
+void fx_membrane_centre_w(const fx_elem *e, double c_w[3]);
+
+#endif

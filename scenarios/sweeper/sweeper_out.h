@@ -1,0 +1,26 @@
+/* scenarios/sweeper/sweeper_out.h — what flexode-sweeper records:
+ * timeseries.csv, events.csv, summary.json, run.cfg and the plots of issue 5
+ * (debris offset, contact force, deflection, thrust, fuel, perigee). */
+#ifndef FX_SWEEPER_OUT_H
+#define FX_SWEEPER_OUT_H
+
+#include "run.h"
+#include "series.h"
+#include "sweeper.h"
+
+typedef struct fx_sw_out {
+    const fx_sweeper *s;
+    const char *dir;
+    fx_series ts;
+    fx_events_file ev;
+    char names[2 * FX_SW_MAX_MODULES][24]; /* thrustI, fuelI */
+} fx_sw_out;
+
+int fx_sw_out_open(fx_sw_out *o, const fx_sweeper *s, const char *dir, fx_err *err);
+int fx_sw_out_sample(fx_sw_out *o, fx_run *r);
+/* summary.json with the results (and the run's status) and the plots. */
+int fx_sw_out_close(fx_sw_out *o, const fx_run *r, int run_rc, fx_err *err);
+/* The results as a JSON object (also used by the tests). */
+cJSON *fx_sw_summary(const fx_sweeper *s, const fx_run *r, int run_rc);
+
+#endif
