@@ -116,7 +116,7 @@ void fx_lumped_node(const fx_elem *e, int i, double pos_w[3], double vel_w[3]);
 /* Moves interior node i (1..segments-1); for initial conditions. */
 void fx_lumped_set_node(fx_elem *e, int i, const double pos_w[3], const double vel_w[3]);
 int fx_lumped_substeps(const fx_elem *e);  /* explicit sub-steps per world step (0: implicit) */
-int fx_lumped_scheme(const fx_elem *e);    /* FX_LUMPED_EXPLICIT or _IMPLICIT in use */
+int fx_lumped_scheme(const fx_elem *e);    /* FX_LUMPED_EXPLICIT or _IMPLICIT in use (AUTO before the first step) */
 
 /* The string-mode tether (physics.md §3): massless axial spring plus p->modes
  * transverse modes per plane normal to the chord. */
@@ -129,6 +129,8 @@ void fx_modal_tether_set(fx_elem *e, int n, const double tau_w[3], const double 
 /* Projects a transverse displacement eta(s) (world vector at s = x / l, s in [0, 1])
  * onto the modes (tau_n = int rho phi_n eta dx, Gauss-Legendre) and sets it, rates zero. */
 void fx_modal_tether_project(fx_elem *e, void (*eta)(double s, double out_w[3], void *ctx), void *ctx);
+/* Transverse displacement from the chord at s = x / l, world vector. */
+void fx_modal_tether_eta(const fx_elem *e, double s, double out_w[3]);
 /* Current angular frequency of mode n, rad/s: (n pi / l) sqrt(T / rho_s). */
 double fx_modal_tether_omega(const fx_elem *e, int n);
 

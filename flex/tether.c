@@ -118,6 +118,8 @@ fx_elem *fx_tether_create(const char *model, const fx_tether_params *p, fx_body 
 {
     if (!strcmp(model, "spring")) return fx_tether_spring_create(p, a, pa_g, b, pb_g, err);
     if (check_params(p, err)) return NULL;
+    if (!strcmp(model, "lumped")) return fx_tether_lumped_create(p, a, pa_g, b, pb_g, err);
+    if (!strcmp(model, "modal")) return fx_tether_modal_create(p, a, pa_g, b, pb_g, err);
     fx_errf(err, FX_EINPUT, "tether.model = %s: not available in this build", model);
     return NULL;
 }

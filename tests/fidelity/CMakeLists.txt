@@ -1,0 +1,7 @@
+# Tether oracles (physics.md §3): frequencies, conservation, slack, the
+# lumped -> spring limit and modal vs lumped agreement.
+set(FID_SPECTRUM ${PROJECT_SOURCE_DIR}/scenarios/fidelity/spectrum.c)
+fx_test(test_tether_freq SOURCES test_tether_freq.c LABEL physics)
+target_include_directories(test_tether_freq PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+fx_test(test_tether_conservation SOURCES test_tether_conservation.c LABEL physics)
+fx_test(test_tether_slack SOURCES test_tether_slack.c LABEL physics)

@@ -1,0 +1,117 @@
+/* tests/fidelity/test_tether_conservation.c — the lumped tether's mass in the
+ * momentum and energy audit (physics.md §3, with §2's conservation oracles):
+ * total linear momentum including the nodes obeys dP/dt = F to 1e-9
+ * relative; without damping or thrust the energy drifts < 1e-3 over 100 s. */
+#include "util.h"
+
+/* A spinning 3000 kg debris (tether at (1, 0, 0.3) off its centre) and a
+ * 500 kg tug with 20 N along x: physics.md §1's tow without panels, the chain
+ * bowed by 0.05 sin(pi x / l) m in z so its nodes carry momentum of their own. */
+static rig tow_rig(int N, int scheme, double F)
+{
+    fx_tether_params p = rig_params(N, 1);
+    p.scheme = scheme;
+    rig r;
+    fx_err err;
+    double pa[3] = {1, 0, 0.3}, pb[3] = {0, 0, 0};
+    r.w = fx_world_create(0.002);
+    r.a = rig_body(r.w, "debris", 3000, 0);
+    r.b = rig_body(r.w, "tug", 500, 51);
+    dBodySetPosition(r.b->id, 51, 0, 0.3);
+    dBodySetAngularVel(r.a->id, 0.05, 0, 0);
+    r.e = fx_tether_create("lumped", &p, r.a, pa, r.b, pb, &err);
+    fx_world_add_elem(r.w, r.e, &err);
+    r.t = (fx_tether *)r.e;
+    for (int i = 1; i < N; i++) {
+        double pos[3], v[3];
+        fx_lumped_node(r.e, i, pos, v);
+        pos[2] += 0.05 * sin(M_PI * i / N);
+        fx_lumped_set_node(r.e, i, pos, v);
+    }
+    fx_thruster th = {.body = r.b, .frame = FX_FRAME_WORLD, .force = {F, 0, 0}, .t_off = INFINITY};
+    fx_world_add_thruster(r.w, &th);
+    return r;
+}
+
+static void momentum(int N, int scheme)
+{
+    rig r = tow_rig(N, scheme, 20.0);
+    double P0[3], P[3], dmax = 0;
+    fx_world_momentum(r.w, P0);
+    while (r.w->t < 100.0 - 1e-9) {
+        fx_world_step(r.w);
+        fx_world_momentum(r.w, P);
+        double d[3] = {P[0] - P0[0] - 20.0 * r.w->t, P[1] - P0[1], P[2] - P0[2]};
+        double rel = fx_v3_norm(d) / (20.0 * r.w->t);
+        if (r.w->t > 1 && rel > dmax) dmax = rel;
+    }
+    char what[96];
+    snprintf(what, sizeof what, "%s N=%d: max |P - P0 - F t| / |F t|", scheme == FX_LUMPED_EXPLICIT ? "explicit" : "implicit", N);
+    /* physics.md §2-3: dP/dt = F to 1e-9 relative, nodes included */
+    CHECK_NEAR(dmax, 0, 1e-9, what);
+    rig_free(&r);
+}
+
+/* Least-squares slope of E(t). */
+static double slope(const double *t, const double *e, int n)
+{
+    double st = 0, se = 0, stt = 0, ste = 0;
+    for (int i = 0; i < n; i++) { st += t[i]; se += e[i]; stt += t[i] * t[i]; ste += t[i] * e[i]; }
+    return (n * ste - st * se) / (n * stt - st * st);
+}
+
+/* No thrust, no damping: debris and tug circle their common centre at
+ * W = 0.05 rad/s on the bowed tether (T = m_red W^2 l = 53.6 N), the tug
+ * 2 mm beyond that 3.4 mm stretch (it stays taut), the debris spinning: tension, orbit, spin and
+ * the chain's own waves exchange energy for 100 s. */
+static rig orbit_rig(int N)
+{
+    fx_tether_params p = rig_params(N, 1);
+    p.scheme = FX_LUMPED_EXPLICIT;
+    double W = 0.05, mr = 3000.0 * 500.0 / 3500.0, l = p.l0 + mr * W * W * p.l0 / p.ct + 0.002;
+    rig r = rig_make("lumped", &p, 3000, 500, l, 0.002);
+    dBodySetLinearVel(r.a->id, 0, -W * l * 500.0 / 3500.0, 0);
+    dBodySetLinearVel(r.b->id, 0, W * l * 3000.0 / 3500.0, 0);
+    dBodySetAngularVel(r.a->id, 0.05, 0, 0);
+    for (int i = 1; i < N; i++) {
+        double s = (double)i / N, pos[3] = {s * l, 0, 0.05 * sin(M_PI * s)};
+        double v[3] = {0, W * l * (s - 500.0 / 3500.0), 0}; /* the rigid rotation's velocity */
+        fx_lumped_set_node(r.e, i, pos, v);
+    }
+    return r;
+}
+
+static void energy(int N)
+{
+    rig r = orbit_rig(N);
+    int n = 5000, every = (int)(100.0 / r.w->h / n + 0.5);
+    double *t = malloc(n * sizeof *t), *e = malloc(n * sizeof *e), E0 = fx_world_energy(r.w), emax = 0;
+    for (int k = 0; k < n; k++) {
+        for (int j = 0; j < every; j++) fx_world_step(r.w);
+        t[k] = r.w->t;
+        e[k] = fx_world_energy(r.w);
+        if (fabs(e[k] - E0) > emax) emax = fabs(e[k] - E0);
+    }
+    CHECK(r.t->slack == 0, "the orbiting tether stays taut (nslack %d)", r.t->nslack);
+    char what[96];
+    snprintf(what, sizeof what, "explicit N=%d: energy trend over 100 s / E0", N);
+    /* physics.md §3 (issue 3): drift below 1e-3 of E0 over 100 s */
+    CHECK_NEAR(slope(t, e, n) * 100.0 / E0, 0, 1e-3, what);
+    snprintf(what, sizeof what, "explicit N=%d: max |E - E0| / E0", N);
+    /* and no excursion beyond that bound either: nothing pumps energy in */
+    CHECK_NEAR(emax / E0, 0, 1e-3, what);
+    free(t); free(e);
+    rig_free(&r);
+}
+
+int main(void)
+{
+    dInitODE2(0);
+    momentum(20, FX_LUMPED_EXPLICIT);
+    momentum(20, FX_LUMPED_IMPLICIT);
+    momentum(100, FX_LUMPED_IMPLICIT);
+    energy(20);
+    energy(50);
+    dCloseODE();
+    return fx_check_report();
+}
