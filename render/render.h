@@ -100,5 +100,7 @@ void fx_renderer_track(fx_renderer *r, const fx_world *w);
 int fx_renderer_draw(fx_renderer *r, const fx_world *w, const char *const *lines, int nlines, unsigned char *rgba,
                      fx_err *err);
 fx_render_timing fx_renderer_timing(const fx_renderer *r);
+/* The options in force (font path resolved). */
+const fx_render_opts *fx_renderer_opts(const fx_renderer *r);
 
 #endif

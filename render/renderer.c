@@ -165,6 +165,7 @@ void fx_renderer_track(fx_renderer *r, const fx_world *w)
 }
 
 fx_render_timing fx_renderer_timing(const fx_renderer *r) { return r->timing; }
+const fx_render_opts *fx_renderer_opts(const fx_renderer *r) { return &r->o; }
 
 /* Box filter aa x aa -> 1, reading the GL image bottom row first so the
  * output is top row first; alpha is opaque. */

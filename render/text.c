@@ -119,29 +119,30 @@ static void scale_bar(fx_renderer *r, unsigned char *img, int W, int H)
     rd_text(&r->font, img, W, H, x0, y0 - 10, s, WHITE);
 }
 
+/* Under the text line with baseline y: "tension 0 .. N" and its colour bar. */
 static void tension_legend(fx_renderer *r, unsigned char *img, int W, int H, int y)
 {
-    int bw = W / 5, bh = r->font.px / 2 + 2, x1 = W - r->font.px, x0 = x1 - bw;
+    const rd_font *f = &r->font;
+    int bw = W / 5, bh = f->px / 2 + 2, x1 = W - f->px, x0 = x1 - bw, yb = y + f->px / 3 + 2;
     char s[64];
+    snprintf(s, sizeof s, "tension 0 .. %g N", r->o.tension_scale);
+    rd_text(f, img, W, H, x1 - rd_text_width(f, s), y, s, WHITE);
     for (int x = x0; x < x1; x++) {
         float c[3];
         rd_tension_rgb((double)(x - x0) / (bw - 1), c);
         unsigned char u[3] = {(unsigned char)(255 * c[0]), (unsigned char)(255 * c[1]), (unsigned char)(255 * c[2])};
-        rd_fill(img, W, H, x, y, x + 1, y + bh, u, 255);
+        rd_fill(img, W, H, x, yb, x + 1, yb + bh, u, 255);
     }
-    snprintf(s, sizeof s, "tension 0 .. %g N", r->o.tension_scale);
-    rd_text(&r->font, img, W, H, x1 - rd_text_width(&r->font, s), y - 3, s, WHITE);
 }
 
 static void corner_text(fx_renderer *r, unsigned char *img, int W, int H)
 {
     const rd_font *f = &r->font;
-    int y = f->ascent + f->px / 2;
+    int y = f->ascent + f->px / 2; /* the baseline of the scenario's first line */
     char s[64];
     snprintf(s, sizeof s, "panel deflection x%g", r->o.deflection_scale);
     rd_text(f, img, W, H, W - f->px - rd_text_width(f, s), y, s, WHITE);
-    y += f->line;
-    if (isfinite(r->max_tension)) tension_legend(r, img, W, H, y + f->line / 2 + 2);
+    if (isfinite(r->max_tension)) tension_legend(r, img, W, H, y + f->line);
 }
 
 static void axes_letters(fx_renderer *r, unsigned char *img, int W, int H, int cx, int cy, int half)
