@@ -16,7 +16,7 @@
 #include "run.h"
 #include "tow.h"
 
-static double floor_run(double h, double T, double ct)
+__attribute__((noinline)) static double floor_run(double h, double T, double ct)
 {
     dWorldID w = dWorldCreate();
     dWorldSetGravity(w, 0, 0, 0);
