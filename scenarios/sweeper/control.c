@@ -135,9 +135,18 @@ static void phase_approach(fx_sweeper *s, const sense *m)
     }
 }
 
+/* Sensed dv along the push direction (what an accelerometer on the debris
+ * integrates): the capture's share counts towards the de-orbit too. */
+static void sense_dv(fx_sweeper *s, const sense *m, const double dir[3])
+{
+    s->c.dv_sensed += fx_v3_dot(m->st.f_contact, dir) * s->w->h / s->debris_mass;
+}
+
 static void phase_capture(fx_sweeper *s, const sense *m)
 {
-    double t = s->w->t;
+    double t = s->w->t, push[3];
+    fx_v3_scale(push, m->n_w, -1);
+    sense_dv(s, m, push);
     if (!held(s, m)) return;
     int calm = m->touching && m->vrel < s->cp.v_tol && m->lat < s->cp.r_tol;
     if (!calm) s->c.t_settle = -1;
@@ -165,9 +174,9 @@ static void phase_burn(fx_sweeper *s, const sense *m)
 {
     if (!held(s, m)) return;
     retrograde(s, s->c.s_dir);
-    s->c.dv_burn += fx_v3_dot(m->st.f_contact, s->c.s_dir) * s->w->h / s->debris_mass;
-    if (s->c.dv_burn + kick_estimate(s, m) >= s->cp.dv_target) {
-        fx_world_event(s->w, "burn_end", "dv=%.6g kick_estimate=%.4g", s->c.dv_burn, kick_estimate(s, m));
+    sense_dv(s, m, s->c.s_dir);
+    if (s->c.dv_sensed + kick_estimate(s, m) >= s->cp.dv_target) {
+        fx_world_event(s->w, "burn_end", "dv=%.6g kick_estimate=%.4g", s->c.dv_sensed, kick_estimate(s, m));
         enter(s, FX_PH_DEPARTURE);
     } else if (s->w->t - s->c.t_phase > s->cp.t_burn) {
         fail(s, "burn_timeout", m);

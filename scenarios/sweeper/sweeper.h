@@ -52,7 +52,7 @@ typedef struct fx_sw_ctrl {
     double t_settle;      /* s, start of the current calm stretch (capture), -1 if none */
     double t_nocontact;   /* s, start of the current contact gap, -1 if touching */
     int captured, released;
-    double dv_burn;       /* m/s, sensed dv along the burn direction since the burn began */
+    double dv_sensed;     /* m/s, sensed dv along the push direction since first contact */
     double s_dir[3];      /* burn direction (unit, LVLH) */
     double t_contact0, t_contact1; /* s, first contact and release */
     double v_sep;         /* m/s, separation speed at release */

@@ -53,7 +53,7 @@ static int frame_cb(fx_run *r, void *data)
     char l0[96], l1[96], l2[96];
     snprintf(l0, sizeof l0, "t = %7.2f s   %s   phase: %s", r->w->t, fx_cfg_s(&a->cfg, "model"), fx_sw_phase_name(s->c.phase));
     snprintf(l1, sizeof l1, "contact %7.1f N   deflection %5.3f m   dv %7.2f / %.2f m/s", fx_v3_norm(st.f_contact),
-             fx_membrane_max_deflection(s->membrane), s->c.dv_burn, s->cp.dv_target);
+             fx_membrane_max_deflection(s->membrane), s->c.dv_sensed, s->cp.dv_target);
     snprintf(l2, sizeof l2, "perigee %7.1f km", fx_sw_perigee(s) / 1e3);
     const char *lines[3] = {l0, l1, l2};
     fx_err err;
@@ -83,7 +83,7 @@ static void report(const app *a)
 {
     const fx_sweeper *s = &a->sw;
     fprintf(stderr, "flexode-sweeper: %s; dv %.3f m/s of %.3f, perigee %.1f -> %.1f km; wrote %s/\n", s->c.verdict,
-            s->c.dv_burn, s->cp.dv_target, s->perigee0 / 1e3, fx_sw_perigee(s) / 1e3, a->cli.out);
+            s->c.dv_sensed, s->cp.dv_target, s->perigee0 / 1e3, fx_sw_perigee(s) / 1e3, a->cli.out);
 }
 
 int main(int argc, char **argv)

@@ -21,7 +21,7 @@ const fx_param_def fx_sw_keys[] = {
     {"orbit.gravity", FX_T_STRING, "hcw", 0, 0, 0, "hcw|nonlinear|none", "", "relative gravity in the LVLH frame"},
     {"orbit.perigee_target", FX_T_DOUBLE, "200e3", FX_P_POS, 0, 0, NULL, "m", "debris perigee altitude to reach (sets burn.dv when 0)"},
     {"frame.side", FX_T_DOUBLE, "10", FX_P_POS, 0, 0, NULL, "m", "square frame side (membrane span)"},
-    {"frame.mass", FX_T_DOUBLE, "100", FX_P_POS, 0, 0, NULL, "kg", "frame mass (four bars; 2d: one bar gets a quarter)"},
+    {"frame.mass", FX_T_DOUBLE, "100", FX_P_POS, 0, 0, NULL, "kg", "frame mass (four bars; 2d: two posts of a quarter each)"},
     {"frame.bar", FX_T_DOUBLE, "0.2", FX_P_POS, 0, 0, NULL, "m", "bar cross-section side"},
     {"module.dry_mass", FX_T_DOUBLE, "200", FX_P_POS, 0, 0, NULL, "kg", "module mass without fuel"},
     {"module.fuel", FX_T_DOUBLE, "50", FX_P_NONNEG, 0, 0, NULL, "kg", "fuel per module"},
@@ -149,7 +149,10 @@ static void layout_parts(fx_sweeper *s, double m_boundary)
         add_part(s, mb, 0, 0, -0.5 * L, L, bar, bar);
         add_part(s, mb, 0, 0, 0.5 * L, L, bar, bar);
     } else {
-        add_part(s, 0.25 * mf + m_boundary, 0, 0, 0, L, bar, bar);
+        /* the section cuts the two bars along z: two posts at the string's ends */
+        double mb = 0.25 * mf + 0.5 * m_boundary;
+        add_part(s, mb, -0.5 * L, 0, 0, bar, bar, bar);
+        add_part(s, mb, 0.5 * L, 0, 0, bar, bar, bar);
     }
     s->nbars = s->nparts;
     for (int i = 0; i < s->nmod; i++) {

@@ -57,7 +57,7 @@ int fx_sw_out_sample(fx_sw_out *o, fx_run *r)
     row[n++] = fx_membrane_max_deflection(s->membrane);
     for (int i = 0; i < s->nmod; i++) row[n++] = fx_v3_norm(s->thr[i]->f_w);
     for (int i = 0; i < s->nmod; i++) row[n++] = s->fuel[i];
-    row[n++] = s->c.dv_burn;
+    row[n++] = s->c.dv_sensed;
     row[n++] = fx_sw_perigee(s) / 1e3;
     double og[3] = {0, 0, 0}, c[3];
     fx_body_point_w(s->stack, og, c);
@@ -113,7 +113,7 @@ cJSON *fx_sw_summary(const fx_sweeper *s, const fx_run *r, int run_rc)
     cJSON_AddNumberToObject(o, "dv_target", s->cp.dv_target);
     cJSON_AddNumberToObject(o, "dv_delivered", dv);
     cJSON_AddNumberToObject(o, "dv_delivered_norm", fx_v3_norm(J) / s->debris_mass);
-    cJSON_AddNumberToObject(o, "dv_burn", s->c.dv_burn);
+    cJSON_AddNumberToObject(o, "dv_sensed", s->c.dv_sensed);
     fx_json_num(o, "dv_error_rel", (dv - s->cp.dv_target) / s->cp.dv_target);
     cJSON_AddNumberToObject(o, "perigee_before_km", s->perigee0 / 1e3);
     cJSON_AddNumberToObject(o, "perigee_after_km", fx_sw_perigee(s) / 1e3);

@@ -1,2 +1,13 @@
 # tests/sweeper/: the sweeper's oracles (physics.md §4–5) and its CLI contract.
 fx_test(test_sw_contact SOURCES test_contact.c LABEL physics)
+fx_test(test_sw_membrane SOURCES test_membrane.c LABEL physics)
+fx_test(test_sw_orbit SOURCES test_orbit.c LABEL physics)
+target_link_libraries(test_sw_orbit PRIVATE fx_sweeper)
+fx_test(test_sw_conservation SOURCES test_sweeper.c LABEL physics ARGS conservation)
+target_link_libraries(test_sw_conservation PRIVATE fx_sweeper)
+add_test(NAME test_sw_default COMMAND test_sw_conservation default)
+set_tests_properties(test_sw_default PROPERTIES LABELS physics TIMEOUT 300)
+add_test(NAME test_sw_2d COMMAND test_sw_conservation 2d)
+set_tests_properties(test_sw_2d PROPERTIES LABELS physics TIMEOUT 300)
+add_test(NAME test_sw_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:flexode-sweeper>)
+set_tests_properties(test_sw_cli PROPERTIES LABELS cli TIMEOUT 120)

@@ -8,20 +8,25 @@
 
 /* A node of mass m dropped on the plane z = 0 (normal +z) at v0 with the
  * implicit node update the membrane uses; returns e and the duration. */
+static double impulse_err; /* |int f dt - m dv| / (m v0), worst over the drops */
+
 static void drop(const fx_contact_model *cm, double m, double v0, double h, double *e, double *tc)
 {
     const double n[3] = {0, 0, 1}, vs[3] = {0, 0, 0};
-    double z = 0, v[3] = {0, 0, -v0}, f[3], chi = 0, t = 0, t_on = -1;
+    double z = 0, v[3] = {0, 0, -v0}, f[3], chi = 0, t = 0, t_on = -1, J = 0;
     int touch = 0;
     for (long k = 0; k < 100000000; k++) {
         double d = -z; /* node radius 0: the node's centre is the contact point */
         if (d > 0) {
             if (!touch) { chi = fx_contact_chi(cm, -v[2]); touch = 1; t_on = t - h * (d / (h * v0)); }
             fx_contact_node_update(cm, m, h, d, chi, n, vs, v, f);
+            J += h * f[2];
         } else if (touch) {
             /* left the plane during the last step: interpolate the crossing */
             *tc = t - z / v[2] - t_on;
             *e = v[2] / v0;
+            double err = fabs(J - m * (v[2] + v0)) / (m * v0);
+            if (err > impulse_err) impulse_err = err;
             return;
         }
         z += h * v[2];
@@ -88,6 +93,9 @@ static void test_restitution(void)
             CHECK_NEAR(e, tab[j][i], 0.01 * tab[j][i], what);
         }
     }
+    /* the force the node reports (what the other body receives) is its own
+     * momentum change: the debris's dv = int F dt / m rests on this */
+    CHECK_NEAR(impulse_err, 0, 1e-9, "node impulse vs momentum change, relative");
 }
 
 /* A point mass resting on z = 0 under gravity tilted by theta along x. */
