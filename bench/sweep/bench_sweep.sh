@@ -16,6 +16,7 @@ SWEEP=$B/bin/flexode-sweep
 TOW=$B/bin/flexode-tow
 FAKE=$B/tests/sweep/sweep_fake_scenario
 REPS=${REPS:-3}
+PARTS=${PARTS:-map,overhead} # which parts to run
 W=$(mktemp -d /tmp/bench-sweep.XXXXXX)
 trap 'rm -rf "$W"' EXIT
 now() { date +%s.%N; }
@@ -32,7 +33,7 @@ grid = ( { key = "tether.ct"; scale = "log"; from = 300.0; to = 10000.0; n = 12;
 collect = ["max_abs_q"];
 CFG
 n=24
-for j in 1 2; do
+for j in $(case $PARTS in *map*) echo 1 2;; esac); do
   ts=()
   for r in $(seq $REPS); do
     t=$(now); "$SWEEP" $W/map.cfg --out $W/map$j.$r --jobs $j --quiet; ts+=($(since $t))
@@ -41,12 +42,12 @@ for j in 1 2; do
   eval "t$j=$s"
   echo "tow map, $n points, --jobs $j: $s s, $(awk -v n=$n -v s=$s 'BEGIN { printf "%.1f", 60 * n / s }') points/min"
 done
-echo "speed-up jobs 2 / jobs 1: $(awk -v a=$t1 -v b=$t2 'BEGIN { printf "%.2f", a / b }') (on $(nproc) cores)"
+[ -n "${t2:-}" ] && echo "speed-up jobs 2 / jobs 1: $(awk -v a=$t1 -v b=$t2 'BEGIN { printf "%.2f", a / b }') (on $(nproc) cores)"
 
-# overhead: SCENARIO NPOINTS DURATION NAME — the sweep (--jobs 1, --no-check, incl.
+# overhead: SCENARIO NPOINTS DURATION NAME KEY OUTPUT ID — the sweep (--jobs 1, --no-check, incl.
 # collect + plots) against a bash loop running the same commands directly
 overhead() {
-  local exe=$1 np=$2 dur=$3 name=$4 sw=() al=()
+  local exe=$1 np=$2 dur=$3 name=$4 id=$7 sw=() al=()
   cat > $W/o.cfg <<CFG
 scenario = "$exe";
 duration = $dur;
@@ -54,18 +55,24 @@ grid = ( { key = "$5"; scale = "linear"; from = 1.0; to = 2.0; n = $np; } );
 collect = ["$6"];
 CFG
   for r in $(seq $REPS); do
-    t=$(now); "$SWEEP" $W/o.cfg --out $W/o$name$r --jobs 1 --quiet --no-check; sw+=($(since $t))
-    mkdir -p $W/a$name$r
+    t=$(now); "$SWEEP" $W/o.cfg --out $W/o$id$r --jobs 1 --quiet --no-check; sw+=($(since $t))
+    mkdir -p $W/a$id$r
     t=$(now)
-    for v in $(awk -F, 'NR > 1 { print $2 }' $W/o${name}1/points.csv); do
-      "$exe" --duration $dur --set $5=$v --out $W/a$name$r --quiet > /dev/null 2>&1
+    for v in $(awk -F, 'NR > 1 { print $2 }' $W/o${id}1/points.csv); do
+      "$exe" --duration $dur --set $5=$v --out $W/a$id$r --quiet > /dev/null 2>&1
     done
     al+=($(since $t))
   done
   local s a
   s=$(min "${sw[@]}"); a=$(min "${al[@]}")
+  # time outside the scenario processes, by the sweep's own clocks: (wall - sum of point wall_s) / n
+  local inside
+  inside=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "wall_s") w = i; next } { t += $w } END { print t }' \
+    $W/o${id}1/points.csv)
   echo "$name, $np points: alone $a s ($(awk -v a=$a -v n=$np 'BEGIN { printf "%.1f", 1000 * a / n }') ms each), sweep $s s:" \
-       "overhead $(awk -v s=$s -v a=$a -v n=$np 'BEGIN { printf "%.1f", 1000 * (s - a) / n }') ms/point (goal < 20)"
+       "vs alone $(awk -v s=$s -v a=$a -v n=$np 'BEGIN { printf "%+.1f", 1000 * (s - a) / n }') ms/point;" \
+       "outside the scenario $(awk -v s=${sw[0]} -v i=$inside -v n=$np 'BEGIN { printf "%.1f", 1000 * (s - i) / n }') ms/point (goal < 20)"
 }
-[ -x "$FAKE" ] && overhead "$FAKE" 200 1.0 "fake scenario (machinery only)" x f
-overhead "$TOW" 40 0.01 "tow, 0.01 s simulated" tether.ct max_abs_q
+case $PARTS in *overhead*) ;; *) exit 0;; esac
+[ -x "$FAKE" ] && overhead "$FAKE" 200 1.0 "fake scenario (machinery only)" x f fake
+overhead "$TOW" 40 0.01 "tow, 0.01 s simulated" tether.ct max_abs_q tow
