@@ -203,6 +203,9 @@ int sw_point_run_once(const sw_plan *p, int i, const char *pdir, char *const *ex
     return FX_OK;
 }
 
+/* s: how long an interrupted sweep waits for its points to obey SIGTERM */
+#define SW_KILL_GRACE 5.0
+
 typedef struct slot {
     pid_t pid;
     int index;
@@ -215,7 +218,7 @@ typedef struct runner {
     const sw_run_opts *o;
     slot *slots;
     int running, done, failed, todo;
-    double t0, last_print;
+    double t0, last_print, t_int; /* t_int: when interrupted */
     int interrupted; /* the signal that stopped us, or 0 */
 } runner;
 
@@ -308,11 +311,13 @@ static int run_loop(runner *r, const sigset_t *set, const sigset_t *old, fx_err 
         if (sig == SIGINT || sig == SIGTERM || sig == SIGHUP) {
             if (!r->o->quiet && !r->interrupted)
                 fprintf(stderr, "flexode-sweep: interrupted (%s); stopping %d running points\n", strsignal(sig), r->running);
+            if (!r->interrupted) r->t_int = sw_now();
             r->interrupted = sig;
             stop_children(r, SIGTERM);
         }
+        if (r->interrupted && sw_now() - r->t_int > SW_KILL_GRACE) stop_children(r, SIGKILL);
         rc = reap(r, err);
-        if (sig < 0 && errno == EAGAIN) progress(r, 0);
+        if (sig < 0 && errno == EAGAIN && !r->interrupted) progress(r, 0);
     }
     if (rc) { /* our own failure: do not leave orphans running */
         stop_children(r, SIGTERM);

@@ -92,7 +92,7 @@ static int plot_map(const sw_spec *s, const sw_table *t, const char *path, const
     axis_xy ax = {0}, ay = {0};
     int nx = s->axes[0].n, ny = s->axes[1].n, two = s->fail_if[0] && s->nmc == 0, rc;
     double *zo = calloc((size_t)nx * ny, sizeof *zo), *zf = calloc((size_t)nx * ny, sizeof *zf), level = NAN;
-    fx_plot *pl = fx_plot_new(two || s->nmc ? 1400 : 800, 640, 1, two ? 2 : 1);
+    fx_plot *pl = fx_plot_new(two ? 1400 : 800, 640, 1, two ? 2 : 1);
     if (!zo || !zf || !pl || (rc = axis_coords(&s->axes[0], &ax, 1)) || (rc = axis_coords(&s->axes[1], &ay, 1))) {
         rc = FX_ENOMEM;
         goto out;
