@@ -32,6 +32,14 @@ grid = ( { key = "tether.ct"; scale = "log"; from = 300.0; to = 10000.0; n = 12;
          { key = "panel.ej"; values = [1000.0, 2000.0]; } );
 collect = ["max_abs_q"];
 CFG
+# the machine's own ceiling now: one CPU-bound loop vs two at once (1.0 = no gain)
+spin() { awk 'BEGIN { for (i = 0; i < 3e7; i++) s += i; print s > "/dev/null" }'; }
+calibrate() {
+  local t a b
+  t=$(now); spin; a=$(since $t)
+  t=$(now); spin & spin; wait; b=$(since $t)
+  awk -v a=$a -v b=$b 'BEGIN { printf "%.2f", 2 * a / b }'
+}
 n=24
 for j in $(case $PARTS in *map*) echo 1 2;; esac); do
   ts=()
@@ -40,9 +48,16 @@ for j in $(case $PARTS in *map*) echo 1 2;; esac); do
   done
   s=$(min "${ts[@]}")
   eval "t$j=$s"
-  echo "tow map, $n points, --jobs $j: $s s, $(awk -v n=$n -v s=$s 'BEGIN { printf "%.1f", 60 * n / s }') points/min"
+  # slot occupancy: the points' own wall time over jobs x the sweep's (1 = never idle)
+  busy=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "wall_s") w = i; next } { t += $w } END { print t }' \
+    $W/map$j.1/points.csv)
+  echo "tow map, $n points, --jobs $j: $s s, $(awk -v n=$n -v s=$s 'BEGIN { printf "%.1f", 60 * n / s }') points/min," \
+       "slots busy $(awk -v b=$busy -v j=$j -v s=${ts[0]} 'BEGIN { printf "%.0f", 100 * b / (j * s) }') %"
 done
-[ -n "${t2:-}" ] && echo "speed-up jobs 2 / jobs 1: $(awk -v a=$t1 -v b=$t2 'BEGIN { printf "%.2f", a / b }') (on $(nproc) cores)"
+if [ -n "${t2:-}" ]; then
+  echo "speed-up jobs 2 / jobs 1: $(awk -v a=$t1 -v b=$t2 'BEGIN { printf "%.2f", a / b }') (on $(nproc) cores;" \
+       "two CPU-bound loops get $(calibrate) on this machine now)"
+fi
 
 # overhead: SCENARIO NPOINTS DURATION NAME KEY OUTPUT ID — the sweep (--jobs 1, --no-check, incl.
 # collect + plots) against a bash loop running the same commands directly
