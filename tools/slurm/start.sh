@@ -6,10 +6,14 @@
 # pid files. Run as root. Prints the line to source for the clients:
 #   export SLURM_CONF=DIR/slurm.conf
 # Stop it with tools/slurm/stop.sh DIR. Ports: $FLEXODE_SLURM_PORT (default
-# 16817) for slurmctld and the next one for slurmd, on this host only.
+# 16817) for slurmctld and the next one for slurmd, on this host only, moved up
+# by 2 until both are free.
 set -euo pipefail
 D=$(realpath -m "${1:?usage: start.sh DIR}")
 PORT=${FLEXODE_SLURM_PORT:-16817}
+# the first pair of free ports from there (a stale cluster may hold the default)
+in_use() { (exec 3<> /dev/tcp/127.0.0.1/$1) 2> /dev/null; }
+while in_use $PORT || in_use $((PORT + 1)); do PORT=$((PORT + 2)); done
 NODE=$(hostname -s)
 CPUS=$(nproc)
 for b in munged slurmctld slurmd sbatch sinfo; do
