@@ -48,12 +48,15 @@ typedef struct fx_membrane {
     int ncb;
     int n, nl, nb, nsub;
     double dx, dy, mnode, mboundary, omega1;
-    double *x, *v, *f, *a, *p0;   /* 3n each: position, velocity, force, accel, flat point (geometric frame) */
+    double *x, *v, *f, *a, *p0;   /* 3n each: position, velocity, force, relative-gravity acceleration (this step; 0 on the boundary), flat point (geometric frame) */
     double *br0;                   /* 3nb: boundary offsets from the frame CoM at step start, world */
+    double *brr;                   /* 3nb: the same offsets at the current sub-step */
+    double *bw0, *bww;             /* 3nb: w x br0 and w x (w x br0), per step */
     int *bidx;                     /* nb boundary node indices */
     unsigned char *fixed;
     int *li, *lj;                  /* links */
     double *lk, *ll0, *lc;
+    double *fl;                    /* 3 per link: its force on the first node (scratch) */
     signed char *plane;            /* contact body per node, -1: none */
     unsigned char *touch;
     double *sb, *nb_, *chi, *depth;/* plane point and normal in body axes (from CoM), chi, last depth */
@@ -61,6 +64,7 @@ typedef struct fx_membrane {
     double margin;
     fx_membrane_accel_fn accel;
     void *accel_data;
+    double vsum;                   /* sum of the interior velocities (finiteness check) */
     fx_membrane_stats st;
 } fx_membrane;
 
@@ -132,11 +136,12 @@ static int alloc_arrays(fx_membrane *m, size_t nl)
     m->nb_ = calloc(3 * n, sizeof *m->nb_); m->chi = calloc(n, sizeof *m->chi);
     m->depth = calloc(n, sizeof *m->depth); m->fixed = calloc(n, 1);
     m->plane = malloc(n); m->touch = calloc(n, 1);
-    m->bidx = calloc(n, sizeof *m->bidx); m->br0 = calloc(3 * n, sizeof *m->br0);
+    m->bidx = calloc(n, sizeof *m->bidx); m->br0 = calloc(3 * n, sizeof *m->br0); m->brr = calloc(3 * n, sizeof *m->brr);
+    m->bw0 = calloc(3 * n, sizeof *m->bw0); m->bww = calloc(3 * n, sizeof *m->bww);
     m->li = calloc(nl, sizeof *m->li); m->lj = calloc(nl, sizeof *m->lj);
-    m->lk = calloc(nl, sizeof *m->lk); m->ll0 = calloc(nl, sizeof *m->ll0); m->lc = calloc(nl, sizeof *m->lc);
+    m->lk = calloc(nl, sizeof *m->lk); m->fl = calloc(3 * nl, sizeof *m->fl); m->ll0 = calloc(nl, sizeof *m->ll0); m->lc = calloc(nl, sizeof *m->lc);
     if (!m->x || !m->v || !m->f || !m->a || !m->p0 || !m->sb || !m->nb_ || !m->chi || !m->depth || !m->fixed ||
-        !m->plane || !m->touch || !m->bidx || !m->br0 || !m->li || !m->lj || !m->lk || !m->ll0 || !m->lc)
+        !m->plane || !m->touch || !m->bidx || !m->br0 || !m->brr || !m->bw0 || !m->bww || !m->li || !m->lj || !m->fl || !m->lk || !m->ll0 || !m->lc)
         return FX_ENOMEM;
     memset(m->plane, -1, n);
     return FX_OK;
@@ -203,7 +208,7 @@ static void membrane_destroy(fx_elem *e)
     fx_membrane *m = (fx_membrane *)e;
     free(m->x); free(m->v); free(m->f); free(m->a); free(m->p0); free(m->sb); free(m->nb_);
     free(m->chi); free(m->depth); free(m->fixed); free(m->plane); free(m->touch); free(m->bidx);
-    free(m->br0); free(m->li); free(m->lj); free(m->lk); free(m->ll0); free(m->lc);
+    free(m->br0); free(m->brr); free(m->bw0); free(m->bww); free(m->li); free(m->lj); free(m->lk); free(m->fl); free(m->ll0); free(m->lc);
     if (m->probe) dGeomDestroy(m->probe);
 }
 
@@ -266,8 +271,9 @@ void fx_membrane_set_accel(fx_elem *e, fx_membrane_accel_fn fn, void *data)
     m->accel_data = data;
 }
 
-/* Sub-steps so that omega h_sub <= 1 for the stiffest of: the in-plane chain
- * 2 sqrt(k/m), and each contact at the design depth sqrt(1.5 k d^0.5 / m). */
+/* Sub-steps so that omega h_sub <= 1.25 for the stiffest of: the in-plane
+ * chain 2 sqrt(k/m), and each contact at the design depth
+ * sqrt(1.5 k d^0.5 / m). Symplectic Euler is stable to omega h = 2. */
 static int substeps_for(const fx_membrane *m, double h)
 {
     if (m->p.substeps > 0) return m->p.substeps;
@@ -278,7 +284,7 @@ static int substeps_for(const fx_membrane *m, double h)
         double wc2 = 1.5 * m->cb[c].m.p.k * sqrt(m->p.depth_design) / m->mnode;
         if (wc2 > w2) w2 = wc2;
     }
-    int n = (int)ceil(h * sqrt(w2));
+    int n = (int)ceil(h * sqrt(w2) / 1.25);
     return n < 1 ? 1 : n;
 }
 
@@ -334,39 +340,67 @@ static int membrane_apply(fx_elem *e, fx_world *w)
     return FX_OK;
 }
 
+/* Two passes: per-link forces (independent, no aliasing), then the scatter. */
 static void link_forces(fx_membrane *m)
 {
-    double *x = m->x, *v = m->v, *f = m->f;
-    for (int q = 0; q < m->nl; q++) {
-        int i = 3 * m->li[q], j = 3 * m->lj[q];
+    const double *restrict x = m->x, *restrict v = m->v, *restrict lk = m->lk, *restrict l0 = m->ll0, *restrict lc = m->lc;
+    const int *restrict li = m->li, *restrict lj = m->lj;
+    double *restrict fl = m->fl, *restrict f = m->f;
+    int nl = m->nl;
+    for (int q = 0; q < nl; q++) {
+        int i = 3 * li[q], j = 3 * lj[q];
         double d0 = x[j] - x[i], d1 = x[j + 1] - x[i + 1], d2 = x[j + 2] - x[i + 2];
         double l = sqrt(d0 * d0 + d1 * d1 + d2 * d2);
-        double T = m->lk[q] * (l - m->ll0[q]);
-        double s = T > 0 ? T / l : 0.0, c = m->lc[q]; /* tension only: a membrane wrinkles */
-        double f0 = s * d0 + c * (v[j] - v[i]), f1 = s * d1 + c * (v[j + 1] - v[i + 1]), f2 = s * d2 + c * (v[j + 2] - v[i + 2]);
-        f[i] += f0; f[i + 1] += f1; f[i + 2] += f2;
-        f[j] -= f0; f[j + 1] -= f1; f[j + 2] -= f2;
+        double s = lk[q] * (1.0 - l0[q] / l), c = lc[q];
+        s = s > 0 ? s : 0.0; /* tension only: a membrane wrinkles */
+        fl[3 * q] = s * d0 + c * (v[j] - v[i]);
+        fl[3 * q + 1] = s * d1 + c * (v[j + 1] - v[i + 1]);
+        fl[3 * q + 2] = s * d2 + c * (v[j + 2] - v[i + 2]);
+    }
+    for (int q = 0; q < nl; q++) {
+        int i = 3 * li[q], j = 3 * lj[q];
+        f[i] += fl[3 * q]; f[i + 1] += fl[3 * q + 1]; f[i + 2] += fl[3 * q + 2];
+        f[j] -= fl[3 * q]; f[j + 1] -= fl[3 * q + 1]; f[j + 2] -= fl[3 * q + 2];
     }
 }
 
+/* ride() for every boundary node, with the cross products done once per
+ * step (read_boundary): r = r0 + tau w x r0, v = v + w x r. */
 static void ride_boundary(fx_membrane *m, double tau)
 {
+    const cbody *c = &m->fr;
     for (int b = 0; b < m->nb; b++) {
-        int q = m->bidx[b];
-        double r[3];
-        ride(&m->fr, m->br0 + 3 * b, tau, m->x + 3 * q, r, m->v + 3 * q);
+        double *x = m->x + 3 * m->bidx[b], *v = m->v + 3 * m->bidx[b], *r = m->brr + 3 * b;
+        const double *r0 = m->br0 + 3 * b, *w0 = m->bw0 + 3 * b, *ww = m->bww + 3 * b;
+        for (int k = 0; k < 3; k++) {
+            r[k] = r0[k] + tau * w0[k];
+            x[k] = c->x0[k] + tau * c->v[k] + r[k];
+            v[k] = c->v[k] + w0[k] + tau * ww[k];
+        }
     }
 }
 
-static void frame_reaction(fx_membrane *m, double tau, double hs)
+static void read_boundary(fx_membrane *m)
 {
     for (int b = 0; b < m->nb; b++) {
-        int q = m->bidx[b];
-        double r[3], xq[3], vq[3], J[3];
-        ride(&m->fr, m->br0 + 3 * b, tau, xq, r, vq);
-        fx_v3_scale(J, m->f + 3 * q, hs);
-        add_impulse(&m->fr, r, J);
+        fx_v3_cross(m->bw0 + 3 * b, m->fr.w, m->br0 + 3 * b);
+        fx_v3_cross(m->bww + 3 * b, m->fr.w, m->bw0 + 3 * b);
     }
+}
+
+/* The frame holds the boundary nodes: it takes the link forces on them. */
+static void frame_reaction(fx_membrane *m, double hs)
+{
+    double F[3] = {0, 0, 0}, T[3] = {0, 0, 0};
+    for (int b = 0; b < m->nb; b++) {
+        const double *f = m->f + 3 * m->bidx[b], *r = m->brr + 3 * b;
+        F[0] += f[0]; F[1] += f[1]; F[2] += f[2];
+        T[0] += r[1] * f[2] - r[2] * f[1];
+        T[1] += r[2] * f[0] - r[0] * f[2];
+        T[2] += r[0] * f[1] - r[1] * f[0];
+    }
+    fx_v3_axpy(m->fr.J, hs, F);
+    fx_v3_axpy(m->fr.L, hs, T);
 }
 
 /* Node q in contact with its plane at tau: implicit contact update of v. */
@@ -398,26 +432,31 @@ static void contact_node(fx_membrane *m, int q, double tau, double hs, const dou
     fx_v3_axpy(cb->Jc, 1.0, J);
 }
 
-static void substep(fx_membrane *m, double tau, double hs)
+/* The relative-gravity field (1e-6 of the membrane's own forces) is
+ * evaluated once per world step, at its first sub-step. */
+static void substep(fx_membrane *m, int k, double tau, double hs)
 {
     int n = m->n;
     ride_boundary(m, tau);
+    /* boundary nodes' mass is the frame's: the frame's own field moves them,
+     * so only interior nodes use a */
+    if (m->accel && k == 0) m->accel(m->accel_data, n, m->x, m->v, m->a);
     memset(m->f, 0, 3 * (size_t)n * sizeof *m->f);
-    if (m->accel) {
-        m->accel(m->accel_data, n, m->x, m->v, m->a);
-        /* boundary nodes' mass is the frame's: the frame's own field moves them */
-        for (int k = 0; k < 3 * n; k++) m->f[k] = m->fixed[k / 3] ? 0.0 : m->mnode * m->a[k];
-    }
     link_forces(m);
-    frame_reaction(m, tau, hs);
-    double hm = hs / m->mnode;
+    frame_reaction(m, hs);
+    double hm = hs / m->mnode, sum = 0;
+    const double *a = m->a;
     for (int q = 0; q < n; q++) {
         if (m->fixed[q]) continue;
         double *x = m->x + 3 * q, *v = m->v + 3 * q, *f = m->f + 3 * q, vold[3] = {v[0], v[1], v[2]};
-        v[0] += hm * f[0]; v[1] += hm * f[1]; v[2] += hm * f[2];
+        v[0] += hm * f[0] + hs * a[3 * q];
+        v[1] += hm * f[1] + hs * a[3 * q + 1];
+        v[2] += hm * f[2] + hs * a[3 * q + 2];
         if (m->plane[q] >= 0) contact_node(m, q, tau, hs, vold);
         x[0] += hs * v[0]; x[1] += hs * v[1]; x[2] += hs * v[2];
+        sum += v[0] + v[1] + v[2]; /* a NaN or inf anywhere shows in the sum */
     }
+    m->vsum = sum;
 }
 
 static void finish_body(cbody *c, double h, double f_out[3])
@@ -433,10 +472,11 @@ static int membrane_advance(fx_elem *e, fx_world *w, double h)
 {
     fx_membrane *m = (fx_membrane *)e;
     read_vel(&m->fr);
+    read_boundary(m);
     for (int c = 0; c < m->ncb; c++) read_vel(&m->cb[c]);
     double hs = h / m->nsub;
     m->st.depth_max = 0;
-    for (int k = 0; k < m->nsub; k++) substep(m, k * hs, hs);
+    for (int k = 0; k < m->nsub; k++) substep(m, k, k * hs, hs);
     ride_boundary(m, h); /* boundary nodes at the end of the step */
     memset(&m->st.f_contact, 0, sizeof m->st.f_contact);
     memset(&m->st.f_frame, 0, sizeof m->st.f_frame);
@@ -444,11 +484,11 @@ static int membrane_advance(fx_elem *e, fx_world *w, double h)
     for (int c = 0; c < m->ncb; c++) finish_body(&m->cb[c], h, m->st.f_contact);
     m->st.ncontact = 0;
     for (int q = 0; q < m->n; q++) m->st.ncontact += m->touch[q];
-    for (int k = 0; k < 3 * m->n; k++)
-        if (!isfinite(m->x[k]) || !isfinite(m->v[k]))
-            return fx_errf(&w->err, FX_ENUMERIC, "step %ld (t = %.6g s): element %s: node %d is not finite (sub-steps %d too few?)",
-                           w->steps, w->t, e->name, k / 3, m->nsub);
-    return FX_OK;
+    if (isfinite(m->vsum)) return FX_OK;
+    int bad = 0;
+    while (bad < m->n && isfinite(fx_v3_dot(m->v + 3 * bad, m->v + 3 * bad))) bad++;
+    return fx_errf(&w->err, FX_ENUMERIC, "step %ld (t = %.6g s): element %s: node %d is not finite (sub-steps %d too few?)",
+                   w->steps, w->t, e->name, bad, m->nsub);
 }
 
 /* ---- energy, momentum, drawing ---- */

@@ -25,7 +25,7 @@ typedef struct fx_membrane_params {
     double zeta;         /* damping ratio of the first transverse mode (stiffness-proportional) */
     double node_radius;  /* m, radius of each node's contact sphere */
     double depth_design; /* m, deepest node penetration the sub-step count must resolve */
-    int substeps;        /* per world step; 0: from the stiffest frequency (omega h_sub <= 1) */
+    int substeps;        /* per world step; 0: from the stiffest frequency (omega h_sub <= 1.25) */
     double origin_g[3];  /* m, membrane centre in the frame's geometric frame */
     double u_b[3], v_b[3]; /* in-plane unit axes, frame body axes; the normal is u x v */
 } fx_membrane_params;
