@@ -5,3 +5,9 @@ target_link_libraries(fx_sweeper PUBLIC fx_scen)
 
 add_executable(flexode-sweeper sweeper_main.c)
 target_link_libraries(flexode-sweeper PRIVATE fx_sweeper)
+
+add_library(fx_mission STATIC mission.c)
+target_include_directories(fx_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fx_mission PUBLIC fx_engine)
+add_executable(flexode-mission mission_main.c)
+target_link_libraries(flexode-mission PRIVATE fx_mission)
