@@ -83,7 +83,11 @@ typedef struct fx_tether_params {
 } fx_tether_params;
 
 /* Lumped-chain integrators (flex/tether_lumped.c opens with the design note). */
-enum { FX_LUMPED_AUTO = 0, FX_LUMPED_EXPLICIT = 1, FX_LUMPED_IMPLICIT = 2 };
+enum {
+    FX_LUMPED_AUTO = 0,     /* explicit while it is cheap, implicit beyond */
+    FX_LUMPED_EXPLICIT = 1, /* velocity Verlet sub-steps */
+    FX_LUMPED_IMPLICIT = 2, /* backward Euler, one block-tridiagonal solve per step */
+};
 
 /* Every tether model starts with this struct (after its fx_elem). Ends a and b
  * are points given in the bodies' geometric frames. */
@@ -116,7 +120,7 @@ void fx_lumped_node(const fx_elem *e, int i, double pos_w[3], double vel_w[3]);
 /* Moves interior node i (1..segments-1); for initial conditions. */
 void fx_lumped_set_node(fx_elem *e, int i, const double pos_w[3], const double vel_w[3]);
 int fx_lumped_substeps(const fx_elem *e);  /* explicit sub-steps per world step (0: implicit) */
-int fx_lumped_scheme(const fx_elem *e);    /* FX_LUMPED_EXPLICIT or _IMPLICIT in use (AUTO before the first step) */
+int fx_lumped_scheme(const fx_elem *e);    /* the FX_LUMPED_* in use (AUTO before the first step) */
 
 /* The string-mode tether (physics.md §3): massless axial spring plus p->modes
  * transverse modes per plane normal to the chord. */

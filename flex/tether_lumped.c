@@ -52,7 +52,7 @@ typedef struct lumped {
     /* nodes 0..n (0 and n: the ends), world frame; segment forces 0..n-1
      * (force of segment i on node i, minus that on node i+1) */
     double *px, *py, *pz, *vx, *vy, *vz, *fx, *fy, *fz;
-    double *work;      /* implicit solver scratch (Kd, Kr, C': 27 n; dv: 3 (n + 1)), reused by draw */
+    double *work;      /* implicit solver scratch (Kr, Kd: 12 n; X: 9 (n + 1); dv at 27 n: 3 (n + 1)), reused by draw */
     int nsub;          /* explicit sub-steps for h_sub */
     double h_sub;      /* s, world step nsub was chosen for */
     int primed;        /* a window has been integrated (pending is valid) */
@@ -116,8 +116,6 @@ static void kick_drift(lumped *L, double w, double hs)
         pz[i] += hs * vz[i];
     }
 }
-
-static void drift(lumped *L, double hs) { kick_drift(L, 0.0, hs); }
 
 /* Impulse bookkeeping: segment 0 pulls node 0 (end a) with +f0, segment n-1
  * pulls node n (end b) with -f_{n-1}; the chain takes the opposite. */
@@ -183,184 +181,203 @@ static void explicit_window(lumped *L, double h)
 
 /* ---- implicit: linearized backward Euler, block-tridiagonal solve ---- */
 
-/* 3x3 helpers, row-major */
-static void m3_inv(const double A[9], double R[9])
+/* Symmetric 3x3 as 6 numbers: xx, yy, zz, xy, xz, yz. */
+typedef struct sym3 { double xx, yy, zz, xy, xz, yz; } sym3;
+
+static void sym_mv(const sym3 *A, const double v[3], double o[3])
 {
-    double c0 = A[4] * A[8] - A[5] * A[7], c1 = A[5] * A[6] - A[3] * A[8], c2 = A[3] * A[7] - A[4] * A[6];
-    double id = 1.0 / (A[0] * c0 + A[1] * c1 + A[2] * c2);
-    R[0] = c0 * id; R[1] = (A[2] * A[7] - A[1] * A[8]) * id; R[2] = (A[1] * A[5] - A[2] * A[4]) * id;
-    R[3] = c1 * id; R[4] = (A[0] * A[8] - A[2] * A[6]) * id; R[5] = (A[2] * A[3] - A[0] * A[5]) * id;
-    R[6] = c2 * id; R[7] = (A[1] * A[6] - A[0] * A[7]) * id; R[8] = (A[0] * A[4] - A[1] * A[3]) * id;
+    double x = A->xx * v[0] + A->xy * v[1] + A->xz * v[2];
+    double y = A->xy * v[0] + A->yy * v[1] + A->yz * v[2];
+    double z = A->xz * v[0] + A->yz * v[1] + A->zz * v[2];
+    o[0] = x; o[1] = y; o[2] = z;
 }
 
-static void m3_mm(const double A[9], const double B[9], double R[9])
+static int sym_inv(const sym3 *A, sym3 *R)
 {
+    double c0 = A->yy * A->zz - A->yz * A->yz, c1 = A->xz * A->yz - A->xy * A->zz, c2 = A->xy * A->yz - A->yy * A->xz;
+    double det = A->xx * c0 + A->xy * c1 + A->xz * c2;
+    if (!(fabs(det) > 0)) return -1;
+    double id = 1.0 / det;
+    R->xx = c0 * id; R->xy = c1 * id; R->xz = c2 * id;
+    R->yy = (A->xx * A->zz - A->xz * A->xz) * id;
+    R->yz = (A->xy * A->xz - A->xx * A->yz) * id;
+    R->zz = (A->xx * A->yy - A->xy * A->xy) * id;
+    return 0;
+}
+
+/* X = A B (A, B symmetric; X general, row-major) */
+static void sym_mm(const sym3 *A, const sym3 *B, double X[9])
+{
+    double a[9] = {A->xx, A->xy, A->xz, A->xy, A->yy, A->yz, A->xz, A->yz, A->zz};
+    double b[9] = {B->xx, B->xy, B->xz, B->xy, B->yy, B->yz, B->xz, B->yz, B->zz};
     for (int r = 0; r < 3; r++)
-        for (int c = 0; c < 3; c++) R[3 * r + c] = A[3 * r] * B[c] + A[3 * r + 1] * B[3 + c] + A[3 * r + 2] * B[6 + c];
+        for (int c = 0; c < 3; c++) X[3 * r + c] = a[3 * r] * b[c] + a[3 * r + 1] * b[3 + c] + a[3 * r + 2] * b[6 + c];
 }
 
-/* Bilateral force of the active segments (slack ones: 0). Backward Euler
- * with a one-sided spring decided at the step's start injects energy each
- * time a slack segment ends the step stretched (it was treated explicitly),
- * so the active set is that of the step's end (implicit_step iterates on it)
- * and an active segment acts as a linear spring over the whole step. */
-static void seg_forces_active(lumped *L, const unsigned char *act)
+/* S += w B X where B X is symmetric by construction (B D^-1 B) */
+static void sym_add_bx(sym3 *S, double w, const sym3 *B, const double X[9])
 {
-    for (int i = 0; i < L->n; i++) {
-        double d[3] = {L->px[i + 1] - L->px[i], L->py[i + 1] - L->py[i], L->pz[i + 1] - L->pz[i]};
-        double l = fx_v3_norm(d), g = 0;
-        if (act[i] && l > 0) {
-            double T = L->k * (l - L->ls);
-            if (L->c > 0)
-                T += L->c * ((L->vx[i + 1] - L->vx[i]) * d[0] + (L->vy[i + 1] - L->vy[i]) * d[1] + (L->vz[i + 1] - L->vz[i]) * d[2]) / l;
-            g = T / l;
-        }
-        L->fx[i] = g * d[0]; L->fy[i] = g * d[1]; L->fz[i] = g * d[2];
-    }
+    S->xx += w * (B->xx * X[0] + B->xy * X[3] + B->xz * X[6]);
+    S->yy += w * (B->xy * X[1] + B->yy * X[4] + B->yz * X[7]);
+    S->zz += w * (B->xz * X[2] + B->yz * X[5] + B->zz * X[8]);
+    S->xy += w * (B->xx * X[1] + B->xy * X[4] + B->xz * X[7]);
+    S->xz += w * (B->xx * X[2] + B->xy * X[5] + B->xz * X[8]);
+    S->yz += w * (B->xy * X[2] + B->yy * X[5] + B->yz * X[8]);
 }
 
-/* Segment i's force Jacobian df_i/d(p_{i+1} - p_i) (symmetric): active:
- * k dd^T + (T+/l)(I - dd^T) (no negative geometric stiffness), else 0. Kd
- * adds the damping folded in for backward Euler (c/h dd^T: the rate change
- * enters as dv / h). */
-static void seg_jacobian(const lumped *L, int i, int active, double h, double K[9], double Kd[9])
-{
-    double d[3] = {L->px[i + 1] - L->px[i], L->py[i + 1] - L->py[i], L->pz[i + 1] - L->pz[i]};
-    double l = fx_v3_norm(d), g = L->fx[i] * d[0] + L->fy[i] * d[1] + L->fz[i] * d[2]; /* T l */
-    memset(K, 0, 9 * sizeof *K);
-    memset(Kd, 0, 9 * sizeof *Kd);
-    if (!active || !(l > 0)) return;
-    double kt = g > 0 ? g / (l * l) : 0.0, cd = L->c / h;
-    fx_v3_scale(d, d, 1.0 / l);
-    for (int r = 0; r < 3; r++)
-        for (int c = 0; c < 3; c++) {
-            K[3 * r + c] = (L->k - kt) * d[r] * d[c] + (r == c ? kt : 0);
-            Kd[3 * r + c] = K[3 * r + c] + cd * d[r] * d[c];
-        }
-}
-
-/* Velocity of interior node i, zero at the ends (prescribed: their motion
- * over the step is already in the positions the forces were taken at). */
 static void node_v(const lumped *L, int i, double v[3])
 {
-    if (i < 1 || i >= L->n) fx_v3_set(v, 0, 0, 0);
+    if (i < 1 || i >= L->n) fx_v3_set(v, 0, 0, 0); /* the ends: prescribed */
     else fx_v3_set(v, L->vx[i], L->vy[i], L->vz[i]);
 }
 
-/* Row i of (M + h^2 Lap(Kd)) dv = h F + h^2 Lap(Kr) v over the interior nodes:
- * D_i = m I + h^2 (Kd_{i-1} + Kd_i), off-diagonal -h^2 Kd, right-hand side
- * r_i = h (f_i - f_{i-1}) + h^2 [Kr_i (v_{i+1} - v_i) - Kr_{i-1} (v_i - v_{i-1})]. */
-static void implicit_row(const lumped *L, int i, double h, const double *Kd, const double *Kr, double D[9], double r[3])
+/* The implicit rule as the coefficients of its block-tridiagonal step
+ * (M + a Lap(Kd)) dv = h F + b Lap(Kr) v, x' = x + h (v + w dv): backward
+ * Euler is a = b = h^2, w = 1. (The trapezoidal rule, a = h^2/4, b = h^2/2,
+ * w = 1/2, keeps the axial waves but is not L-stable: with snapping segments
+ * it blew up on the free-tether workload at h = 1..10 ms, see
+ * docs/fidelity.md.) */
+typedef struct rule { double h, a, b, w; } rule;
+
+/* |p_{i+1} - p_i + h (v_{i+1} - v_i + w (dv_{i+1} - dv_i))|^2 > ls^2 (dv
+ * NULL: the current velocities): is segment i taut at the step's end? */
+static int taut_after(const lumped *L, int i, const rule *q, const double *dv)
 {
-    double vm[3], vi[3], vp[3], dp[3], dm[3], kp[3], km[3], h2 = h * h;
-    node_v(L, i - 1, vm); node_v(L, i, vi); node_v(L, i + 1, vp);
-    fx_v3_sub(dp, vp, vi);
-    fx_v3_sub(dm, vi, vm);
-    fx_m3_mul(kp, Kr + 9 * i, dp);
-    fx_m3_mul(km, Kr + 9 * (i - 1), dm);
-    r[0] = h * (L->fx[i] - L->fx[i - 1]) + h2 * (kp[0] - km[0]);
-    r[1] = h * (L->fy[i] - L->fy[i - 1]) + h2 * (kp[1] - km[1]);
-    r[2] = h * (L->fz[i] - L->fz[i - 1]) + h2 * (kp[2] - km[2]);
-    for (int q = 0; q < 9; q++) D[q] = h2 * (Kd[9 * (i - 1) + q] + Kd[9 * i + q]) + (q % 4 == 0 ? L->m : 0);
+    double d[3] = {L->px[i + 1] - L->px[i], L->py[i + 1] - L->py[i], L->pz[i + 1] - L->pz[i]}, v[3], h = q->h;
+    for (int side = 0; side < 2; side++) {
+        int j = i + side;
+        node_v(L, j, v);
+        if (dv && j >= 1 && j < L->n) fx_v3_axpy(v, q->w, dv + 3 * j);
+        fx_v3_axpy(d, side ? h : -h, v);
+    }
+    return fx_v3_dot(d, d) > L->ls * L->ls;
 }
 
-/* Block Thomas: C'_i = D'^-1_i (-h^2 Kd_i), d'_i = D'^-1_i (r_i + h^2 Kd_{i-1} d'_{i-1}),
- * D'_i = D_i + h^2 Kd_{i-1} C'_{i-1}; then dv_i = d'_i - C'_i dv_{i+1}. */
-static int block_thomas(const lumped *L, double h, const double *Kd, const double *Kr, double *Cp, double *dv)
+/* Bilateral force of an active segment and its Jacobians Kr = df/dd (axial
+ * k, geometric T+/l across: no negative stiffness) and Kd = Kr + (c/h) dd^T
+ * (the damping folded in for backward Euler). Backward Euler with a one-sided
+ * spring decided at the step's start injects energy each time a slack
+ * segment ends the step stretched (it was treated explicitly), so the active
+ * set is that of the step's end (implicit_step iterates on it). */
+static void seg_linearize(lumped *L, int i, int active, double h, sym3 *Kr, sym3 *Kd)
+{
+    double d[3] = {L->px[i + 1] - L->px[i], L->py[i + 1] - L->py[i], L->pz[i + 1] - L->pz[i]};
+    double l2 = fx_v3_dot(d, d);
+    memset(Kr, 0, sizeof *Kr);
+    memset(Kd, 0, sizeof *Kd);
+    L->fx[i] = L->fy[i] = L->fz[i] = 0;
+    if (!active || !(l2 > 0)) return;
+    double l = sqrt(l2), il = 1.0 / l, T = L->k * (l - L->ls);
+    if (L->c > 0)
+        T += L->c * ((L->vx[i + 1] - L->vx[i]) * d[0] + (L->vy[i + 1] - L->vy[i]) * d[1] + (L->vz[i + 1] - L->vz[i]) * d[2]) * il;
+    L->fx[i] = T * il * d[0]; L->fy[i] = T * il * d[1]; L->fz[i] = T * il * d[2];
+    double kt = T > 0 ? T * il : 0.0, ka = (L->k - kt) * il * il, kc = L->c / h * il * il;
+    Kr->xx = ka * d[0] * d[0] + kt; Kr->yy = ka * d[1] * d[1] + kt; Kr->zz = ka * d[2] * d[2] + kt;
+    Kr->xy = ka * d[0] * d[1]; Kr->xz = ka * d[0] * d[2]; Kr->yz = ka * d[1] * d[2];
+    *Kd = *Kr;
+    Kd->xx += kc * d[0] * d[0]; Kd->yy += kc * d[1] * d[1]; Kd->zz += kc * d[2] * d[2];
+    Kd->xy += kc * d[0] * d[1]; Kd->xz += kc * d[0] * d[2]; Kd->yz += kc * d[1] * d[2];
+}
+
+/* (M + a Lap(Kd)) dv = h F + b Lap(Kr) v over the interior nodes (ends
+ * prescribed), row i: D_i = m I + a (Kd_{i-1} + Kd_i), off-diagonals -a Kd,
+ * r_i = h (f_i - f_{i-1}) + b [Kr_i (v_{i+1} - v_i) - Kr_{i-1} (v_i - v_{i-1})].
+ * Block Thomas: D'_i = D_i - a^2 Kd_{i-1} D'^-1_{i-1} Kd_{i-1} (symmetric),
+ * X_i = D'^-1_i Kd_i, d'_i = D'^-1_i (r_i + a Kd_{i-1} d'_{i-1}); back:
+ * dv_i = d'_i + a X_i dv_{i+1}. */
+static int block_thomas(const lumped *L, const rule *q, const sym3 *Kd, const sym3 *Kr, double *X, double *dv)
 {
     int ni = L->n - 1;
-    double h2 = h * h, D[9], Di[9], r[3], tmp[9], u[3];
+    double h = q->h, A = q->a, B = q->b;
     for (int i = 1; i <= ni; i++) {
-        implicit_row(L, i, h, Kd, Kr, D, r);
+        double vm[3], vi[3], vp[3], a[3], b[3], r[3];
+        node_v(L, i - 1, vm); node_v(L, i, vi); node_v(L, i + 1, vp);
+        fx_v3_sub(a, vp, vi); sym_mv(&Kr[i], a, a);
+        fx_v3_sub(b, vi, vm); sym_mv(&Kr[i - 1], b, b);
+        r[0] = h * (L->fx[i] - L->fx[i - 1]) + B * (a[0] - b[0]);
+        r[1] = h * (L->fy[i] - L->fy[i - 1]) + B * (a[1] - b[1]);
+        r[2] = h * (L->fz[i] - L->fz[i - 1]) + B * (a[2] - b[2]);
+        sym3 D = {L->m + A * (Kd[i - 1].xx + Kd[i].xx), L->m + A * (Kd[i - 1].yy + Kd[i].yy),
+                  L->m + A * (Kd[i - 1].zz + Kd[i].zz), A * (Kd[i - 1].xy + Kd[i].xy),
+                  A * (Kd[i - 1].xz + Kd[i].xz), A * (Kd[i - 1].yz + Kd[i].yz)}, Di;
         if (i > 1) {
-            m3_mm(Kd + 9 * (i - 1), Cp + 9 * (i - 1), tmp);
-            for (int q = 0; q < 9; q++) D[q] += h2 * tmp[q];
-            fx_m3_mul(u, Kd + 9 * (i - 1), dv + 3 * (i - 1));
-            fx_v3_axpy(r, h2, u);
+            sym_add_bx(&D, -A * A, &Kd[i - 1], X + 9 * (i - 1));
+            sym_mv(&Kd[i - 1], dv + 3 * (i - 1), a);
+            fx_v3_axpy(r, A, a);
         }
-        m3_inv(D, Di);
-        if (!isfinite(Di[0] + Di[4] + Di[8])) return FX_ENUMERIC;
-        m3_mm(Di, Kd + 9 * i, Cp + 9 * i);
-        for (int q = 0; q < 9; q++) Cp[9 * i + q] *= -h2;
-        fx_m3_mul(dv + 3 * i, Di, r);
+        if (sym_inv(&D, &Di)) return FX_ENUMERIC;
+        sym_mm(&Di, &Kd[i], X + 9 * i);
+        sym_mv(&Di, r, dv + 3 * i);
     }
     for (int i = ni - 1; i >= 1; i--) {
-        fx_m3_mul(u, Cp + 9 * i, dv + 3 * (i + 1));
-        fx_v3_axpy(dv + 3 * i, -1.0, u);
+        double u[3];
+        fx_m3_mul(u, X + 9 * i, dv + 3 * (i + 1));
+        fx_v3_axpy(dv + 3 * i, A, u);
     }
     return FX_OK;
 }
 
-/* Impulse of end segment s (0 or n-1) on the chain over the step, from the
- * same linearization: h [f_s + h Kr_s dp' + (Kd_s - Kr_s) h dv_inner] with dp'
- * the inner node's new velocity (toward the segment's far node). */
-static void implicit_end_impulse(lumped *L, double h, const double *Kd, const double *Kr, const double *dv)
+/* Impulse of the end segments on the chain over the step, from the same
+ * equations (so the chain's momentum change is exactly ja + jb): segment 0
+ * gives node 1 -(h f_0 + b Kr_0 v_1 + a Kd_0 dv_1), segment e = n-1 gives
+ * node n-1 h f_e - b Kr_e v_e - a Kd_e dv_e. */
+static void implicit_end_impulse(lumped *L, const rule *q, const sym3 *Kd, const sym3 *Kr, const double *dv)
 {
     int n = L->n, e = n - 1;
-    double v1[3], vn[3], w1[3] = {0, 0, 0}, wn[3] = {0, 0, 0}, a[3], b[3], Kc[9];
-    node_v(L, 1, v1);
-    node_v(L, n - 1, vn);
-    if (n > 1) { fx_v3_copy(w1, dv + 3); fx_v3_copy(wn, dv + 3 * (n - 1)); }
-    /* segment 0: d = p1 - p0, rate +v'_1; segment n-1: d = pn - p_{n-1}, rate -v'_{n-1} */
-    fx_m3_mul(a, Kr, v1);
-    for (int q = 0; q < 9; q++) Kc[q] = Kd[q] - Kr[q];
-    fx_m3_mul(b, Kc, w1);
-    fx_v3_add(a, a, b);
-    L->ja[0] = -h * (L->fx[0] + h * a[0]); L->ja[1] = -h * (L->fy[0] + h * a[1]); L->ja[2] = -h * (L->fz[0] + h * a[2]);
-    fx_m3_mul(a, Kr + 9 * e, vn);
-    for (int q = 0; q < 9; q++) Kc[q] = Kd[9 * e + q] - Kr[9 * e + q];
-    fx_m3_mul(b, Kc, wn);
-    fx_v3_add(a, a, b);
-    L->jb[0] = h * (L->fx[e] - h * a[0]); L->jb[1] = h * (L->fy[e] - h * a[1]); L->jb[2] = h * (L->fz[e] - h * a[2]);
-}
-
-/* Is segment i longer than its free length after a step of h with the
- * interior velocities v + dv (the ends are already at their new points)? */
-static int taut_after(const lumped *L, int i, double h, const double *dv)
-{
-    double d[3] = {L->px[i + 1] - L->px[i], L->py[i + 1] - L->py[i], L->pz[i + 1] - L->pz[i]};
     for (int side = 0; side < 2; side++) {
-        int j = i + side;
-        if (j < 1 || j >= L->n) continue;
-        double sg = side ? h : -h;
-        d[0] += sg * (L->vx[j] + (dv ? dv[3 * j] : 0));
-        d[1] += sg * (L->vy[j] + (dv ? dv[3 * j + 1] : 0));
-        d[2] += sg * (L->vz[j] + (dv ? dv[3 * j + 2] : 0));
+        int s = side ? e : 0, j = side ? n - 1 : 1;
+        double v[3], w[3] = {0, 0, 0}, a[3], b[3], f[3] = {L->fx[s], L->fy[s], L->fz[s]};
+        node_v(L, j, v);
+        if (n > 1) fx_v3_copy(w, dv + 3 * j);
+        sym_mv(&Kr[s], v, a);
+        sym_mv(&Kd[s], w, b);
+        double *J = side ? L->jb : L->ja, sg = side ? 1.0 : -1.0;
+        for (int k = 0; k < 3; k++) J[k] = sg * q->h * f[k] - (q->b * a[k] + q->a * b[k]);
     }
-    return fx_v3_norm(d) > L->ls;
 }
 
-/* One linearized backward-Euler step, the ends already at the bodies' new
- * attachment points (interior nodes still at the old time); the active set
- * is iterated until it matches the segments' lengths at the step's end. */
+/* One linearized backward-Euler step, the ends at the bodies' attachment
+ * points now (the step ends there; interior nodes still at the old time);
+ * the active set is iterated until it matches the segments' lengths at the
+ * step's end. The end impulses follow from the same equations; what the
+ * solve's rounding leaves between them and the nodes' momentum change is
+ * split between the two, so the bookkeeping is exact. */
 static int implicit_step(lumped *L, double h)
 {
     enum { MAX_ITER = 8 };
     fx_tether *t = &L->t;
     int n = L->n, changed = 1;
-    double pa[3], pb[3], va[3], vb[3];
+    rule q = {h, h * h, h * h, 1.0};
+    sym3 *Kr = (sym3 *)L->work, *Kd = Kr + n;
+    double *X = L->work + 12 * (size_t)n, *dv = L->work + 27 * (size_t)n, pa[3], pb[3], va[3], vb[3], dp[3] = {0, 0, 0};
     end_state(t->a, t->pa_g, 0.0, pa, va);
     end_state(t->b, t->pb_g, 0.0, pb, vb);
     set_end(L, 0, pa, va);
     set_end(L, n, pb, vb);
-    double *Kd = L->work, *Kr = Kd + 9 * (size_t)n, *Cp = Kr + 9 * (size_t)n, *dv = Cp + 9 * (size_t)n;
-    for (int i = 0; i < n; i++) L->act[i] = (unsigned char)taut_after(L, i, h, NULL);
+    for (int i = 0; i < n; i++) L->act[i] = (unsigned char)taut_after(L, i, &q, NULL);
     for (int it = 0; it < MAX_ITER && changed; it++) {
-        seg_forces_active(L, L->act);
-        for (int i = 0; i < n; i++) seg_jacobian(L, i, L->act[i], h, Kr + 9 * i, Kd + 9 * i);
-        if (block_thomas(L, h, Kd, Kr, Cp, dv)) return FX_ENUMERIC;
+        for (int i = 0; i < n; i++) seg_linearize(L, i, L->act[i], h, &Kr[i], &Kd[i]);
+        if (block_thomas(L, &q, Kd, Kr, X, dv)) return FX_ENUMERIC;
         changed = 0;
         for (int i = 0; i < n; i++) {
-            unsigned char a = (unsigned char)taut_after(L, i, h, dv);
+            unsigned char a = (unsigned char)taut_after(L, i, &q, dv);
             changed |= a != L->act[i];
             L->act[i] = a;
         }
     }
+    implicit_end_impulse(L, &q, Kd, Kr, dv);
     for (int i = 1; i < n; i++) {
+        L->px[i] += h * (L->vx[i] + q.w * dv[3 * i]);
+        L->py[i] += h * (L->vy[i] + q.w * dv[3 * i + 1]);
+        L->pz[i] += h * (L->vz[i] + q.w * dv[3 * i + 2]);
         L->vx[i] += dv[3 * i]; L->vy[i] += dv[3 * i + 1]; L->vz[i] += dv[3 * i + 2];
+        fx_v3_axpy(dp, L->m, dv + 3 * i);
     }
-    implicit_end_impulse(L, h, Kd, Kr, dv);
-    drift(L, h);
+    for (int k = 0; k < 3; k++) { /* rounding residual, half to each end */
+        double r = 0.5 * (dp[k] - L->ja[k] - L->jb[k]);
+        L->ja[k] += r;
+        L->jb[k] += r;
+    }
     return FX_OK;
 }
 
@@ -380,7 +397,7 @@ static void update_shape(lumped *L)
     fx_v3_copy(t->midspan_w, o);
     t->midspan = fx_v3_norm(o);
     int ns = 0;
-    if (L->scheme == FX_LUMPED_IMPLICIT)
+    if (L->scheme != FX_LUMPED_EXPLICIT)
         for (int i = 0; i < n; i++) ns += !L->act[i];
     else
         for (int i = 0; i < n; i++) ns += L->fx[i] == 0 && L->fy[i] == 0 && L->fz[i] == 0;
@@ -402,8 +419,9 @@ static int pick_scheme(const lumped *L, double h)
  * step (explicit window) or a step (implicit) back along its velocities. */
 static void prime(lumped *L, double h)
 {
-    double b = L->scheme == FX_LUMPED_EXPLICIT ? 0.5 * h : h;
-    int i0 = L->scheme == FX_LUMPED_EXPLICIT ? 0 : 1, i1 = L->scheme == FX_LUMPED_EXPLICIT ? L->n : L->n - 1;
+    int win = L->scheme == FX_LUMPED_EXPLICIT; /* a window centred on the bodies' time */
+    double b = win ? 0.5 * h : h;
+    int i0 = win ? 0 : 1, i1 = win ? L->n : L->n - 1;
     for (int i = i0; i <= i1; i++) {
         L->px[i] -= b * L->vx[i]; L->py[i] -= b * L->vy[i]; L->pz[i] -= b * L->vz[i];
     }
