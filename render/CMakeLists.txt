@@ -14,3 +14,7 @@ list(REMOVE_ITEM FX_RENDER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/png_io.c)
 add_library(fx_render STATIC ${FX_RENDER_SOURCES})
 target_include_directories(fx_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fx_render PUBLIC fx_png fx_engine PkgConfig::OSMESA PkgConfig::FREETYPE Threads::Threads m)
+# The box filter is a byte loop that GCC vectorizes only at -O3 (4x faster
+# than -O2 at 640x480, aa 2; bench/render). Later flags win, so this holds in
+# every build type.
+set_source_files_properties(downsample.c PROPERTIES COMPILE_OPTIONS "-O3")

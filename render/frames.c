@@ -6,9 +6,11 @@
  * two share a ring of RD_QUEUE image buffers: the caller renders into the
  * free slot after the queued ones, the writer encodes the oldest and frees it.
  * The caller waits only when every slot is queued (the writer is behind), so
- * memory stays bounded and frames are written in order. llvmpipe is pinned to
- * one thread (fx_renderer_create), so the two cores are the stepper+drawer
- * and the writer. */
+ * memory stays bounded and frames are written in order. llvmpipe starts no
+ * threads of its own (LP_NUM_THREADS=0, fx_renderer_create), so the two cores
+ * are the stepper+drawer and the writer. PNGs are zlib level 1 with the SUB
+ * filter: 2 ms at 640x480 against 7 ms for libpng's default (level 6,
+ * adaptive filters) for files a third larger (bench/render). */
 #include <dirent.h>
 #include <errno.h>
 #include <pthread.h>

@@ -76,20 +76,27 @@ fx_render_opts fx_render_opts_default(void);
 /* Fills o from the render.* keys and the --size of cli (cli may be NULL). */
 int fx_render_opts_from_config(fx_render_opts *o, const fx_config *cfg, const fx_cli *cli, fx_err *err);
 
-/* Seconds spent in each stage of the last fx_renderer_draw. */
-typedef struct fx_render_timing {
+/* Seconds spent in each stage of the last fx_renderer_draw: wall time, and
+ * the process's CPU time (llvmpipe's rasterizer thread included; the cost
+ * when other processes share the cores, but it counts every thread of the
+ * process, so it means the stage only when nothing else runs: the benchmark). */
+typedef struct fx_render_stages {
     double draw;     /* GL commands and rasterization (glFinish) */
     double readback; /* glReadPixels of the supersampled image */
     double aa;       /* box downsample to the output size */
     double overlay;  /* text, scale bar, legend */
+} fx_render_stages;
+typedef struct fx_render_timing {
+    fx_render_stages wall, cpu;
 } fx_render_timing;
 
 typedef struct fx_renderer fx_renderer;
 
 /* Creates the OSMesa context. Before the first context of the process it sets
- * LP_NUM_THREADS=1 (unless the user set it): llvmpipe then rasterizes on the
- * calling thread, which leaves the second core to the PNG writer and keeps
- * frames byte-identical run to run. FX_EINPUT when the size times aa exceeds
+ * LP_NUM_THREADS=0 (unless the user set it): llvmpipe then rasterizes on the
+ * calling thread and starts no threads of its own, which leaves the second
+ * core to the PNG writer. (Frames are byte-identical whatever the thread
+ * count or vector width: tests/image/golden.sh.) FX_EINPUT when the size times aa exceeds
  * what the rasterizer supports, naming render.aa. */
 fx_renderer *fx_renderer_create(const fx_render_opts *o, fx_err *err);
 void fx_renderer_destroy(fx_renderer *r);

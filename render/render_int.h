@@ -97,10 +97,12 @@ const fx_body *rd_find_body(const fx_world *w, const char *name);
 
 /* scene.c */
 void rd_scene_init(fx_renderer *r);
-void rd_draw_background(const fx_renderer *r);
 void rd_draw_world(fx_renderer *r, const fx_world *w, const rd_camera *c, int aa_lines);
 void rd_draw_axes(const fx_renderer *r, const rd_camera *c, int px, int py, int size);
 void rd_trails_track(fx_renderer *r, const fx_world *w);
+
+/* downsample.c: the box filter, r->ss -> out (width*height*4, top row first) */
+void rd_downsample(const fx_renderer *r, unsigned char *out);
 
 /* text.c */
 int rd_font_open(rd_font *f, const char *path, int px, fx_err *err);

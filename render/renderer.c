@@ -10,6 +10,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "render_int.h"
 #include "run.h"
@@ -82,8 +83,10 @@ static int make_fbo(fx_renderer *r, fx_err *err)
 
 static int make_context(fx_renderer *r, fx_err *err)
 {
-    /* Must precede the first context: llvmpipe reads it when its screen is made. */
-    setenv("LP_NUM_THREADS", "1", 0);
+    /* Must precede the first context: llvmpipe reads it when its screen is
+     * made. 0 = no rasterizer threads: the calling thread rasterizes at
+     * glFinish (we wait for it anyway), and the other core is the writer's. */
+    setenv("LP_NUM_THREADS", "0", 0);
     r->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
     if (!r->ctx) return fx_errf(err, FX_EIO, "renderer: cannot create an OSMesa context (libosmesa6)");
     if (!OSMesaMakeCurrent(r->ctx, r->dummy, GL_UNSIGNED_BYTE, 4, 4))
@@ -167,34 +170,6 @@ void fx_renderer_track(fx_renderer *r, const fx_world *w)
 fx_render_timing fx_renderer_timing(const fx_renderer *r) { return r->timing; }
 const fx_render_opts *fx_renderer_opts(const fx_renderer *r) { return &r->o; }
 
-/* Box filter aa x aa -> 1, reading the GL image bottom row first so the
- * output is top row first; alpha is opaque. */
-static void downsample(const fx_renderer *r, unsigned char *out)
-{
-    const int a = r->o.aa, W = r->o.width, H = r->o.height, n = a * a;
-    uint16_t acc[3 * 64]; /* one run of 64 output pixels: 16 * 255 fits */
-    for (int y = 0; y < H; y++) {
-        for (int x0 = 0; x0 < W; x0 += 64) {
-            int nx = W - x0 < 64 ? W - x0 : 64;
-            memset(acc, 0, sizeof acc);
-            for (int j = 0; j < a; j++) {
-                const unsigned char *s = r->ss + ((size_t)(r->sh - 1 - (y * a + j)) * r->sw + (size_t)x0 * a) * 4;
-                for (int x = 0; x < nx; x++)
-                    for (int i = 0; i < a; i++, s += 4) {
-                        acc[3 * x] += s[0]; acc[3 * x + 1] += s[1]; acc[3 * x + 2] += s[2];
-                    }
-            }
-            unsigned char *o = out + ((size_t)y * W + x0) * 4;
-            for (int x = 0; x < nx; x++, o += 4) {
-                o[0] = (unsigned char)((acc[3 * x] + n / 2) / n);
-                o[1] = (unsigned char)((acc[3 * x + 1] + n / 2) / n);
-                o[2] = (unsigned char)((acc[3 * x + 2] + n / 2) / n);
-                o[3] = 255;
-            }
-        }
-    }
-}
-
 /* The close-up in the bottom-right corner: its own background and camera. */
 static void draw_inset(fx_renderer *r, const fx_world *w)
 {
@@ -220,9 +195,12 @@ static void draw_gl(fx_renderer *r, const fx_world *w)
     glBindFramebuffer(GL_FRAMEBUFFER, r->fbo);
     glViewport(0, 0, r->sw, r->sh);
     glDisable(GL_SCISSOR_TEST);
-    glClearColor(0, 0, 0, 1);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    /* a flat clear, not a gradient quad: llvmpipe clears untouched tiles
+     * cheaply, but a full-screen quad costs ~2 ms at 1280x960 (bench/render) */
+    glClearColor(0.035f, 0.045f, 0.09f, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    rd_draw_background(r);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE); /* alpha stays 1: the image is opaque */
     r->max_tension = NAN;
     rd_draw_world(r, w, &r->cam, a);
     draw_inset(r, w);
@@ -234,25 +212,41 @@ static void draw_gl(fx_renderer *r, const fx_world *w)
     glFinish();
 }
 
+/* Wall and process CPU clocks, s. */
+static void clocks(double t[2])
+{
+    struct timespec ts;
+    t[0] = fx_wall_now();
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    t[1] = ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static fx_render_stages stages(double t[5][2], int k)
+{
+    return (fx_render_stages){t[1][k] - t[0][k], t[2][k] - t[1][k], t[3][k] - t[2][k], t[4][k] - t[3][k]};
+}
+
 int fx_renderer_draw(fx_renderer *r, const fx_world *w, const char *const *lines, int nlines, unsigned char *rgba,
                      fx_err *err)
 {
-    double t0 = fx_wall_now();
+    double t[5][2];
+    clocks(t[0]);
     if (!OSMesaMakeCurrent(r->ctx, r->dummy, GL_UNSIGNED_BYTE, 4, 4))
         return fx_errf(err, FX_EIO, "renderer: OSMesaMakeCurrent failed");
     int rc = rd_main_camera(r, w, &r->cam, err);
     if (rc) return rc;
     rd_view_make(&r->view, &r->cam, 0, 0, r->o.width, r->o.height);
     draw_gl(r, w);
-    double t1 = fx_wall_now();
+    clocks(t[1]);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, r->sw, r->sh, GL_RGBA, GL_UNSIGNED_BYTE, r->ss);
-    double t2 = fx_wall_now();
-    downsample(r, rgba);
-    double t3 = fx_wall_now();
+    clocks(t[2]);
+    rd_downsample(r, rgba);
+    clocks(t[3]);
     if (r->o.text) rd_overlay(r, w, rgba, lines, nlines);
-    double t4 = fx_wall_now();
-    r->timing = (fx_render_timing){.draw = t1 - t0, .readback = t2 - t1, .aa = t3 - t2, .overlay = t4 - t3};
+    clocks(t[4]);
+    r->timing.wall = stages(t, 0);
+    r->timing.cpu = stages(t, 1);
     if (glGetError() != GL_NO_ERROR) return fx_errf(err, FX_EIO, "renderer: OpenGL reported an error");
     return FX_OK;
 }

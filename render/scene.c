@@ -46,22 +46,6 @@ void rd_tension_rgb(double u, float rgb[3])
     for (int k = 0; k < 3; k++) rgb[k] = (float)((1 - f) * stops[i][k] + f * stops[i + 1][k]);
 }
 
-void rd_draw_background(const fx_renderer *r)
-{
-    (void)r;
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_LIGHTING);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glBegin(GL_QUADS); /* deep space blue at the top to near black below */
-    glColor3f(0.02f, 0.03f, 0.06f); glVertex2f(-1, -1); glVertex2f(1, -1);
-    glColor3f(0.09f, 0.12f, 0.22f); glVertex2f(1, 1); glVertex2f(-1, 1);
-    glEnd();
-    glEnable(GL_DEPTH_TEST);
-}
-
 static void setup_lights(void)
 {
     /* a key light from upper left behind the viewer, a weak fill from below
