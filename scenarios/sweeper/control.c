@@ -243,7 +243,7 @@ static void force_command(fx_sweeper *s, const sense *m, double F[3])
     fx_m3_mul(vlat, m->R, vlat_b);
     fx_v3_axpy(F, (m->Ms + s->debris_mass) * c->a_cmd, sdir);
     fx_v3_axpy(F, m->Ms * p->kd_n * vn, m->n_w);
-    fx_v3_axpy(F, m->Ms * p->kp_l, lat);
+    fx_v3_axpy(F, m->Ms * (c->phase == FX_PH_BURN ? p->kp_l_burn : p->kp_l), lat);
     fx_v3_axpy(F, m->Ms * p->kd_l, vlat);
 }
 

@@ -30,6 +30,9 @@ const char *fx_sw_phase_name(int phase);
 typedef struct fx_sw_ctrl_params {
     double kd_n;          /* 1/s, normal relative-velocity gain */
     double kp_l, kd_l;    /* 1/s^2, 1/s: lateral centring PD */
+    double kp_l_burn;     /* 1/s^2, lateral stiffness in the burn: the loaded membrane
+                           * drags the debris along, so stiffness there only buys a
+                           * steady sideways push (cross-track dv); default 0 */
     double att_w, att_z;  /* rad/s, -: attitude loop frequency and damping */
     double a_hold;        /* m/s^2, capture push (contact force m_d a_hold) */
     double a_burn;        /* m/s^2, burn acceleration of the stack + debris */
@@ -102,6 +105,9 @@ double fx_sw_stack_mass(const fx_sweeper *s);
 /* Debris centre relative to the membrane centre, in the stack's axes (m) and
  * its rate (m/s); component 1 is along the membrane normal. */
 void fx_sw_relative(const fx_sweeper *s, double r_b[3], double v_b[3]);
+/* Angle between the debris's long axis at start (cylinder axis; box: body
+ * y) and the membrane normal, rad: 0 end-on, pi/2 broadside. */
+double fx_sw_debris_tilt(const fx_sweeper *s);
 /* Debris osculating perigee altitude now, m. */
 double fx_sw_perigee(const fx_sweeper *s);
 /* Total linear momentum including the spent propellant, kg m/s. */

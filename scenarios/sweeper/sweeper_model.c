@@ -60,6 +60,7 @@ const fx_param_def fx_sw_keys[] = {
     {"control.kd_n", FX_T_DOUBLE, "1.0", FX_P_NONNEG, 0, 0, NULL, "1/s", "normal relative-velocity gain"},
     {"control.kp_l", FX_T_DOUBLE, "0.09", FX_P_NONNEG, 0, 0, NULL, "1/s^2", "lateral centring stiffness gain"},
     {"control.kd_l", FX_T_DOUBLE, "0.42", FX_P_NONNEG, 0, 0, NULL, "1/s", "lateral centring damping gain"},
+    {"control.kp_l_burn", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "1/s^2", "lateral stiffness gain in the burn (0: damping only)"},
     {"control.att_omega", FX_T_DOUBLE, "0.5", FX_P_POS, 0, 0, NULL, "rad/s", "attitude loop bandwidth"},
     {"control.att_zeta", FX_T_DOUBLE, "1.0", FX_P_POS, 0, 0, NULL, "", "attitude loop damping ratio"},
     {"capture.push", FX_T_DOUBLE, "0.02", FX_P_NONNEG, 0, 0, NULL, "m/s^2", "stack acceleration holding the debris during capture"},
@@ -324,6 +325,7 @@ static void ctrl_params(fx_sweeper *s)
     p->kd_n = fx_cfg_d(cfg, "control.kd_n");
     p->kp_l = fx_cfg_d(cfg, "control.kp_l");
     p->kd_l = fx_cfg_d(cfg, "control.kd_l");
+    p->kp_l_burn = fx_cfg_d(cfg, "control.kp_l_burn");
     p->att_w = fx_cfg_d(cfg, "control.att_omega");
     p->att_z = fx_cfg_d(cfg, "control.att_zeta");
     p->a_hold = fx_cfg_d(cfg, "capture.push");
@@ -428,6 +430,16 @@ void fx_sw_relative(const fx_sweeper *s, double r_b[3], double v_b[3])
     fx_body_rot(s->stack, R);
     fx_m3_tmul(r_b, R, d);
     fx_m3_tmul(v_b, R, dv);
+}
+
+double fx_sw_debris_tilt(const fx_sweeper *s)
+{
+    double R[9], n[3];
+    fx_body_rot(s->debris, R);
+    fx_membrane_normal_w(s->membrane, n);
+    int col = s->debris_shape == FX_SHAPE_CYLINDER ? 2 : 1;
+    double c = fabs(R[col] * n[0] + R[3 + col] * n[1] + R[6 + col] * n[2]);
+    return acos(c > 1 ? 1 : c);
 }
 
 double fx_sw_perigee(const fx_sweeper *s)

@@ -8,7 +8,7 @@
 #include "plot.h"
 
 static const char *const head_cols[] = {"t", "phase", "rx", "ry", "rz", "vn", "f_contact", "ncontact", "depth_max",
-                                        "defl_centre", "defl_max"};
+                                        "defl_centre", "defl_max", "tilt_deg"};
 static const char *const tail_cols[] = {"dv", "perigee_km", "sweeper_x", "sweeper_y", "sweeper_z", "x", "y", "z",
                                         "energy", "work", "px", "py", "pz"};
 #define NHEAD ((int)(sizeof head_cols / sizeof *head_cols))
@@ -55,6 +55,7 @@ int fx_sw_out_sample(fx_sw_out *o, fx_run *r)
     row[n++] = st.depth_max;
     row[n++] = fx_membrane_deflection(s->membrane, fx_membrane_centre_node(s->membrane));
     row[n++] = fx_membrane_max_deflection(s->membrane);
+    row[n++] = fx_sw_debris_tilt(s) * 180 / M_PI;
     for (int i = 0; i < s->nmod; i++) row[n++] = fx_v3_norm(s->thr[i]->f_w);
     for (int i = 0; i < s->nmod; i++) row[n++] = s->fuel[i];
     row[n++] = s->c.dv_sensed;

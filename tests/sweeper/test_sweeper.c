@@ -119,6 +119,9 @@ static void check_default(const char *model, double dv_tol)
     /* issue 5: within 1 % of the target (physics.md §5: 164.32 m/s from 800 km) */
     CHECK_NEAR(dv, s.cp.dv_target, dv_tol * s.cp.dv_target, what);
     CHECK(s.c.v_sep > 0, "%s: positive separation speed %g m/s", model, s.c.v_sep);
+    double dvn = cJSON_GetObjectItem(js, "dv_delivered_norm")->valuedouble, off = sqrt(fmax(0, dvn * dvn - dv * dv));
+    /* off-axis dv (cross-track, radial) wastes fuel and tilts the orbit: below 1 % */
+    CHECK(off < 0.01 * s.cp.dv_target, "%s: off-axis dv %g m/s below 1 %% of the target", model, off);
     /* the stated depth bound contact.max_depth (1 cm = 20 % of the node radius) */
     CHECK(s.c.depth_peak < fx_cfg_d(&cfg, "contact.max_depth"), "%s: node depth %g m below the bound", model, s.c.depth_peak);
     snprintf(what, sizeof what, "%s: perigee after, km", model);
