@@ -7,3 +7,5 @@ fx_test(test_tether_conservation SOURCES test_tether_conservation.c LABEL physic
 fx_test(test_tether_slack SOURCES test_tether_slack.c LABEL physics)
 fx_test(test_tether_limits SOURCES test_tether_limits.c ${FID_SPECTRUM} LABEL physics)
 target_include_directories(test_tether_limits PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/fidelity)
+add_test(NAME fidelity_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:flexode-fidelity>)
+set_tests_properties(fidelity_cli PROPERTIES LABELS cli TIMEOUT 300)
