@@ -101,13 +101,17 @@ static void near_far(rd_camera *c, const fx_world *w)
 }
 
 /* Eye on the view direction dir (unit, target -> eye) from the box centre,
- * at the nearest distance where all eight corners are inside the frustum:
- * corner q (relative to the centre) with screen offsets qs, qu and depth qz
- * toward the eye needs (dist - qz) tan(half angle) >= |q_screen|. */
-static void frame_box(rd_camera *c, const double dir[3], const rd_bounds *b, double aspect)
+ * at the nearest distance where all eight corners are inside the band of
+ * rows [band[0], band[1]) (fractions of the height): corner q (relative to
+ * the centre) with screen offsets qs, qu and depth qz toward the eye needs
+ * (dist - qz) tan(half angle) >= |q_screen|. The band's centre is reached by
+ * shifting the image (an off-centre frustum), not by turning the camera. */
+static void frame_box(rd_camera *c, const double dir[3], const rd_bounds *b, double aspect, const double band[2])
 {
     double f[3], s[3], u[3], ctr[3];
-    double tv = tan(0.5 * c->fov_deg * M_PI / 180), th = tv * aspect, dist = 0;
+    double tv0 = tan(0.5 * c->fov_deg * M_PI / 180), th = tv0 * aspect, dist = 0;
+    double tv = tv0 * (band[1] - band[0]);
+    c->shift_y = 1 - (band[0] + band[1]);
     fx_v3_scale(f, dir, -1);
     fx_v3_cross(s, f, c->up);
     if (!(fx_v3_norm(s) > 1e-9)) fx_v3_set(s, 1, 0, 0);
@@ -132,7 +136,7 @@ static void frame_box(rd_camera *c, const double dir[3], const rd_bounds *b, dou
     c->zfar = dist + 2 * rad;
 }
 
-int rd_main_camera(fx_renderer *r, const fx_world *w, rd_camera *c, fx_err *err)
+int rd_main_camera(fx_renderer *r, const fx_world *w, const double band[2], rd_camera *c, fx_err *err)
 {
     const fx_render_opts *o = &r->o;
     static const double org[3] = {0, 0, 0};
@@ -145,7 +149,7 @@ int rd_main_camera(fx_renderer *r, const fx_world *w, rd_camera *c, fx_err *err)
         unit_dir(dir, o->eye, o->target);
         if (r->auto_init) b = r->auto_box; /* smoothed by fx_renderer_track */
         else rd_world_bounds(w, &b);
-        frame_box(c, dir, &b, (double)o->width / o->height);
+        frame_box(c, dir, &b, (double)o->width / o->height, band);
         return FX_OK;
     }
     if (o->camera == FX_CAM_FIXED) {
@@ -263,6 +267,7 @@ void rd_view_make(rd_view *v, const rd_camera *c, int x, int y, int w, int h)
     P[10] = (fa + n) / (n - fa);
     P[11] = -1;
     P[14] = 2 * fa * n / (n - fa);
+    P[9] = -c->shift_y; /* y_ndc of the target: the off-centre frustum of frame_box */
     v->vx = x; v->vy = y; v->vw = w; v->vh = h;
 }
 

@@ -17,6 +17,7 @@ typedef struct rd_camera {
     double eye[3], target[3], up[3];
     double fov_deg;
     double znear, zfar; /* m */
+    double shift_y;     /* where the target lands on screen, NDC (0: centre, 1: top edge) */
 } rd_camera;
 
 /* Column-major 4x4 view and projection (for glLoadMatrixd and for projecting
@@ -85,7 +86,9 @@ struct fx_renderer {
 void rd_bounds_reset(rd_bounds *b);
 void rd_bounds_add(rd_bounds *b, const double p[3], double r);
 void rd_world_bounds(const fx_world *w, rd_bounds *b);
-int rd_main_camera(fx_renderer *r, const fx_world *w, rd_camera *c, fx_err *err);
+/* band: the rows [top, bottom) (fractions of the height) the auto camera
+ * fits the scene into, clear of the text and the close-up. */
+int rd_main_camera(fx_renderer *r, const fx_world *w, const double band[2], rd_camera *c, fx_err *err);
 int rd_inset_camera(const fx_renderer *r, const fx_world *w, rd_camera *c);
 /* How far the body and its appendages extend from its geometric origin c. */
 double rd_inset_reach(const fx_world *w, const fx_body *b, double c[3]);

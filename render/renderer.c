@@ -170,13 +170,29 @@ void fx_renderer_track(fx_renderer *r, const fx_world *w)
 fx_render_timing fx_renderer_timing(const fx_renderer *r) { return r->timing; }
 const fx_render_opts *fx_renderer_opts(const fx_renderer *r) { return &r->o; }
 
+/* Side of the close-up, px: half the height holds a panel's bending at x50
+ * well enough to read (about 10 px at the break, 640x480). */
+static int inset_size(const fx_renderer *r) { return r->o.height / 2; }
+
+/* Rows the auto camera may fill: below the text lines, above the close-up. */
+static void scene_band(const fx_renderer *r, const fx_world *w, int nlines, double band[2])
+{
+    const rd_font *f = &r->font;
+    double H = r->o.height;
+    int text = r->o.text ? f->ascent + f->px / 2 + (nlines > 2 ? nlines : 2) * f->line : 0;
+    int bottom = r->o.inset && rd_find_body(w, r->follow) ? r->o.height - inset_size(r) - f->px : r->o.height - 3 * f->px;
+    band[0] = text / H;
+    band[1] = bottom / H;
+    if (band[1] - band[0] < 0.3) { band[0] = 0; band[1] = 1; } /* too little room: use it all */
+}
+
 /* The close-up in the bottom-right corner: its own background and camera. */
 static void draw_inset(fx_renderer *r, const fx_world *w)
 {
     rd_camera c;
     r->inset_on = 0;
     if (!r->o.inset || !rd_inset_camera(r, w, &c)) return;
-    int H = r->o.height, a = r->o.aa, s = (int)(0.38 * H), m = r->font.px / 2;
+    int H = r->o.height, a = r->o.aa, s = inset_size(r), m = r->font.px / 2;
     rd_view *v = &r->inset_view;
     v->vx = r->o.width - s - m; v->vy = H - s - m; v->vw = s; v->vh = s;
     glViewport(v->vx * a, (H - v->vy - s) * a, s * a, s * a);
@@ -233,7 +249,9 @@ int fx_renderer_draw(fx_renderer *r, const fx_world *w, const char *const *lines
     clocks(t[0]);
     if (!OSMesaMakeCurrent(r->ctx, r->dummy, GL_UNSIGNED_BYTE, 4, 4))
         return fx_errf(err, FX_EIO, "renderer: OSMesaMakeCurrent failed");
-    int rc = rd_main_camera(r, w, &r->cam, err);
+    double band[2];
+    scene_band(r, w, nlines, band);
+    int rc = rd_main_camera(r, w, band, &r->cam, err);
     if (rc) return rc;
     rd_view_make(&r->view, &r->cam, 0, 0, r->o.width, r->o.height);
     draw_gl(r, w);

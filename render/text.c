@@ -116,7 +116,7 @@ static void scale_bar(fx_renderer *r, unsigned char *img, int W, int H)
     rd_fill(img, W, H, x0, y0 - 8, x0 + 2, y0 + 1, WHITE, 255);
     rd_fill(img, W, H, x0 + px - 2, y0 - 8, x0 + px, y0 + 1, WHITE, 255);
     snprintf(s, sizeof s, "%g m at target depth", len);
-    rd_text(&r->font, img, W, H, x0, y0 - 10, s, WHITE);
+    rd_text(&r->font, img, W, H, x0, y0 - 9 - r->font.px / 4, s, WHITE); /* clear of the ticks */
 }
 
 /* Under the text line with baseline y: "tension 0 .. N" and its colour bar. */
