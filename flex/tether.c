@@ -57,7 +57,9 @@ static int spring_apply(fx_elem *e, fx_world *w)
         if (T < 0) T = 0; /* a damper cannot push a string */
     }
     t->tension_a = t->tension_b = T;
-    fx_tether_update_slack(t, w, T <= 0);
+    /* slack is geometric: shorter than the free length. At exactly l0 the line is
+     * straight with zero tension (the tow's start), which is not a slack event. */
+    fx_tether_update_slack(t, w, l < t->p.l0);
     if (T > 0) {
         double s = T / l;
         dBodyAddForceAtPos(t->a->id, s * d[0], s * d[1], s * d[2], A[0], A[1], A[2]);

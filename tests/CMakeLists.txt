@@ -1,6 +1,23 @@
 # tests/: physics oracles (label physics), unit tests (unit), command-line
 # contract (cli), image regression (image), long runs (long).
 set(FX_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Sanitized binaries run 3-10x slower: every test folder calls this last to
+# scale its tests' timeouts (set_tests_properties only reaches its own folder).
+function(fx_scale_timeouts)
+  if(NOT FX_SANITIZE)
+    return()
+  endif()
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(t ${tests})
+    get_test_property(${t} TIMEOUT to)
+    if(NOT to)
+      set(to 1500)
+    endif()
+    math(EXPR to "${to} * 6")
+    set_tests_properties(${t} PROPERTIES TIMEOUT ${to})
+  endforeach()
+endfunction()
 function(fx_test name)
   cmake_parse_arguments(T "" "LABEL;TIMEOUT" "SOURCES;ARGS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -22,3 +39,4 @@ foreach(dir tow image fidelity sweeper sweep)
     add_subdirectory(${dir})
   endif()
 endforeach()
+fx_scale_timeouts()

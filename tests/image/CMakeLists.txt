@@ -15,3 +15,5 @@ add_test(NAME image_determinism COMMAND bash ${IMG_TEST} determinism ${IMG_ARGS}
 add_test(NAME image_imgdiff_cli COMMAND bash ${IMG_TEST} imgdiff-cli ${IMG_ARGS})
 get_property(IMG_TESTS DIRECTORY PROPERTY TESTS)
 set_tests_properties(${IMG_TESTS} PROPERTIES LABELS image TIMEOUT 120)
+
+fx_scale_timeouts()

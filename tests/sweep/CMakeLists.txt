@@ -36,3 +36,5 @@ add_test(NAME sweep_slurm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm.sh ${SW_ARGS} ${CMAKE_CURRENT_BINARY_DIR}/work_slurm
                  ${PROJECT_SOURCE_DIR}/tools)
 set_tests_properties(sweep_slurm PROPERTIES LABELS "sweep;slurm" TIMEOUT 600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
+fx_scale_timeouts()

@@ -13,3 +13,5 @@ add_test(NAME test_sw_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<T
 set_tests_properties(test_sw_cli PROPERTIES LABELS cli TIMEOUT 120)
 fx_test(test_sw_mission SOURCES test_mission.c LABEL unit)
 target_link_libraries(test_sw_mission PRIVATE fx_mission fx_sweeper)
+
+fx_scale_timeouts()
