@@ -21,8 +21,7 @@ void rd_bounds_add(rd_bounds *b, const double p[3], double r)
     b->n++;
 }
 
-/* Radius of the sphere about the geometric origin that holds the shape. */
-static double body_extent(const fx_body *b)
+double rd_body_extent(const fx_body *b)
 {
     switch (b->shape) {
     case FX_SHAPE_BOX: return 0.5 * sqrt(b->dims[0] * b->dims[0] + b->dims[1] * b->dims[1] + b->dims[2] * b->dims[2]);
@@ -47,7 +46,15 @@ void rd_world_bounds(const fx_world *w, rd_bounds *b)
     for (int i = 0; i < w->nbodies; i++) {
         double c[3];
         fx_body_point_w(w->bodies[i], o, c);
-        rd_bounds_add(b, c, body_extent(w->bodies[i]));
+        rd_bounds_add(b, c, rd_body_extent(w->bodies[i]));
+    }
+    int ng = w->space ? dSpaceGetNumGeoms(w->space) : 0;
+    for (int k = 0; k < ng; k++) { /* planes have infinite boxes: rd_bounds_add skips them */
+        dReal a[6];
+        dGeomGetAABB(dSpaceGetGeom(w->space, k), a);
+        double lo[3] = {a[0], a[2], a[4]}, hi[3] = {a[1], a[3], a[5]};
+        rd_bounds_add(b, lo, 0);
+        rd_bounds_add(b, hi, 0);
     }
     fx_draw d = {.ctx = b, .polyline = bounds_polyline, .strip = bounds_strip, .mesh = bounds_mesh};
     fx_world_draw(w, &d);
@@ -182,7 +189,7 @@ static void reach_mesh(void *ctx, const double *p, int nx, int ny) { reach_pts(c
 double rd_inset_reach(const fx_world *w, const fx_body *b, double c[3])
 {
     static const double org[3] = {0, 0, 0};
-    reach_ctx q = {.r = body_extent(b), .cap = 20.0}; /* m: appendages, not the far end of a tether */
+    reach_ctx q = {.r = rd_body_extent(b), .cap = 20.0}; /* m: appendages, not the far end of a tether */
     fx_body_point_w(b, org, q.c);
     fx_draw d = {.ctx = &q, .strip = reach_strip, .mesh = reach_mesh};
     fx_world_draw(w, &d);

@@ -31,7 +31,8 @@
     {"render.deflection_scale", FX_T_DOUBLE, "50", FX_P_POS, 0, 0, NULL, "",                           \
      "panel deflection drawn this many times larger (printed on the frame)"},                           \
     {"render.tension_scale", FX_T_DOUBLE, "40", FX_P_POS, 0, 0, NULL, "N", "tether tension at the red end of its colour map"}, \
-    {"render.thrust_scale", FX_T_DOUBLE, "0.15", FX_P_NONNEG, 0, 0, NULL, "m/N", "plume length per newton of thrust"}, \
+    {"render.thrust_scale", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "m/N",                            \
+     "plume length per newton of thrust; 0 = auto: 4 body radii at the largest thrust seen"},            \
     {"render.trail", FX_T_DOUBLE, "20", FX_P_NONNEG, 0, 0, NULL, "s", "trajectory trail length (0 = none)"}, \
     {"render.inset", FX_T_INT, "1", 0, 0, 1, NULL, "", "close-up of render.follow in a corner (0 = off)"}, \
     {"render.png_level", FX_T_INT, "1", 0, 0, 9, NULL, "", "zlib level of the PNG frames (bench/render: 1 is 3x faster than 6)"}
@@ -60,7 +61,7 @@ typedef struct fx_render_opts {
     double fov_deg;           /* vertical field of view */
     double deflection_scale;  /* panels (fx_draw strips) drawn with deflection x this */
     double tension_scale;     /* N, red end of the tether colour map */
-    double thrust_scale;      /* m/N, plume length */
+    double thrust_scale;      /* m/N, plume length; 0: 4 radii of the thruster's body at the largest thrust seen */
     double trail_s;           /* s, trail length (0: none) */
     int inset;                /* 1: close-up of the follow body in a corner */
     int text;                 /* 1: text, scale bar, legend (0: scene only) */

@@ -73,12 +73,14 @@ struct fx_renderer {
     int auto_init;
     double inset_reach;      /* m, largest reach of the close-up's body seen by track */
     double inset_dir[3];     /* close-up view direction at the last track (0: none yet) */
+    double thrust_ref;       /* N, largest thrust seen by track (the auto plume scale) */
     float sphere[RD_SPH_LAT][RD_SPH_LON + 1][2][3];
     /* per draw: what the overlay needs */
     rd_camera cam;
     rd_view view, inset_view;
     int inset_on;
     double max_tension;      /* N, largest tension drawn this frame (NaN: no tether) */
+    int nstrips;             /* panels drawn this frame (the deflection note only with panels) */
     fx_render_timing timing;
 };
 
@@ -97,6 +99,8 @@ void rd_view_make(rd_view *v, const rd_camera *c, int x, int y, int w, int h);
 /* Projects a world point to output pixels (top-left origin); 0 when behind the eye. */
 int rd_project(const rd_view *v, const double p[3], double *px, double *py);
 const fx_body *rd_find_body(const fx_world *w, const char *name);
+/* Radius of the sphere about the geometric origin that holds the body's shape, m. */
+double rd_body_extent(const fx_body *b);
 
 /* scene.c */
 void rd_scene_init(fx_renderer *r);

@@ -22,7 +22,7 @@ fx_render_opts fx_render_opts_default(void)
     fx_render_opts o = {
         .width = 640, .height = 480, .aa = 2, .camera = FX_CAM_AUTO,
         .eye = {30, -60, 25}, .target = {25, 0, 0}, .follow = "debris", .fov_deg = 35,
-        .deflection_scale = 50, .tension_scale = 40, .thrust_scale = 0.15, .trail_s = 20,
+        .deflection_scale = 50, .tension_scale = 40, .thrust_scale = 0, .trail_s = 20,
         .inset = 1, .text = 1,
     };
     return o;
@@ -144,6 +144,7 @@ void fx_renderer_track(fx_renderer *r, const fx_world *w)
     rd_bounds b;
     rd_trails_track(r, w);
     rd_world_bounds(w, &b);
+    for (int i = 0; i < w->nthrusters; i++) r->thrust_ref = fmax(r->thrust_ref, fx_v3_norm(w->thrusters[i]->f_w));
     const fx_body *fb = rd_find_body(w, r->follow);
     if (fb) {
         double c[3];
@@ -175,23 +176,40 @@ const fx_render_opts *fx_renderer_opts(const fx_renderer *r) { return &r->o; }
 static int inset_size(const fx_renderer *r) { return r->o.height / 2; }
 
 /* Rows the auto camera may fill: below the text lines, above the close-up. */
-static void scene_band(const fx_renderer *r, const fx_world *w, int nlines, double band[2])
+static void scene_band(const fx_renderer *r, int nlines, double band[2])
 {
     const rd_font *f = &r->font;
     double H = r->o.height;
     int text = r->o.text ? f->ascent + f->px / 2 + (nlines > 2 ? nlines : 2) * f->line : 0;
-    int bottom = r->o.inset && rd_find_body(w, r->follow) ? r->o.height - inset_size(r) - f->px : r->o.height - 3 * f->px;
+    int bottom = r->inset_on ? r->o.height - inset_size(r) - f->px : r->o.height - 3 * f->px;
     band[0] = text / H;
     band[1] = bottom / H;
-    if (band[1] - band[0] < 0.3) { band[0] = 0; band[1] = 1; } /* too little room: use it all */
+}
+
+/* Is a close-up worth its corner? Only when it zooms in 2x or more on the
+ * main view (the sweeper's scene is its close-up already). The auto camera
+ * is judged by the scene's bounding sphere, before it is fitted around the
+ * close-up; the others by their distance to the target. */
+static int plan_inset(fx_renderer *r, const fx_world *w, rd_camera *ic)
+{
+    if (!r->o.inset || !rd_inset_camera(r, w, ic)) return 0;
+    double e[3], d[3], scene;
+    fx_v3_sub(e, ic->target, ic->eye);
+    if (r->o.camera == FX_CAM_AUTO) {
+        rd_bounds b = r->auto_box;
+        if (!r->auto_init) rd_world_bounds(w, &b);
+        fx_v3_sub(d, b.hi, b.lo);
+        scene = 0.5 * fx_v3_norm(d) / sin(0.5 * r->o.fov_deg * M_PI / 180);
+    } else {
+        fx_v3_sub(d, r->cam.target, r->cam.eye);
+        scene = fx_v3_norm(d);
+    }
+    return 2 * fx_v3_norm(e) <= scene;
 }
 
 /* The close-up in the bottom-right corner: its own background and camera. */
-static void draw_inset(fx_renderer *r, const fx_world *w)
+static void draw_inset(fx_renderer *r, const fx_world *w, const rd_camera *c)
 {
-    rd_camera c;
-    r->inset_on = 0;
-    if (!r->o.inset || !rd_inset_camera(r, w, &c)) return;
     int H = r->o.height, a = r->o.aa, s = inset_size(r), m = r->font.px / 2;
     rd_view *v = &r->inset_view;
     v->vx = r->o.width - s - m; v->vy = H - s - m; v->vw = s; v->vh = s;
@@ -200,12 +218,28 @@ static void draw_inset(fx_renderer *r, const fx_world *w)
     glEnable(GL_SCISSOR_TEST);
     glClearColor(0.05f, 0.06f, 0.1f, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    rd_draw_world(r, w, &c, a);
+    rd_draw_world(r, w, c, a);
     glDisable(GL_SCISSOR_TEST);
-    r->inset_on = 1;
 }
 
-static void draw_gl(fx_renderer *r, const fx_world *w)
+/* Main camera, close-up plan and the auto camera's band, in that order. */
+static int cameras(fx_renderer *r, const fx_world *w, int nlines, rd_camera *ic, fx_err *err)
+{
+    static const double full[2] = {0, 1};
+    double band[2];
+    int rc = FX_OK;
+    if (r->o.camera != FX_CAM_AUTO && (rc = rd_main_camera(r, w, full, &r->cam, err))) return rc;
+    r->inset_on = plan_inset(r, w, ic);
+    scene_band(r, nlines, band);
+    if (band[1] - band[0] < 0.2) { /* no room for the scene beside the close-up: drop it */
+        r->inset_on = 0;
+        scene_band(r, nlines, band);
+    }
+    if (r->o.camera == FX_CAM_AUTO) rc = rd_main_camera(r, w, band, &r->cam, err);
+    return rc;
+}
+
+static void draw_gl(fx_renderer *r, const fx_world *w, const rd_camera *ic)
 {
     int a = r->o.aa;
     glBindFramebuffer(GL_FRAMEBUFFER, r->fbo);
@@ -218,8 +252,9 @@ static void draw_gl(fx_renderer *r, const fx_world *w)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE); /* alpha stays 1: the image is opaque */
     r->max_tension = NAN;
+    r->nstrips = 0;
     rd_draw_world(r, w, &r->cam, a);
-    draw_inset(r, w);
+    if (r->inset_on) draw_inset(r, w, ic);
     if (r->o.text) {
         int cx, cy, half;
         rd_axes_layout(r, &cx, &cy, &half);
@@ -249,12 +284,11 @@ int fx_renderer_draw(fx_renderer *r, const fx_world *w, const char *const *lines
     clocks(t[0]);
     if (!OSMesaMakeCurrent(r->ctx, r->dummy, GL_UNSIGNED_BYTE, 4, 4))
         return fx_errf(err, FX_EIO, "renderer: OSMesaMakeCurrent failed");
-    double band[2];
-    scene_band(r, w, nlines, band);
-    int rc = rd_main_camera(r, w, band, &r->cam, err);
+    rd_camera ic;
+    int rc = cameras(r, w, nlines, &ic, err);
     if (rc) return rc;
     rd_view_make(&r->view, &r->cam, 0, 0, r->o.width, r->o.height);
-    draw_gl(r, w);
+    draw_gl(r, w, &ic);
     clocks(t[1]);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, r->sw, r->sh, GL_RGBA, GL_UNSIGNED_BYTE, r->ss);

@@ -48,10 +48,11 @@ void rd_tension_rgb(double u, float rgb[3])
 
 static void setup_lights(void)
 {
-    /* a key light from upper left behind the viewer, a weak fill from below
-     * right: both fixed to the camera so every frame is lit alike */
-    static const GLfloat key_pos[4] = {-0.5f, 0.7f, 1.0f, 0}, key_col[4] = {0.85f, 0.85f, 0.8f, 1};
-    static const GLfloat fill_pos[4] = {0.6f, -0.5f, 0.3f, 0}, fill_col[4] = {0.25f, 0.27f, 0.35f, 1};
+    /* a key light a little above and left of the viewer, a fill from the
+     * right: both fixed to the camera, so every frame is lit alike and a face
+     * turned toward the viewer is never in the dark */
+    static const GLfloat key_pos[4] = {-0.35f, 0.45f, 1.0f, 0}, key_col[4] = {0.8f, 0.8f, 0.76f, 1};
+    static const GLfloat fill_pos[4] = {0.8f, -0.2f, 0.4f, 0}, fill_col[4] = {0.3f, 0.32f, 0.4f, 1};
     static const GLfloat amb[4] = {0.18f, 0.18f, 0.2f, 1}, spec[4] = {0.4f, 0.4f, 0.4f, 1};
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
@@ -137,23 +138,27 @@ static void draw_cylinder(void)
     }
 }
 
-/* A thin box is a plate: here, a panel that broke off. */
-static int is_plate(const fx_body *b)
+/* A box thin in one direction only is a plate (here, a panel that broke
+ * off); thin in two it is a rod (a frame bar). */
+static int is_plate(int shape, const double dims[3])
 {
-    if (b->shape != FX_SHAPE_BOX) return 0;
-    double lo = fmin(b->dims[0], fmin(b->dims[1], b->dims[2]));
-    double hi = fmax(b->dims[0], fmax(b->dims[1], b->dims[2]));
-    return lo < 0.05 * hi;
+    if (shape != FX_SHAPE_BOX) return 0;
+    double d[3] = {dims[0], dims[1], dims[2]};
+    for (int i = 0; i < 2; i++) /* sort the three sides */
+        for (int j = 0; j < 2 - i; j++)
+            if (d[j] > d[j + 1]) { double t = d[j]; d[j] = d[j + 1]; d[j + 1] = t; }
+    return d[0] < 0.05 * d[2] && d[1] > 0.1 * d[2];
 }
 
 /* Colours by what a shape usually is here: plates in the panel's colours,
- * other boxes a bus in gold foil, spheres and cylinders bare metal. */
-static void body_material(const fx_body *b)
+ * other boxes a bus in gold foil, spheres, cylinders and rods bare metal. */
+static void shape_material(int shape, const double dims[3])
 {
     static const float foil[3] = {0.85f, 0.66f, 0.28f}, metal[3] = {0.72f, 0.74f, 0.78f};
     static const float cell[3] = {0.16f, 0.26f, 0.62f};
-    if (is_plate(b)) material(cell, cell, 40);
-    else if (b->shape == FX_SHAPE_BOX) material(foil, foil, 20);
+    double lo = fmin(dims[0], fmin(dims[1], dims[2])), hi = fmax(dims[0], fmax(dims[1], dims[2]));
+    if (is_plate(shape, dims)) material(cell, cell, 40);
+    else if (shape == FX_SHAPE_BOX && lo > 0.2 * hi) material(foil, foil, 20);
     else material(metal, metal, 60);
 }
 
@@ -178,27 +183,71 @@ static void draw_box_edges(int aa)
     glEnable(GL_LIGHTING);
 }
 
+/* A shape (FX_SHAPE_*, dims as in fx_body_def) at pose (R row-major, c). */
+static void draw_shape(const fx_renderer *r, int shape, const double dims[3], const double R[9], const double c[3], int aa)
+{
+    GLdouble M[16] = {R[0], R[3], R[6], 0, R[1], R[4], R[7], 0, R[2], R[5], R[8], 0, c[0], c[1], c[2], 1};
+    glPushMatrix();
+    glMultMatrixd(M);
+    shape_material(shape, dims);
+    switch (shape) {
+    case FX_SHAPE_BOX:
+        glScaled(0.5 * dims[0], 0.5 * dims[1], 0.5 * dims[2]);
+        draw_box();
+        if (is_plate(shape, dims)) draw_box_edges(aa);
+        break;
+    case FX_SHAPE_SPHERE: glScaled(dims[0], dims[0], dims[0]); draw_sphere(r); break;
+    case FX_SHAPE_CYLINDER: glScaled(dims[0], dims[0], 0.5 * dims[1]); draw_cylinder(); break;
+    default: glScaled(0.3, 0.3, 0.3); draw_sphere(r); break; /* a point mass: a small ball */
+    }
+    glPopMatrix();
+}
+
 static void draw_body(const fx_renderer *r, const fx_body *b, int aa)
 {
     static const double org[3] = {0, 0, 0};
     double c[3], R[9];
     fx_body_point_w(b, org, c); /* shapes are centred on the geometric origin, not the CoM */
     fx_body_rot(b, R);
-    GLdouble M[16] = {R[0], R[3], R[6], 0, R[1], R[4], R[7], 0, R[2], R[5], R[8], 0, c[0], c[1], c[2], 1};
-    glPushMatrix();
-    glMultMatrixd(M);
-    body_material(b);
-    switch (b->shape) {
-    case FX_SHAPE_BOX:
-        glScaled(0.5 * b->dims[0], 0.5 * b->dims[1], 0.5 * b->dims[2]);
-        draw_box();
-        if (is_plate(b)) draw_box_edges(aa);
-        break;
-    case FX_SHAPE_SPHERE: glScaled(b->dims[0], b->dims[0], b->dims[0]); draw_sphere(r); break;
-    case FX_SHAPE_CYLINDER: glScaled(b->dims[0], b->dims[0], 0.5 * b->dims[1]); draw_cylinder(); break;
-    default: glScaled(0.3, 0.3, 0.3); draw_sphere(r); break; /* a point mass: a small ball */
+    draw_shape(r, b->shape, b->dims, R, c, aa);
+}
+
+/* An ODE geom as its shape; planes, rays, meshes and height fields are not drawn. */
+static void draw_geom(const fx_renderer *r, dGeomID g, int aa)
+{
+    double dims[3] = {0, 0, 0}, R[9], c[3];
+    int shape;
+    switch (dGeomGetClass(g)) {
+    case dBoxClass: { dVector3 l; dGeomBoxGetLengths(g, l); dims[0] = l[0]; dims[1] = l[1]; dims[2] = l[2]; shape = FX_SHAPE_BOX; break; }
+    case dSphereClass: dims[0] = dGeomSphereGetRadius(g); shape = FX_SHAPE_SPHERE; break;
+    case dCylinderClass: case dCapsuleClass: { /* a capsule drawn as its cylinder */
+        dReal rad, len;
+        if (dGeomGetClass(g) == dCylinderClass) dGeomCylinderGetParams(g, &rad, &len);
+        else dGeomCapsuleGetParams(g, &rad, &len);
+        dims[0] = rad; dims[1] = len; shape = FX_SHAPE_CYLINDER; break;
     }
-    glPopMatrix();
+    default: return;
+    }
+    const dReal *p = dGeomGetPosition(g), *Q = dGeomGetRotation(g); /* dMatrix3: rows of 4 */
+    for (int i = 0; i < 3; i++) { c[i] = p[i]; for (int j = 0; j < 3; j++) R[3 * i + j] = Q[4 * i + j]; }
+    draw_shape(r, shape, dims, R, c, aa);
+}
+
+/* Bodies with collision geoms are drawn as their geoms (a body may carry
+ * several: the sweeper's frame bars and modules); the others from their
+ * shape and dims. */
+static void draw_bodies(const fx_renderer *r, const fx_world *w, int aa)
+{
+    int ng = w->space ? dSpaceGetNumGeoms(w->space) : 0;
+    for (int i = 0; i < w->nbodies; i++) {
+        int has_geom = 0;
+        for (int k = 0; k < ng && !has_geom; k++) has_geom = dGeomGetBody(dSpaceGetGeom(w->space, k)) == w->bodies[i]->id;
+        if (!has_geom) draw_body(r, w->bodies[i], aa);
+    }
+    for (int k = 0; k < ng; k++) {
+        dGeomID g = dSpaceGetGeom(w->space, k);
+        if (!dGeomIsSpace(g)) draw_geom(r, g, aa);
+    }
 }
 
 /* ---- panels ---- */
@@ -309,6 +358,7 @@ static void cb_strip(void *ctx, const double *a, const double *b, int n)
 {
     const dctx *d = ctx;
     if (n < 2) return;
+    d->r->nstrips++;
     double *buf = malloc(sizeof(double) * 12 * n);
     if (!buf) return; /* drawing is best effort: a missing panel is visible */
     double *A = buf, *B = buf + 3 * n, *C = buf + 6 * n, *c0 = buf + 9 * n;
@@ -353,12 +403,33 @@ static void mesh_normal(const double *p, int nx, int ny, int i, int j, double nv
     fx_v3_cross(nv, u, v);
 }
 
+/* Every few grid lines of a mesh, so its deformation reads in perspective. */
+static void mesh_lines(const dctx *d, const double *p, int nx, int ny)
+{
+    int sx = nx > 10 ? (nx - 1) / 10 : 1, sy = ny > 10 ? (ny - 1) / 10 : 1;
+    glDisable(GL_LIGHTING);
+    glLineWidth(1.0f * d->aa);
+    glColor3f(0.35f, 0.4f, 0.35f);
+    for (int i = 0; i < ny; i += sy) {
+        glBegin(GL_LINE_STRIP);
+        for (int j = 0; j < nx; j++) glVertex3dv(p + 3 * (i * nx + j));
+        glEnd();
+    }
+    for (int j = 0; j < nx; j += sx) {
+        glBegin(GL_LINE_STRIP);
+        for (int i = 0; i < ny; i++) glVertex3dv(p + 3 * (i * nx + j));
+        glEnd();
+    }
+}
+
 static void cb_mesh(void *ctx, const double *p, int nx, int ny)
 {
-    static const float front[3] = {0.78f, 0.8f, 0.72f}, back[3] = {0.55f, 0.6f, 0.52f};
-    (void)ctx;
+    static const float front[3] = {0.78f, 0.8f, 0.72f}, back[3] = {0.62f, 0.66f, 0.58f};
+    if (nx < 2 || ny < 2) return;
     material(front, back, 30);
     glEnable(GL_LIGHTING);
+    glEnable(GL_POLYGON_OFFSET_FILL); /* the grid lines win the depth test */
+    glPolygonOffset(1, 1);
     for (int i = 0; i + 1 < ny; i++) {
         glBegin(GL_TRIANGLE_STRIP);
         for (int j = 0; j < nx; j++)
@@ -370,6 +441,8 @@ static void cb_mesh(void *ctx, const double *p, int nx, int ny)
             }
         glEnd();
     }
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    mesh_lines(ctx, p, nx, ny);
 }
 
 /* ---- thrust and trails ---- */
@@ -378,10 +451,13 @@ static void draw_plume(const fx_renderer *r, const fx_thruster *th)
 {
     enum { N = 24 };
     double f = fx_v3_norm(th->f_w), P[3], u[3], e1[3], e2[3], tip[3];
-    if (!(f > 0) || !(r->o.thrust_scale > 0)) return;
+    if (!(f > 0)) return;
+    /* auto: scenarios differ 20x in thrust (tow 20 N, sweeper modules 400 N);
+     * the largest thrust seen gets a plume of 4 radii of its body */
+    double k = r->o.thrust_scale > 0 ? r->o.thrust_scale : 4 * rd_body_extent(th->body) / fmax(r->thrust_ref, f);
     fx_body_point_w(th->body, th->point_g, P);
     fx_v3_scale(u, th->f_w, -1.0 / f); /* the exhaust leaves against the force */
-    double len = f * r->o.thrust_scale, rad = 0.18 * len;
+    double len = f * k, rad = 0.18 * len;
     fx_v3_set(e1, fabs(u[0]) < 0.9 ? 1 : 0, fabs(u[0]) < 0.9 ? 0 : 1, 0);
     fx_v3_cross(e2, u, e1); fx_v3_scale(e2, e2, 1.0 / fx_v3_norm(e2));
     fx_v3_cross(e1, e2, u);
@@ -459,7 +535,7 @@ void rd_draw_world(fx_renderer *r, const fx_world *w, const rd_camera *c, int aa
     load_view(&v);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_LIGHTING);
-    for (int i = 0; i < w->nbodies; i++) draw_body(r, w->bodies[i], aa_lines);
+    draw_bodies(r, w, aa_lines);
     dctx d = {.r = r, .aa = aa_lines};
     fx_draw out = {.ctx = &d, .polyline = cb_polyline, .strip = cb_strip, .mesh = cb_mesh};
     fx_world_draw(w, &out);

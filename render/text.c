@@ -141,7 +141,7 @@ static void corner_text(fx_renderer *r, unsigned char *img, int W, int H)
     int y = f->ascent + f->px / 2; /* the baseline of the scenario's first line */
     char s[64];
     snprintf(s, sizeof s, "panel deflection x%g", r->o.deflection_scale);
-    rd_text(f, img, W, H, W - f->px - rd_text_width(f, s), y, s, WHITE);
+    if (r->nstrips > 0) rd_text(f, img, W, H, W - f->px - rd_text_width(f, s), y, s, WHITE);
     if (isfinite(r->max_tension)) tension_legend(r, img, W, H, y + f->line);
 }
 

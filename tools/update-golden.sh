@@ -8,9 +8,11 @@ build=${1:-build}
 root=$(cd "$(dirname "$0")/.." && pwd)
 . "$root/tests/image/golden.sh"
 mkdir -p "$root/tests/golden"
-shots=()
-for s in $GOLDEN_SHOTS; do shots+=(--shot "$s"); done
-# shellcheck disable=SC2086
-"$build/bin/render_tow_shots" --out "$root/tests/golden" "${shots[@]}" $GOLDEN_ARGS
-for s in $GOLDEN_SHOTS; do echo "update-golden: tests/golden/${s%@*}.png ($(stat -c %s "$root/tests/golden/${s%@*}.png") bytes)"; done
+for n in $(golden_names); do
+  spec=$(golden_shot "$n")
+  t=${spec%% *}
+  # shellcheck disable=SC2086
+  "$build/bin/render_tow_shots" --out "$root/tests/golden" --shot "$n@$t" $GOLDEN_ARGS ${spec#"$t"}
+  echo "update-golden: tests/golden/$n.png ($(stat -c %s "$root/tests/golden/$n.png") bytes)"
+done
 echo "update-golden: look at them, then git add tests/golden" >&2

@@ -13,15 +13,13 @@ mode=$1 bin=$2 src=$3 out=$4 name=${5:-}
 mkdir -p "$out"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-shot_of() { # name -> name@time
-  for s in $GOLDEN_SHOTS; do [ "${s%@*}" = "$1" ] && { echo "$s"; return; }; done
-  fail "no golden shot named $1 in tests/image/golden.sh"
-}
-
 render() { # dir name extra...
-  local dir=$1 n=$2; shift 2
+  local dir=$1 n=$2 spec t; shift 2
+  spec=$(golden_shot "$n")
+  [ -n "$spec" ] || fail "no golden shot named $n in tests/image/golden.sh"
+  t=${spec%% *}
   # shellcheck disable=SC2086
-  "$bin/render_tow_shots" --out "$dir" --shot "$(shot_of "$n")" $GOLDEN_ARGS "$@" || fail "render_tow_shots $n"
+  "$bin/render_tow_shots" --out "$dir" --shot "$n@$t" $GOLDEN_ARGS ${spec#"$t"} "$@" || fail "render_tow_shots $n"
 }
 
 compare() { # dir name -> imgdiff status
