@@ -6,7 +6,7 @@ target_link_libraries(render_tow_shots PRIVATE fx_scen fx_render fx_flex fx_engi
 
 set(IMG_TEST ${CMAKE_CURRENT_SOURCE_DIR}/image_test.sh)
 set(IMG_ARGS ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/out)
-foreach(g tow_t0 tow_deflect tow_broken tow_auto)
+foreach(g tow_t0 tow_deflect tow_broken tow_auto tow_lumped sweeper_burn)
   add_test(NAME image_${g} COMMAND bash ${IMG_TEST} compare ${IMG_ARGS} ${g})
 endforeach()
 add_test(NAME image_neg_camera COMMAND bash ${IMG_TEST} neg-camera ${IMG_ARGS} tow_deflect)

@@ -14,12 +14,7 @@ mkdir -p "$out"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 render() { # dir name extra...
-  local dir=$1 n=$2 spec t; shift 2
-  spec=$(golden_shot "$n")
-  [ -n "$spec" ] || fail "no golden shot named $n in tests/image/golden.sh"
-  t=${spec%% *}
-  # shellcheck disable=SC2086
-  "$bin/render_tow_shots" --out "$dir" --shot "$n@$t" $GOLDEN_ARGS ${spec#"$t"} "$@" || fail "render_tow_shots $n"
+  golden_render "$bin" "$@" || fail "rendering $2"
 }
 
 compare() { # dir name -> imgdiff status
