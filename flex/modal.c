@@ -33,6 +33,7 @@ typedef struct panel {
     double L[FX_MAX_MODES]; /* kg m,   mu int f */
     double S[FX_MAX_MODES]; /* kg m^2, mu int xi f */
     double M[FX_MAX_MODES]; /* kg,     mu int f^2 (modal mass) */
+    double invM[FX_MAX_MODES]; /* 1/kg, 1 / M: the hot loop multiplies */
     double K[FX_MAX_MODES]; /* N/m,    omega^2 M */
     double C[FX_MAX_MODES]; /* N s/m,  2 zeta omega M */
     double q[FX_MAX_MODES], qd[FX_MAX_MODES], qdd[FX_MAX_MODES];
@@ -312,7 +313,7 @@ static void solve_coupled(fx_modal *md, const host_state *hs, const sums *sm, co
         if (!p->attached) continue;
         mode_rhs(p, hs->w_b, r[i]);
         for (int j = 0; j < p->p.modes; j++) {
-            double f = r[i][j] / p->M[j];
+            double f = r[i][j] * p->invM[j];
             for (int a = 0; a < 6; a++) rhs[a] -= p->B[j][a] * f;
         }
     }
@@ -327,7 +328,7 @@ static void solve_coupled(fx_modal *md, const host_state *hs, const sums *sm, co
         for (int j = 0; j < p->p.modes; j++) {
             double s = 0;
             for (int a = 0; a < 6; a++) s += p->B[j][a] * x[a];
-            p->qdd[j] = (r[i][j] - s) / p->M[j];
+            p->qdd[j] = (r[i][j] - s) * p->invM[j];
         }
     }
     memcpy(md->x_prev, x, sizeof md->x_prev);
@@ -612,6 +613,7 @@ static int init_panel(panel *p, const fx_panel_params *pp, fx_err *err)
         p->L[j] = pp->mu * p->bm.I_f[j];
         p->S[j] = pp->mu * p->bm.I_xf[j];
         p->M[j] = pp->mu * p->bm.I_ff[j];
+        p->invM[j] = 1.0 / p->M[j];
         p->K[j] = p->bm.omega[j] * p->bm.omega[j] * p->M[j];
         p->C[j] = 2 * pp->zeta * p->bm.omega[j] * p->M[j];
     }
