@@ -170,11 +170,25 @@ static void inset_frame(fx_renderer *r, unsigned char *img, int W, int H)
     rd_text(&r->font, img, W, H, v->vx + 3, v->vy + r->font.ascent + 2, s, GREY);
 }
 
+/* Body names beside them in the main view, so a drifting piece says what it is. */
+static void body_labels(fx_renderer *r, const fx_world *w, unsigned char *img, int W, int H)
+{
+    static const double org[3] = {0, 0, 0};
+    const rd_view *iv = &r->inset_view;
+    for (int i = 0; i < w->nbodies; i++) {
+        double c[3], x, y;
+        fx_body_point_w(w->bodies[i], org, c);
+        if (!rd_project(&r->view, c, &x, &y) || x < 0 || y < 0 || x >= W || y >= H) continue;
+        if (r->inset_on && x >= iv->vx && y >= iv->vy) continue; /* under the close-up */
+        rd_text(&r->font, img, W, H, (int)x + r->font.px / 2, (int)y - r->font.px / 2, w->bodies[i]->name, GREY);
+    }
+}
+
 void rd_overlay(fx_renderer *r, const fx_world *w, unsigned char *img, const char *const *lines, int nlines)
 {
     int W = r->o.width, H = r->o.height;
     const rd_font *f = &r->font;
-    (void)w;
+    body_labels(r, w, img, W, H);
     for (int i = 0; i < nlines; i++)
         if (lines[i]) rd_text(f, img, W, H, f->px / 2 + 2, f->ascent + f->px / 2 + i * f->line, lines[i], WHITE);
     corner_text(r, img, W, H);
