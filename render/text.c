@@ -173,14 +173,23 @@ static void inset_frame(fx_renderer *r, unsigned char *img, int W, int H)
 /* Body names beside them in the main view, so a drifting piece says what it is. */
 static void body_labels(fx_renderer *r, const fx_world *w, unsigned char *img, int W, int H)
 {
+    enum { MAXL = 32 };
     static const double org[3] = {0, 0, 0};
     const rd_view *iv = &r->inset_view;
-    for (int i = 0; i < w->nbodies; i++) {
+    int box[MAXL][4], n = 0; /* labels drawn: x0, y0, x1, y1; a label that would overlap one is left out */
+    for (int i = 0; i < w->nbodies && n < MAXL; i++) {
         double c[3], x, y;
         fx_body_point_w(w->bodies[i], org, c);
         if (!rd_project(&r->view, c, &x, &y) || x < 0 || y < 0 || x >= W || y >= H) continue;
         if (r->inset_on && x >= iv->vx && y >= iv->vy) continue; /* under the close-up */
-        rd_text(&r->font, img, W, H, (int)x + r->font.px / 2, (int)y - r->font.px / 2, w->bodies[i]->name, GREY);
+        int x0 = (int)x + r->font.px / 2, y0 = (int)y - r->font.px / 2, x1 = x0 + rd_text_width(&r->font, w->bodies[i]->name);
+        int clash = 0;
+        for (int k = 0; k < n && !clash; k++)
+            clash = x0 < box[k][2] && box[k][0] < x1 && y0 - r->font.px < box[k][3] && box[k][1] < y0;
+        if (clash) continue;
+        box[n][0] = x0; box[n][1] = y0 - r->font.px; box[n][2] = x1; box[n][3] = y0;
+        n++;
+        rd_text(&r->font, img, W, H, x0, y0, w->bodies[i]->name, GREY);
     }
 }
 
