@@ -17,3 +17,9 @@ get_property(IMG_TESTS DIRECTORY PROPERTY TESTS)
 set_tests_properties(${IMG_TESTS} PROPERTIES LABELS image TIMEOUT 120)
 
 fx_scale_timeouts()
+
+add_executable(test_render_pose test_render_pose.c)
+target_link_libraries(test_render_pose PRIVATE fx_render fx_engine)
+target_include_directories(test_render_pose PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_test(NAME test_render_pose COMMAND test_render_pose)
+set_tests_properties(test_render_pose PROPERTIES LABELS image TIMEOUT 60)
