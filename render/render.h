@@ -19,13 +19,16 @@
 #include "png_io.h"
 #include "world.h"
 
-/* The render.* keys every scenario with frames includes in its key table. */
-#define FX_RENDER_KEYS                                                                                  \
+/* The render.* keys every scenario with frames includes in its key table;
+ * FX_RENDER_KEYS_VIEW lets a scenario choose its own default view (the
+ * eye and target, "x,y,z" strings: also the auto camera's direction). */
+#define FX_RENDER_KEYS FX_RENDER_KEYS_VIEW("30,-60,25", "25,0,0")
+#define FX_RENDER_KEYS_VIEW(eye, target)                                                                \
     {"render.camera", FX_T_STRING, "auto", 0, 0, 0, "auto|fixed|follow", "",                           \
      "auto frames every body, looking along render.target -> render.eye; fixed uses render.eye/target; " \
      "follow keeps render.eye offset from render.follow"},                                              \
-    {"render.eye", FX_T_VEC3, "30,-60,25", 0, 0, 0, NULL, "m", "camera position (fixed) or offset (follow)"}, \
-    {"render.target", FX_T_VEC3, "25,0,0", 0, 0, 0, NULL, "m", "point the fixed camera looks at"},     \
+    {"render.eye", FX_T_VEC3, eye, 0, 0, 0, NULL, "m", "camera position (fixed) or offset (follow)"},   \
+    {"render.target", FX_T_VEC3, target, 0, 0, 0, NULL, "m", "point the fixed camera looks at"},       \
     {"render.follow", FX_T_STRING, "debris", 0, 0, 0, NULL, "", "body the follow camera tracks"},        \
     {"render.aa", FX_T_INT, "2", 0, 1, 4, NULL, "", "supersampling factor per axis (1 = off)"},          \
     {"render.deflection_scale", FX_T_DOUBLE, "50", FX_P_POS, 0, 0, NULL, "",                           \
