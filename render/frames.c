@@ -33,7 +33,6 @@ struct fx_frames {
     char out[512], dir[600];
     int level;          /* zlib level (render.png_level) */
     double fps;
-    int follow_set;     /* render.follow came from the user, not the default */
     long next;          /* number of the next frame drawn */
     pthread_t writer;
     int writer_on;
@@ -107,8 +106,6 @@ static int frames_init(fx_frames *f, const char *out_dir, const fx_cli *cli, con
     snprintf(f->out, sizeof f->out, "%s", out_dir);
     snprintf(f->dir, sizeof f->dir, "%s/frames", out_dir);
     f->level = fx_cfg_i(cfg, "render.png_level");
-    const fx_param_def *d = fx_config_def(cfg, "render.follow");
-    f->follow_set = d && strcmp(cfg->vals[d - cfg->defs].origin, "default") != 0;
     f->fps = cli->fps;
     if (!(f->r = fx_renderer_create(&o, err))) return FX_EINPUT;
     for (int i = 0; i < RD_QUEUE; i++)
@@ -150,11 +147,15 @@ fx_frames *fx_frames_open(const char *out_dir, const fx_cli *cli, const fx_confi
     return f;
 }
 
-int fx_frames_check(const fx_frames *f, const fx_world *w, fx_err *err)
+int fx_frames_check(const fx_config *cfg, const fx_cli *cli, const fx_world *w, fx_err *err)
 {
-    const fx_render_opts *o = fx_renderer_opts(f->r);
-    if ((o->camera == FX_CAM_FOLLOW || f->follow_set) && !rd_find_body(w, o->follow))
-        return fx_errf(err, FX_EINPUT, "render.follow = %s: no body of that name", o->follow);
+    fx_render_opts o;
+    int rc = fx_render_opts_from_config(&o, cfg, cli, err);
+    if (rc) return rc;
+    const fx_param_def *d = fx_config_def(cfg, "render.follow");
+    int follow_set = d && strcmp(cfg->vals[d - cfg->defs].origin, "default") != 0;
+    if ((o.camera == FX_CAM_FOLLOW || follow_set) && !rd_find_body(w, o.follow))
+        return fx_errf(err, FX_EINPUT, "render.follow = %s: no body of that name", o.follow);
     return FX_OK;
 }
 

@@ -47,8 +47,9 @@ typedef struct fx_frames fx_frames;
 fx_frames *fx_frames_open(const char *out_dir, const fx_cli *cli, const fx_config *cfg, fx_err *err);
 /* Checks the render.* keys against the world (a render.follow body that is
  * not there, when the follow camera or an explicit render.follow needs it):
- * FX_EINPUT naming the key. Call after open, before the run writes anything. */
-int fx_frames_check(const fx_frames *f, const fx_world *w, fx_err *err);
+ * FX_EINPUT naming the key. Call before the output directory is prepared, so
+ * bad input leaves nothing behind. */
+int fx_frames_check(const fx_config *cfg, const fx_cli *cli, const fx_world *w, fx_err *err);
 /* Renders w to frames/frame_%06d.png (numbered from 0) with nlines of text.
  * The PNG is encoded by a writer thread; an error it met is returned here. */
 int fx_frames_write(fx_frames *f, const fx_world *w, const char *const *lines, int nlines, fx_err *err);

@@ -72,6 +72,7 @@ static int setup(app *a, int argc, char **argv, fx_err *err)
     if ((rc = fx_config_init(&a->cfg, fx_tow_keys, err))) return rc;
     if ((rc = fx_cli_config(&a->cli, &a->cfg, fx_tow_case_rows, err))) return rc;
     if ((rc = fx_tow_build(&a->tow, &a->cfg, err))) return rc;
+    if (a->cli.frames && (rc = fx_frames_check(&a->cfg, &a->cli, a->tow.w, err))) return rc;
     /* everything is valid: only now touch the output directory */
     if ((rc = fx_outdir_prepare(a->cli.out, err))) return rc;
     if (a->cli.frames && !(a->frames = fx_frames_open(a->cli.out, &a->cli, &a->cfg, err))) return FX_EINPUT;

@@ -6,6 +6,7 @@
 #ifndef FX_FID_H
 #define FX_FID_H
 
+#include "cli.h"
 #include "config.h"
 #include "flex.h"
 #include "tow.h"
@@ -59,7 +60,8 @@ void fid_tether_offset(const fx_elem *tether, double s, double out_w[3]);
 
 /* Runs model m on cfg (a private copy: the caller forked), writing
  * dir/runs/<label>.csv, .res and _events.csv. Returns the exit code. */
-int fid_run_model(fx_config *cfg, int workload, const fid_model *m, const char *dir);
+/* Runs one model; with cli->frames it also writes runs/<label>/frames/. */
+int fid_run_model(fx_config *cfg, int workload, const fid_model *m, const char *dir, const fx_cli *cli);
 int fid_read_result(const char *dir, const fid_model *m, fid_result *r);
 
 /* The pluck test of a tether model (flexode-fidelity's convergence study):
@@ -94,6 +96,7 @@ typedef struct fid_study {
     fid_series s[FID_MAX_MODELS];
     double wall_total;   /* s, the whole study */
     int jobs;
+    const fx_cli *cli;   /* frames options (each model renders its own frames) */
 } fid_study;
 
 int fid_report(fid_study *st, fx_err *err);

@@ -84,7 +84,7 @@ static int run_all(fid_study *st, fx_config *cfg)
         if (next < st->n && running < st->jobs) {
             fflush(NULL);
             pid_t pid = fork();
-            if (pid == 0) _exit(fid_run_model(cfg, st->workload, &st->m[order[next]], st->dir));
+            if (pid == 0) _exit(fid_run_model(cfg, st->workload, &st->m[order[next]], st->dir, st->cli));
             if (pid < 0) return FX_ENOMEM;
             running++;
             next++;
@@ -134,6 +134,7 @@ int main(int argc, char **argv)
     int rc = configure(&cli, &keys, &cfg, argc, argv, &err);
     if (rc == 1) { dCloseODE(); return 0; }
     if (!rc) rc = study(&st, &cfg, cli.out, &err);
+    st.cli = &cli;
     if (!rc) rc = prepare_out(cli.out, &err);
     if (rc) {
         fprintf(stderr, "flexode-fidelity: %s\n", err.msg);

@@ -7,7 +7,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <sys/stat.h>
+
 #include "cli.h"
+#include "render.h"
 #include "record.h"
 #include "run.h"
 #include "spectrum.h"
@@ -248,7 +251,20 @@ typedef struct runner {
     fx_csv csv;
     fx_events_file ev;
     fid_result res;
+    fx_frames *frames;  /* NULL without --frames */
+    const char *label;
 } runner;
+
+static int frame(fx_run *r, void *data)
+{
+    runner *u = data;
+    const fx_tether *t = (const fx_tether *)u->sc.tow.tether;
+    char l0[96], l1[96];
+    snprintf(l0, sizeof l0, "t = %6.2f s   %s", r->w->t, u->label);
+    snprintf(l1, sizeof l1, "T = %7.2f N   mid-span offset %+7.1f mm", t->tension_b, 1e3 * t->midspan);
+    const char *lines[2] = {l0, l1};
+    return fx_frames_write(u->frames, r->w, lines, 2, &r->err);
+}
 
 static int sample(fx_run *r, void *data)
 {
@@ -289,11 +305,12 @@ static void write_res(const char *path, const fid_result *r)
     fclose(f);
 }
 
-static int run_loop(runner *u, const fx_config *cfg)
+static int run_loop(runner *u, const fx_config *cfg, double frame_dt)
 {
     fx_run run = {
         .w = u->sc.tow.w, .label = "flexode-fidelity", .duration = fx_cfg_d(cfg, "run.duration"),
         .sample_dt = fx_cfg_d(cfg, "run.sample_dt"), .quiet = 1, .blowup = 10.0, .sample = sample, .data = u,
+        .frame_dt = u->frames ? frame_dt : 0, .frame = u->frames ? frame : NULL,
     };
     int rc = fx_run_loop(&run);
     fid_result *r = &u->res;
@@ -312,12 +329,23 @@ static int run_loop(runner *u, const fx_config *cfg)
     return rc;
 }
 
-int fid_run_model(fx_config *cfg, int workload, const fid_model *m, const char *dir)
+/* runs/<label>/frames/ for this model's frames. */
+static int open_frames(runner *u, const fx_config *cfg, const char *dir, const fx_cli *cli, fx_err *err)
+{
+    char sub[1200];
+    snprintf(sub, sizeof sub, "%s/runs/%s", dir, u->label);
+    if (mkdir(sub, 0777) && errno != EEXIST) return fx_errf(err, FX_EIO, "%s: cannot create (%s)", sub, strerror(errno));
+    u->frames = fx_frames_open(sub, cli, cfg, err);
+    return u->frames ? FX_OK : FX_EIO;
+}
+
+int fid_run_model(fx_config *cfg, int workload, const fid_model *m, const char *dir, const fx_cli *cli)
 {
     runner u;
     fx_err err = {{0}};
     char path[1200], val[32];
     memset(&u, 0, sizeof u);
+    u.label = m->label;
     fx_config_set(cfg, "tether.model", m->model, "fidelity", &err);
     snprintf(val, sizeof val, "%d", m->size > 0 ? m->size : 1);
     if (!strcmp(m->model, "lumped")) fx_config_set(cfg, "tether.segments", val, "fidelity", &err);
@@ -328,8 +356,13 @@ int fid_run_model(fx_config *cfg, int workload, const fid_model *m, const char *
     snprintf(path, sizeof path, "%s/runs/%s_events.csv", dir, m->label);
     if (!rc) rc = fx_events_open(&u.ev, path, &err);
     u.res.break_t[0] = u.res.break_t[1] = NAN;
+    if (!rc && cli && cli->frames) rc = open_frames(&u, cfg, dir, cli, &err);
     if (rc) snprintf(u.res.error, sizeof u.res.error, "%s", err.msg);
-    else rc = run_loop(&u, cfg);
+    else rc = run_loop(&u, cfg, cli ? 1.0 / cli->fps : 0);
+    if (u.frames && fx_frames_close(u.frames, cli->video, 1, &err) && !rc) {
+        snprintf(u.res.error, sizeof u.res.error, "%s", err.msg);
+        rc = FX_EIO;
+    }
     u.res.pluck_f[0] = u.res.pluck_f[1] = u.res.pluck_f[2] = NAN;
     if (strcmp(m->model, "spring")) fid_pluck(cfg, m, u.res.pluck_f);
     if (u.ev.f) fx_events_close(&u.ev, u.sc.tow.w);

@@ -74,6 +74,7 @@ static int setup(app *a, int argc, char **argv, fx_err *err)
     if ((rc = fx_config_init(&a->cfg, fx_sw_keys, err))) return rc;
     if ((rc = fx_cli_config(&a->cli, &a->cfg, NULL, err))) return rc;
     if ((rc = fx_sw_build(&a->sw, &a->cfg, err))) return rc;
+    if (a->cli.frames && (rc = fx_frames_check(&a->cfg, &a->cli, a->sw.w, err))) return rc;
     if ((rc = fx_outdir_prepare(a->cli.out, err))) return rc;
     if (a->cli.frames && !(a->frames = fx_frames_open(a->cli.out, &a->cli, &a->cfg, err))) return FX_EINPUT;
     return fx_sw_out_open(&a->out, &a->sw, a->cli.out, err);
