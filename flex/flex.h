@@ -79,7 +79,7 @@ typedef struct fx_tether_params {
     int segments;    /* lumped: number of segments */
     int modes;       /* modal: transverse string modes per plane */
     double zeta;     /* modal: damping ratio of the string modes */
-    int scheme;      /* lumped: FX_LUMPED_AUTO (0), _EXPLICIT or _IMPLICIT */
+    int scheme;      /* lumped: FX_LUMPED_AUTO (0), _EXPLICIT, _IMPLICIT or _GENALPHA */
 } fx_tether_params;
 
 /* Lumped-chain integrators (flex/tether_lumped.c opens with the design note). */
@@ -87,6 +87,7 @@ enum {
     FX_LUMPED_AUTO = 0,     /* explicit while it is cheap, implicit beyond */
     FX_LUMPED_EXPLICIT = 1, /* velocity Verlet sub-steps */
     FX_LUMPED_IMPLICIT = 2, /* backward Euler, one block-tridiagonal solve per step */
+    FX_LUMPED_GENALPHA = 3, /* generalized-alpha, Newton on block-tridiagonal solves */
 };
 
 /* Every tether model starts with this struct (after its fx_elem). Ends a and b

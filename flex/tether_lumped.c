@@ -52,13 +52,20 @@ typedef struct lumped {
     /* nodes 0..n (0 and n: the ends), world frame; segment forces 0..n-1
      * (force of segment i on node i, minus that on node i+1) */
     double *px, *py, *pz, *vx, *vy, *vz, *fx, *fy, *fz;
-    double *work;      /* implicit solver scratch (Kr, Kd: 12 n; X: 9 (n + 1); dv at 27 n: 3 (n + 1)), reused by draw */
+    double *work;      /* implicit solver scratch (Kr, Kd: 12 n; X: 9 (n + 1); dv at 27 n: 3 (n + 1);
+                        * genalpha's y~, v_n, x_n after dv: 3 (n + 1) each), dv reused by draw */
     int nsub;          /* explicit sub-steps for h_sub */
     double h_sub;      /* s, world step nsub was chosen for */
     int primed;        /* a window has been integrated (pending is valid) */
     double ja[3], jb[3]; /* N s, impulse of the end segments on the chain, not yet given to the bodies */
     double h_pend;     /* s, the window the pending impulse belongs to */
-    unsigned char *act; /* implicit: segment active (taut at the step's end) */
+    unsigned char *act; /* implicit, genalpha: segment active (taut at the step's end) */
+    /* genalpha state (with px..vz it resumes a run): the Newmark accelerations
+     * of the nodes and each end segment's share of sum m a (so the end
+     * impulses stay exact) */
+    double *ax, *ay, *az;
+    double Aa[3], Ab[3]; /* N */
+    long newton;         /* genalpha: Newton iterations so far (cost diagnostics) */
 } lumped;
 
 /* ---- geometry and forces ---- */
@@ -279,42 +286,51 @@ static void seg_linearize(lumped *L, int i, int active, double h, sym3 *Kr, sym3
     Kd->xy += kc * d[0] * d[1]; Kd->xz += kc * d[0] * d[2]; Kd->yz += kc * d[1] * d[2];
 }
 
-/* (M + a Lap(Kd)) dv = h F + b Lap(Kr) v over the interior nodes (ends
- * prescribed), row i: D_i = m I + a (Kd_{i-1} + Kd_i), off-diagonals -a Kd,
- * r_i = h (f_i - f_{i-1}) + b [Kr_i (v_{i+1} - v_i) - Kr_{i-1} (v_i - v_{i-1})].
- * Block Thomas: D'_i = D_i - a^2 Kd_{i-1} D'^-1_{i-1} Kd_{i-1} (symmetric),
- * X_i = D'^-1_i Kd_i, d'_i = D'^-1_i (r_i + a Kd_{i-1} d'_{i-1}); back:
- * dv_i = d'_i + a X_i dv_{i+1}. */
-static int block_thomas(const lumped *L, const rule *q, const sym3 *Kd, const sym3 *Kr, double *X, double *dv)
+/* Solves (M + A Lap(K)) out = r over the interior nodes (ends prescribed;
+ * r, out indexed by node, 3 per node, may alias): row i has D_i = m I +
+ * A (K_{i-1} + K_i) and off-diagonals -A K. Block Thomas: D'_i = D_i -
+ * A^2 K_{i-1} D'^-1_{i-1} K_{i-1} (symmetric), X_i = D'^-1_i K_i, d'_i =
+ * D'^-1_i (r_i + A K_{i-1} d'_{i-1}); back: out_i = d'_i + A X_i out_{i+1}. */
+static int thomas_solve(const lumped *L, double A, const sym3 *K, const double *r, double *X, double *out)
 {
     int ni = L->n - 1;
-    double h = q->h, A = q->a, B = q->b;
     for (int i = 1; i <= ni; i++) {
-        double vm[3], vi[3], vp[3], a[3], b[3], r[3];
-        node_v(L, i - 1, vm); node_v(L, i, vi); node_v(L, i + 1, vp);
-        fx_v3_sub(a, vp, vi); sym_mv(&Kr[i], a, a);
-        fx_v3_sub(b, vi, vm); sym_mv(&Kr[i - 1], b, b);
-        r[0] = h * (L->fx[i] - L->fx[i - 1]) + B * (a[0] - b[0]);
-        r[1] = h * (L->fy[i] - L->fy[i - 1]) + B * (a[1] - b[1]);
-        r[2] = h * (L->fz[i] - L->fz[i - 1]) + B * (a[2] - b[2]);
-        sym3 D = {L->m + A * (Kd[i - 1].xx + Kd[i].xx), L->m + A * (Kd[i - 1].yy + Kd[i].yy),
-                  L->m + A * (Kd[i - 1].zz + Kd[i].zz), A * (Kd[i - 1].xy + Kd[i].xy),
-                  A * (Kd[i - 1].xz + Kd[i].xz), A * (Kd[i - 1].yz + Kd[i].yz)}, Di;
+        double a[3], ri[3] = {r[3 * i], r[3 * i + 1], r[3 * i + 2]};
+        sym3 D = {L->m + A * (K[i - 1].xx + K[i].xx), L->m + A * (K[i - 1].yy + K[i].yy),
+                  L->m + A * (K[i - 1].zz + K[i].zz), A * (K[i - 1].xy + K[i].xy),
+                  A * (K[i - 1].xz + K[i].xz), A * (K[i - 1].yz + K[i].yz)}, Di;
         if (i > 1) {
-            sym_add_bx(&D, -A * A, &Kd[i - 1], X + 9 * (i - 1));
-            sym_mv(&Kd[i - 1], dv + 3 * (i - 1), a);
-            fx_v3_axpy(r, A, a);
+            sym_add_bx(&D, -A * A, &K[i - 1], X + 9 * (i - 1));
+            sym_mv(&K[i - 1], out + 3 * (i - 1), a);
+            fx_v3_axpy(ri, A, a);
         }
         if (sym_inv(&D, &Di)) return FX_ENUMERIC;
-        sym_mm(&Di, &Kd[i], X + 9 * i);
-        sym_mv(&Di, r, dv + 3 * i);
+        sym_mm(&Di, &K[i], X + 9 * i);
+        sym_mv(&Di, ri, out + 3 * i);
     }
     for (int i = ni - 1; i >= 1; i--) {
         double u[3];
-        fx_m3_mul(u, X + 9 * i, dv + 3 * (i + 1));
-        fx_v3_axpy(dv + 3 * i, A, u);
+        fx_m3_mul(u, X + 9 * i, out + 3 * (i + 1));
+        fx_v3_axpy(out + 3 * i, A, u);
     }
     return FX_OK;
+}
+
+/* (M + a Lap(Kd)) dv = h F + b Lap(Kr) v over the interior nodes (ends
+ * prescribed): r_i = h (f_i - f_{i-1}) + b [Kr_i (v_{i+1} - v_i) -
+ * Kr_{i-1} (v_i - v_{i-1})], then the block Thomas solve. */
+static int block_thomas(const lumped *L, const rule *q, const sym3 *Kd, const sym3 *Kr, double *X, double *dv)
+{
+    for (int i = 1; i < L->n; i++) {
+        double vm[3], vi[3], vp[3], a[3], b[3], *r = dv + 3 * i;
+        node_v(L, i - 1, vm); node_v(L, i, vi); node_v(L, i + 1, vp);
+        fx_v3_sub(a, vp, vi); sym_mv(&Kr[i], a, a);
+        fx_v3_sub(b, vi, vm); sym_mv(&Kr[i - 1], b, b);
+        r[0] = q->h * (L->fx[i] - L->fx[i - 1]) + q->b * (a[0] - b[0]);
+        r[1] = q->h * (L->fy[i] - L->fy[i - 1]) + q->b * (a[1] - b[1]);
+        r[2] = q->h * (L->fz[i] - L->fz[i - 1]) + q->b * (a[2] - b[2]);
+    }
+    return thomas_solve(L, q->a, Kd, dv, X, dv);
 }
 
 /* Impulse of the end segments on the chain over the step, from the same
@@ -381,6 +397,233 @@ static int implicit_step(lumped *L, double h)
     return FX_OK;
 }
 
+/* ---- generalized-alpha: Newton on the block-tridiagonal solve ---- */
+
+/* Chung & Hulbert (1993), J. Appl. Mech. 60:371, eqs. 25 and 17: the
+ * spectral radius at w h -> inf is rho_inf; am, af from it, then gamma =
+ * 1/2 - am + af (second order) and beta = (1 - am + af)^2 / 4 (the best
+ * high-frequency dissipation for that rho_inf, unconditionally stable). The
+ * damping of a mode at w h << 1 is O((w h)^3): at h = 5 ms the tether-body
+ * mode (6 rad/s) and the string modes keep their amplitude over minutes
+ * while the axial chain modes above 1/h are cut by rho_inf per step.
+ * GA_RHO_INF: measured on the free-tether workload (docs/fidelity.md). */
+#ifndef GA_RHO_INF
+#define GA_RHO_INF 0.6
+#endif
+#ifndef GA_MAX_NEWTON
+#define GA_MAX_NEWTON 3 /* Newton iterations per step at most: 1 or 2 let the N = 200 free tether blow up; 3 used 1.003 on average */
+#endif
+#define GA_MAX_ACTIVE 8 /* active-set passes per Newton iteration at most (as implicit_step) */
+
+typedef struct galpha { double h, am, af, beta, gamma, ck; } galpha;
+
+static galpha galpha_for(double h, double rho)
+{
+    /* am = 0 (HHT-alpha, Hilber, Hughes & Taylor 1977, in Chung-Hulbert's
+     * form: af = (1 - rho)/(1 + rho)): with am != 0 (Chung-Hulbert's optimum
+     * am = (2 rho - 1)/(rho + 1)) the end impulse keeps a tail decaying by
+     * -am/(1-am) per step after a segment goes slack, never exactly zero,
+     * where physics.md §1 eq. 6 wants T = 0 */
+    galpha g = {.h = h, .am = 0.0, .af = (1 - rho) / (1 + rho)};
+    g.gamma = 0.5 - g.am + g.af;
+    g.beta = 0.25 * (1 - g.am + g.af) * (1 - g.am + g.af);
+    g.ck = (1 - g.af) * g.beta * h * h / (1 - g.am); /* the Newton system in y: M + ck Lap(K) */
+    return g;
+}
+
+/* Save x, v; y~ = af x + (1-af) x~ with x~ = x + h v + h^2 (1/2 - beta) a,
+ * the Newmark part known at the step's start (then x' - x~ = (y - y~)/(1-af)
+ * and a' = (y - y~) / ((1-af) beta h^2)); the iterate y starts at a' = a. */
+static void ga_predict(lumped *L, const galpha *g, double *yt, double *xo, double *vo)
+{
+    double h = g->h, c = h * h * (0.5 - g->beta), b = (1 - g->af) * g->beta * h * h;
+    double *p[3] = {L->px, L->py, L->pz}, *v[3] = {L->vx, L->vy, L->vz}, *a[3] = {L->ax, L->ay, L->az};
+    for (int i = 1; i < L->n; i++)
+        for (int k = 0; k < 3; k++) {
+            xo[3 * i + k] = p[k][i];
+            vo[3 * i + k] = v[k][i];
+            yt[3 * i + k] = p[k][i] + (1 - g->af) * (h * v[k][i] + c * a[k][i]);
+            p[k][i] = yt[3 * i + k] + b * a[k][i];
+        }
+}
+
+/* a' of the iterate y into an (NULL: not kept); node velocities: v' if
+ * final, else v_alpha = (1-af) v' + af v (the damping's). */
+static void ga_rates(lumped *L, const galpha *g, const double *yt, const double *vo, double *an, int final)
+{
+    double ib = 1.0 / ((1 - g->af) * g->beta * g->h * g->h), w0 = g->h * (1 - g->gamma), w1 = g->h * g->gamma;
+    double wv = final ? 1.0 : 1 - g->af;
+    double *p[3] = {L->px, L->py, L->pz}, *v[3] = {L->vx, L->vy, L->vz}, *a[3] = {L->ax, L->ay, L->az};
+    for (int i = 1; i < L->n; i++)
+        for (int k = 0; k < 3; k++) {
+            double a1 = (p[k][i] - yt[3 * i + k]) * ib;
+            v[k][i] = vo[3 * i + k] + wv * (w0 * a[k][i] + w1 * a1);
+            if (an) an[3 * i + k] = a1;
+        }
+}
+
+/* ck times the residual of M a'_(1-am) = F(y): r_i = ck (f_i - f_{i-1}) -
+ * m (y_i - y~_i) - ck am m a_i (f: the segment forces at y). */
+static void ga_residual(const lumped *L, const galpha *g, const double *yt, double *r)
+{
+    double wa = g->ck * g->am * L->m;
+    const double *f[3] = {L->fx, L->fy, L->fz}, *p[3] = {L->px, L->py, L->pz}, *a[3] = {L->ax, L->ay, L->az};
+    for (int i = 1; i < L->n; i++)
+        for (int k = 0; k < 3; k++)
+            r[3 * i + k] = g->ck * (f[k][i] - f[k][i - 1]) - L->m * (p[k][i] - yt[3 * i + k]) - wa * a[k][i];
+}
+
+static int seg_taut(const lumped *L, int i)
+{
+    double dx = L->px[i + 1] - L->px[i], dy = L->py[i + 1] - L->py[i], dz = L->pz[i + 1] - L->pz[i];
+    return dx * dx + dy * dy + dz * dz > L->ls * L->ls;
+}
+
+/* Is segment i taut with its nodes moved by dx (ends fixed)? */
+static int seg_taut_after(const lumped *L, int i, const double *dx)
+{
+    int j = i + 1;
+    double d[3] = {L->px[j] - L->px[i], L->py[j] - L->py[i], L->pz[j] - L->pz[i]};
+    if (j < L->n) fx_v3_axpy(d, 1.0, dx + 3 * j);
+    if (i > 0) fx_v3_axpy(d, -1.0, dx + 3 * i);
+    return fx_v3_dot(d, d) > L->ls * L->ls;
+}
+
+/* One Newton iteration from the base y: linearize (bilateral k (l - ls) for
+ * the active segments, tangent K), solve (M + ck Lap K) dx = r, and iterate
+ * the active set on that linear model until it is the set of segments the
+ * solution leaves taut (as implicit_step does): deciding it from the base
+ * alone let segments that snap taut inside the step end it deeply stretched
+ * (80 J injected in the first 5 ms step of the free tether, N = 50, at 4
+ * iterations), and a global line search on the (convex) incremental
+ * potential stalled when many segments toggle at once. Then y += dx.
+ * Returns 1 if the base's active set had to change (iterate again). */
+static int ga_newton(lumped *L, const galpha *g, sym3 *Kr, sym3 *Kd, double *X, double *dx, const double *yt)
+{
+    int n = L->n, changed = 1, moved = 0;
+    double hd = g->beta * g->h / g->gamma; /* dv'/dy = gamma / (beta h): damping's tangent */
+    for (int i = 0; i < n; i++) L->act[i] = (unsigned char)seg_taut(L, i);
+    for (int j = 0; j < GA_MAX_ACTIVE && changed; j++) {
+        for (int i = 0; i < n; i++) seg_linearize(L, i, L->act[i], hd, &Kr[i], &Kd[i]);
+        ga_residual(L, g, yt, dx);
+        if (thomas_solve(L, g->ck, Kd, dx, X, dx)) return -1;
+        changed = 0;
+        for (int i = 0; i < n; i++) {
+            unsigned char a = (unsigned char)seg_taut_after(L, i, dx);
+            changed |= a != L->act[i];
+            L->act[i] = a;
+        }
+        moved |= changed;
+    }
+    for (int i = 1; i < n; i++) {
+        L->px[i] += dx[3 * i]; L->py[i] += dx[3 * i + 1]; L->pz[i] += dx[3 * i + 2];
+    }
+    return moved;
+}
+
+/* The end segments' shares of the step's impulse. The chain's forces from
+ * the ends at y (exact; f) are filtered as sum m a is (A' = (G - am A) /
+ * (1 - am)); what the Newton residual leaves of sum m a' (S) beyond Aa' +
+ * Ab' is split between the two, so ja + jb = h ((1-gamma) S + gamma S') is
+ * the nodes' momentum change. */
+static void ga_end_impulse(lumped *L, const galpha *g, const double S[3])
+{
+    int e = L->n - 1;
+    double fa[3] = {L->fx[0], L->fy[0], L->fz[0]}, fb[3] = {L->fx[e], L->fy[e], L->fz[e]};
+    for (int k = 0; k < 3; k++) {
+        double A1 = (-fa[k] - g->am * L->Aa[k]) / (1 - g->am), B1 = (fb[k] - g->am * L->Ab[k]) / (1 - g->am);
+        double r = 0.5 * (S[k] - A1 - B1);
+        A1 += r;
+        B1 += r;
+        L->ja[k] = g->h * ((1 - g->gamma) * L->Aa[k] + g->gamma * A1);
+        L->jb[k] = g->h * ((1 - g->gamma) * L->Ab[k] + g->gamma * B1);
+        L->Aa[k] = A1;
+        L->Ab[k] = B1;
+    }
+}
+
+/* After the primed state is set: consistent start accelerations a = F / m
+ * and the ends' shares of sum m a. */
+static void ga_init(lumped *L)
+{
+    int n = L->n, e = n - 1;
+    seg_forces(L);
+    for (int i = 1; i < n; i++) {
+        L->ax[i] = (L->fx[i] - L->fx[i - 1]) / L->m;
+        L->ay[i] = (L->fy[i] - L->fy[i - 1]) / L->m;
+        L->az[i] = (L->fz[i] - L->fz[i - 1]) / L->m;
+    }
+    fx_v3_set(L->Aa, -L->fx[0], -L->fy[0], -L->fz[0]);
+    fx_v3_set(L->Ab, L->fx[e], L->fy[e], L->fz[e]);
+}
+
+/* After the iterations: the exact forces at y (end impulses), then x' =
+ * x~ + beta h^2 a' (= (y - af x) / (1-af)), a', v', the active set of x';
+ * rounding of ja + jb against the nodes' momentum change split between the
+ * ends. e1: the ends at the step's end. */
+static void ga_finish(lumped *L, const galpha *g, const double *yt, const double *xo, const double *vo, double *an,
+                      const double e1[2][3])
+{
+    int n = L->n;
+    double S[3] = {0, 0, 0}, dp[3] = {0, 0, 0}, c = 1.0 / (1 - g->af);
+    double *p[3] = {L->px, L->py, L->pz}, *v[3] = {L->vx, L->vy, L->vz}, *a[3] = {L->ax, L->ay, L->az};
+    if (L->c > 0) ga_rates(L, g, yt, vo, NULL, 0);
+    seg_forces(L);
+    ga_rates(L, g, yt, vo, an, 1);
+    for (int i = 1; i < n; i++)
+        for (int k = 0; k < 3; k++) {
+            S[k] += L->m * an[3 * i + k];
+            dp[k] += L->m * (v[k][i] - vo[3 * i + k]);
+            a[k][i] = an[3 * i + k];
+            p[k][i] = c * (p[k][i] - g->af * xo[3 * i + k]);
+        }
+    ga_end_impulse(L, g, S);
+    for (int k = 0; k < 3; k++) { p[k][0] = e1[0][k]; p[k][n] = e1[1][k]; }
+    for (int i = 0; i < n; i++) L->act[i] = (unsigned char)seg_taut(L, i);
+    for (int k = 0; k < 3; k++) {
+        double r = 0.5 * (dp[k] - L->ja[k] - L->jb[k]);
+        L->ja[k] += r;
+        L->jb[k] += r;
+    }
+}
+
+/* One generalized-alpha step over the window [t - h/2, t + h/2] centred on
+ * the bodies' time t, as the explicit window (its mean end force is the
+ * force at the bodies' positions: J / h = G(t_n + h/2) for any rho_inf,
+ * since A lags G by (af - am) h and J leads A by gamma h). The unknown is
+ * y = x_alpha, the ends there too; Newton with a line search on the
+ * geometric nonlinearity and the tension-only active set. */
+static int ga_step(lumped *L, double h)
+{
+    fx_tether *t = &L->t;
+    int n = L->n, it = 0, changed = 1;
+    galpha g = galpha_for(h, GA_RHO_INF);
+    sym3 *Kr = (sym3 *)L->work, *Kd = Kr + n;
+    size_t nn = (size_t)n + 1;
+    double *X = L->work + 12 * (size_t)n, *dx = L->work + 27 * (size_t)n, *yt = dx + 3 * nn, *vo = yt + 3 * nn,
+           *xo = vo + 3 * nn, e1[2][3], va[3], vb[3], ya[3], yb[3];
+    double a0[3] = {L->px[0], L->py[0], L->pz[0]}, b0[3] = {L->px[n], L->py[n], L->pz[n]};
+    end_state(t->a, t->pa_g, 0.5 * h, e1[0], va);
+    end_state(t->b, t->pb_g, 0.5 * h, e1[1], vb);
+    for (int k = 0; k < 3; k++) { /* the ends' path velocity over the window (damping only), and at alpha */
+        va[k] = (e1[0][k] - a0[k]) / h;
+        vb[k] = (e1[1][k] - b0[k]) / h;
+        ya[k] = g.af * a0[k] + (1 - g.af) * e1[0][k];
+        yb[k] = g.af * b0[k] + (1 - g.af) * e1[1][k];
+    }
+    set_end(L, 0, ya, va);
+    set_end(L, n, yb, vb);
+    ga_predict(L, &g, yt, xo, vo);
+    while (it < GA_MAX_NEWTON && changed) {
+        if (L->c > 0) ga_rates(L, &g, yt, vo, NULL, 0);
+        if ((changed = ga_newton(L, &g, Kr, Kd, X, dx, yt)) < 0) return FX_ENUMERIC;
+        it++;
+    }
+    L->newton += it;
+    ga_finish(L, &g, yt, xo, vo, dx, (const double(*)[3])e1);
+    return FX_OK;
+}
+
 /* ---- element callbacks ---- */
 
 static void update_shape(lumped *L)
@@ -419,12 +662,13 @@ static int pick_scheme(const lumped *L, double h)
  * step (explicit window) or a step (implicit) back along its velocities. */
 static void prime(lumped *L, double h)
 {
-    int win = L->scheme == FX_LUMPED_EXPLICIT; /* a window centred on the bodies' time */
+    int win = L->scheme != FX_LUMPED_IMPLICIT; /* a window centred on the bodies' time */
     double b = win ? 0.5 * h : h;
     int i0 = win ? 0 : 1, i1 = win ? L->n : L->n - 1;
     for (int i = i0; i <= i1; i++) {
         L->px[i] -= b * L->vx[i]; L->py[i] -= b * L->vy[i]; L->pz[i] -= b * L->vz[i];
     }
+    if (L->scheme == FX_LUMPED_GENALPHA) ga_init(L);
 }
 
 static int integrate(lumped *L, fx_world *w, double h)
@@ -432,7 +676,7 @@ static int integrate(lumped *L, fx_world *w, double h)
     if (L->scheme == FX_LUMPED_AUTO) L->scheme = pick_scheme(L, h);
     if (!L->primed) prime(L, h);
     if (L->scheme == FX_LUMPED_EXPLICIT) explicit_window(L, h);
-    else if (implicit_step(L, h))
+    else if (L->scheme == FX_LUMPED_GENALPHA ? ga_step(L, h) : implicit_step(L, h))
         return fx_errf(&w->err, FX_ENUMERIC, "step %ld (t = %.6g s): element %s: singular chain matrix",
                        w->steps, w->t, L->t.base.name);
     L->h_pend = h;
@@ -564,8 +808,8 @@ fx_elem *fx_tether_lumped_create(const fx_tether_params *p, fx_body *a, const do
     if (!L) { fx_errf(err, FX_ENOMEM, "out of memory"); return NULL; }
     int n = p->segments;
     size_t nn = (size_t)n + 1;
-    L->px = calloc(9 * nn, sizeof *L->px);
-    L->work = calloc(27 * (size_t)n + 3 * nn + 9, sizeof *L->work);
+    L->px = calloc(12 * nn, sizeof *L->px);
+    L->work = calloc(27 * (size_t)n + 12 * nn + 9, sizeof *L->work);
     L->act = calloc((size_t)n, 1);
     if (!L->px || !L->work || !L->act) {
         free(L->px); free(L->work); free(L->act); free(L);
@@ -575,13 +819,14 @@ fx_elem *fx_tether_lumped_create(const fx_tether_params *p, fx_body *a, const do
     L->py = L->px + nn; L->pz = L->py + nn;
     L->vx = L->pz + nn; L->vy = L->vx + nn; L->vz = L->vy + nn;
     L->fx = L->vz + nn; L->fy = L->fx + nn; L->fz = L->fy + nn;
+    L->ax = L->fz + nn; L->ay = L->ax + nn; L->az = L->ay + nn;
     fx_tether_init(&L->t, &lumped_ops, p, a, pa_g, b, pb_g);
     L->n = n;
     L->m = p->density * p->l0 / n;
     L->k = n * p->ct;
     L->c = n * p->dt;
     L->ls = p->l0 / n;
-    L->scheme = p->scheme == FX_LUMPED_EXPLICIT || p->scheme == FX_LUMPED_IMPLICIT ? p->scheme : FX_LUMPED_AUTO;
+    L->scheme = p->scheme >= FX_LUMPED_EXPLICIT && p->scheme <= FX_LUMPED_GENALPHA ? p->scheme : FX_LUMPED_AUTO;
     place_nodes(L);
     return &L->t.base;
 }

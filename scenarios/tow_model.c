@@ -24,6 +24,7 @@ const fx_param_def fx_tow_keys[] = {
     {"tether.density", FX_T_DOUBLE, "0.01123", FX_P_POS, 0, 0, NULL, "kg/m", "linear density (lumped, modal)"},
     {"tether.segments", FX_T_INT, "20", 0, 1, 2000, NULL, "", "lumped: number of segments"},
     {"tether.modes", FX_T_INT, "5", 0, 1, 50, NULL, "", "modal: string modes per plane"},
+    {"tether.integrator", FX_T_STRING, "auto", 0, 0, 0, "auto|explicit|implicit|genalpha", "", "lumped: chain integrator (flex/tether_lumped.c)"},
     {"tether.zeta", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "", "modal: string mode damping ratio"},
     {"panel.count", FX_T_INT, "2", 0, 0, 2, NULL, "", "number of panels (1: +y only)"},
     {"panel.length", FX_T_DOUBLE, "5", FX_P_POS, 0, 0, NULL, "m", "panel length"},
@@ -136,6 +137,9 @@ static int add_tether(fx_tow *tow, const fx_config *cfg, fx_err *err)
         .modes = fx_cfg_i(cfg, "tether.modes"),
         .zeta = fx_cfg_d(cfg, "tether.zeta"),
     };
+    static const char *const integ[] = {"auto", "explicit", "implicit", "genalpha"}; /* FX_LUMPED_* order */
+    for (int i = 0; i < 4; i++)
+        if (!strcmp(fx_cfg_s(cfg, "tether.integrator"), integ[i])) tp.scheme = i;
     double tug_pt[3] = {0, 0, 0};
     tow->tether = fx_tether_create(fx_cfg_s(cfg, "tether.model"), &tp, tow->debris, tow->attach_g, tow->tug, tug_pt, err);
     if (!tow->tether) return FX_EINPUT;

@@ -217,15 +217,19 @@ static void bench_n(int N)
     row(N, "explicit (reference)", &ref, DUR);
     row(N, "explicit (floor: a 2nd converged run)", &ref2, DUR);
     free(ref2.T);
-    static const double hs[4] = {1e-3, 2e-3, 5e-3, 1e-2};
+    /* the rows: each integrator at world steps around where it is cheapest within 1 % */
+    static const struct { int scheme; double h; } runs[] = {
+        {FX_LUMPED_EXPLICIT, 2e-3}, {FX_LUMPED_EXPLICIT, 5e-3}, {FX_LUMPED_IMPLICIT, 5e-3},
+        {FX_LUMPED_GENALPHA, 2e-3}, {FX_LUMPED_GENALPHA, 5e-3}, {FX_LUMPED_GENALPHA, 1e-2}, {FX_LUMPED_GENALPHA, 2e-2},
+    };
+    static const char *const names[4] = {"", "explicit", "implicit (backward Euler)", "generalized-alpha"};
     double best_cpu = INFINITY;
     char best_what[64] = "";
-    for (int s = 0; s < 5; s++) {
-        int scheme = s == 0 ? FX_LUMPED_EXPLICIT : FX_LUMPED_IMPLICIT;
-        double h = s == 0 ? 2e-3 : hs[s - 1];
+    for (size_t s = 0; s < sizeof runs / sizeof runs[0]; s++) {
+        int scheme = runs[s].scheme;
+        double h = runs[s].h;
         result r = run_ours(N, scheme, h, DUR);
         errors(&r, &ref);
-        static const char *const names[3] = {"", "explicit", "implicit (backward Euler)"};
         row(N, names[scheme], &r, DUR);
         if (r.err <= 0.01 && r.cpu < best_cpu) {
             best_cpu = r.cpu;

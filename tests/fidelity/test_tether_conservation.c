@@ -46,7 +46,8 @@ static void momentum(int N, int scheme)
         if (r.w->t > 1 && rel > dmax) dmax = rel;
     }
     char what[96];
-    snprintf(what, sizeof what, "%s N=%d: max |P - P0 - F t| / |F t|", scheme == FX_LUMPED_EXPLICIT ? "explicit" : "implicit", N);
+    static const char *const names[4] = {"auto", "explicit", "implicit", "genalpha"};
+    snprintf(what, sizeof what, "%s N=%d: max |P - P0 - F t| / |F t|", names[scheme], N);
     /* physics.md §2-3: dP/dt = F to 1e-9 relative, nodes included */
     CHECK_NEAR(dmax, 0, 1e-9, what);
     rig_free(&r);
@@ -64,10 +65,10 @@ static double slope(const double *t, const double *e, int n)
  * W = 0.05 rad/s on the bowed tether (T = m_red W^2 l = 53.6 N), the tug
  * 2 mm beyond that 3.4 mm stretch (it stays taut), the debris spinning: tension, orbit, spin and
  * the chain's own waves exchange energy for 100 s. */
-static rig orbit_rig(int N)
+static rig orbit_rig(int N, int scheme)
 {
     fx_tether_params p = rig_params(N, 1);
-    p.scheme = FX_LUMPED_EXPLICIT;
+    p.scheme = scheme;
     double W = 0.05, mr = 3000.0 * 500.0 / 3500.0, l = p.l0 + mr * W * W * p.l0 / p.ct + 0.002;
     rig r = rig_make("lumped", &p, 3000, 500, l, 0.002);
     dBodySetLinearVel(r.a->id, 0, -W * l * 500.0 / 3500.0, 0);
@@ -81,9 +82,9 @@ static rig orbit_rig(int N)
     return r;
 }
 
-static void energy(int N)
+static void energy(int N, int scheme)
 {
-    rig r = orbit_rig(N);
+    rig r = orbit_rig(N, scheme);
     int n = 5000, every = (int)(100.0 / r.w->h / n + 0.5);
     double *t = malloc(n * sizeof *t), *e = malloc(n * sizeof *e), E0 = fx_world_energy(r.w), emax = 0;
     for (int k = 0; k < n; k++) {
@@ -94,10 +95,11 @@ static void energy(int N)
     }
     CHECK(r.t->slack == 0, "the orbiting tether stays taut (nslack %d)", r.t->nslack);
     char what[96];
-    snprintf(what, sizeof what, "explicit N=%d: energy trend over 100 s / E0", N);
+    const char *nm = scheme == FX_LUMPED_EXPLICIT ? "explicit" : "genalpha";
+    snprintf(what, sizeof what, "%s N=%d: energy trend over 100 s / E0", nm, N);
     /* physics.md §3 (issue 3): drift below 1e-3 of E0 over 100 s */
     CHECK_NEAR(slope(t, e, n) * 100.0 / E0, 0, 1e-3, what);
-    snprintf(what, sizeof what, "explicit N=%d: max |E - E0| / E0", N);
+    snprintf(what, sizeof what, "%s N=%d: max |E - E0| / E0", nm, N);
     /* and no excursion beyond that bound either: nothing pumps energy in */
     CHECK_NEAR(emax / E0, 0, 1e-3, what);
     free(t); free(e);
@@ -110,8 +112,14 @@ int main(void)
     momentum(20, FX_LUMPED_EXPLICIT);
     momentum(20, FX_LUMPED_IMPLICIT);
     momentum(100, FX_LUMPED_IMPLICIT);
-    energy(20);
-    energy(50);
+    momentum(20, FX_LUMPED_GENALPHA);
+    momentum(200, FX_LUMPED_GENALPHA);
+    energy(20, FX_LUMPED_EXPLICIT);
+    energy(50, FX_LUMPED_EXPLICIT);
+    /* generalized-alpha damps only what the step does not resolve: the
+     * orbit, spin, tether mode and string waves keep their energy */
+    energy(50, FX_LUMPED_GENALPHA);
+    energy(200, FX_LUMPED_GENALPHA);
     dCloseODE();
     return fx_check_report();
 }

@@ -39,7 +39,8 @@ static void lumped_mode(int N, int n, int scheme)
     int probe = (int)(N / (2.0 * n) + 0.5);
     double got = ring(&r, probe, 0, 12 * 2 * M_PI / want);
     char what[80];
-    snprintf(what, sizeof what, "lumped %s N=%d n=%d omega", scheme == FX_LUMPED_EXPLICIT ? "explicit" : "implicit", N, n);
+    static const char *const names[4] = {"auto", "explicit", "implicit", "genalpha"};
+    snprintf(what, sizeof what, "lumped %s N=%d n=%d omega", names[scheme], N, n);
     /* physics.md §3: omega_n,N = 2 (c N / l) sin(n pi / 2N); the oracle allows 0.5 % */
     CHECK_NEAR(got, want, 0.005 * want, what);
     rig_free(&r);
@@ -70,6 +71,7 @@ int main(void)
         for (int n = 1; n <= 3; n++) {
             lumped_mode(Ns[a], n, FX_LUMPED_EXPLICIT);
             lumped_mode(Ns[a], n, FX_LUMPED_IMPLICIT);
+            lumped_mode(Ns[a], n, FX_LUMPED_GENALPHA);
         }
     for (int n = 1; n <= 3; n++) modal_mode(n, 5);
     modal_mode(10, 10);

@@ -34,7 +34,7 @@ static void push_pull(const char *model, int scheme)
     double ts = NAN, tt = NAN;
     char what[96];
     snprintf(what, sizeof what, "%s%s: steps pushed together with tension != 0 (of %d)", model,
-             scheme == FX_LUMPED_IMPLICIT ? " implicit" : "", slack_steps);
+             scheme == FX_LUMPED_IMPLICIT ? " implicit" : scheme == FX_LUMPED_GENALPHA ? " genalpha" : "", slack_steps);
     /* physics.md §1 eq. 6: T = 0 when l <= l0, exactly */
     CHECK(slack_steps > 1000 && nonzero == 0, "%s: %d", what, nonzero);
     CHECK(count_events(r.w, "slack", &ts) == 1, "%s: one slack event", model);
@@ -52,6 +52,7 @@ int main(void)
     push_pull("spring", 0);
     push_pull("lumped", FX_LUMPED_EXPLICIT);
     push_pull("lumped", FX_LUMPED_IMPLICIT);
+    push_pull("lumped", FX_LUMPED_GENALPHA);
     push_pull("modal", 0);
     dCloseODE();
     return fx_check_report();
