@@ -1,6 +1,7 @@
 /* scenarios/series.c — sampled columns, streamed and kept. */
 #include "series.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -48,4 +49,24 @@ void fx_series_close(fx_series *s)
     fx_csv_close(&s->csv);
     free(s->data);
     s->data = NULL;
+}
+
+void fx_series_plot(fx_plot *p, int idx, const fx_series *s, const char *name, const char *label, int color,
+                    int style)
+{
+    int c = fx_series_col(s, name);
+    if (c < 0) return;
+    double *t = fx_series_get(s, 0), *y = fx_series_get(s, c);
+    if (t && y) fx_plot_series(p, idx, t, y, s->nrows, label, color, style);
+    free(t);
+    free(y);
+}
+
+int fx_plot_save_in(fx_plot *p, const char *dir, const char *name, fx_err *err)
+{
+    char path[1200];
+    snprintf(path, sizeof path, "%s/plots/%s", dir, name);
+    int rc = fx_plot_save(p, path, err);
+    fx_plot_free(p);
+    return rc;
 }

@@ -3,6 +3,7 @@
 #ifndef FX_SERIES_H
 #define FX_SERIES_H
 
+#include "plot.h"
 #include "record.h"
 
 #define FX_SERIES_MAX_COLS 64
@@ -22,5 +23,11 @@ int fx_series_add(fx_series *s, const double *row, fx_err *err);
 int fx_series_col(const fx_series *s, const char *name);
 double *fx_series_get(const fx_series *s, int col);
 void fx_series_close(fx_series *s);
+
+/* Plots column `name` against t (column 0) on panel idx; nothing if absent. */
+void fx_series_plot(fx_plot *p, int idx, const fx_series *s, const char *name, const char *label, int color,
+                    int style);
+/* Saves p as dir/plots/name and frees it. */
+int fx_plot_save_in(fx_plot *p, const char *dir, const char *name, fx_err *err);
 
 #endif

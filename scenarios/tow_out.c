@@ -96,25 +96,6 @@ double fx_tow_out_mean(const fx_series *s, const char *name, double t0, double t
 
 /* ---- plots ---- */
 
-static void series(fx_plot *p, int idx, const fx_series *s, const char *name, const char *label, int color, int style)
-{
-    int c = fx_series_col(s, name);
-    if (c < 0) return;
-    double *t = fx_series_get(s, 0), *y = fx_series_get(s, c);
-    if (t && y) fx_plot_series(p, idx, t, y, s->nrows, label, color, style);
-    free(t);
-    free(y);
-}
-
-static int save(fx_plot *p, const char *dir, const char *name, fx_err *err)
-{
-    char path[1200];
-    snprintf(path, sizeof path, "%s/plots/%s", dir, name);
-    int rc = fx_plot_save(p, path, err);
-    fx_plot_free(p);
-    return rc;
-}
-
 static int plot_deflection(const fx_tow_out *o, fx_err *err)
 {
     const fx_tow *tow = o->tow;
@@ -130,16 +111,16 @@ static int plot_deflection(const fx_tow_out *o, fx_err *err)
         for (int j = 0; j < tow->nmodes; j++) {
             snprintf(name, sizeof name, "q%d_%d", i + 1, j + 1);
             snprintf(label, sizeof label, "mode %d", j + 1);
-            series(p, i, &o->ts, name, label, j + 1, FX_PLOT_SOLID);
+            fx_series_plot(p, i, &o->ts, name, label, j + 1, FX_PLOT_SOLID);
         }
         snprintf(name, sizeof name, "tip%d", i + 1);
-        series(p, i, &o->ts, name, "total", 0, FX_PLOT_SOLID);
+        fx_series_plot(p, i, &o->ts, name, "total", 0, FX_PLOT_SOLID);
         if (isfinite(qb)) {
             fx_plot_hline(p, i, qb, "break_q");
             fx_plot_hline(p, i, -qb, NULL);
         }
     }
-    return save(p, o->dir, "deflection.png", err);
+    return fx_plot_save_in(p, o->dir, "deflection.png", err);
 }
 
 static int plot_one(const fx_tow_out *o, const char *file, const char *title, const char *col, const char *ylabel,
@@ -147,8 +128,8 @@ static int plot_one(const fx_tow_out *o, const char *file, const char *title, co
 {
     fx_plot *p = fx_plot_new(1200, 500, 1, 1);
     fx_plot_panel(p, 0, title, "t, s", ylabel);
-    series(p, 0, &o->ts, col, NULL, 0, FX_PLOT_SOLID);
-    return save(p, o->dir, file, err);
+    fx_series_plot(p, 0, &o->ts, col, NULL, 0, FX_PLOT_SOLID);
+    return fx_plot_save_in(p, o->dir, file, err);
 }
 
 static int plot_energy(const fx_tow_out *o, double e0, fx_err *err)
@@ -167,7 +148,7 @@ static int plot_energy(const fx_tow_out *o, double e0, fx_err *err)
         fx_plot_series(p, 1, t, res, s->nrows, NULL, 3, FX_PLOT_SOLID);
     }
     free(t); free(e); free(wk); free(res);
-    return save(p, o->dir, "energy.png", err);
+    return fx_plot_save_in(p, o->dir, "energy.png", err);
 }
 
 /* The paper's Figs. 4-6 on one page: q1, q2, T and phi. */
@@ -177,17 +158,17 @@ static int plot_overview(const fx_tow_out *o, fx_err *err)
     fx_plot *p = fx_plot_new(1400, 900, 2, 2);
     snprintf(title, sizeof title, "case %d: panel tip deflections", fx_cfg_i(o->cfg, "case"));
     fx_plot_panel(p, 0, title, "t, s", "q, m");
-    series(p, 0, &o->ts, "tip1", "q1 (panel 1)", 0, FX_PLOT_SOLID);
-    series(p, 0, &o->ts, "tip2", "q2 (panel 2)", 1, FX_PLOT_SOLID);
+    fx_series_plot(p, 0, &o->ts, "tip1", "q1 (panel 1)", 0, FX_PLOT_SOLID);
+    fx_series_plot(p, 0, &o->ts, "tip2", "q2 (panel 2)", 1, FX_PLOT_SOLID);
     double qb = fx_cfg_d(o->cfg, "panel.break_q");
     if (isfinite(qb)) { fx_plot_hline(p, 0, qb, "|q_b|"); fx_plot_hline(p, 0, -qb, NULL); }
     fx_plot_panel(p, 1, "tether tension T", "t, s", "T, N");
-    series(p, 1, &o->ts, "tension", NULL, 2, FX_PLOT_SOLID);
+    fx_series_plot(p, 1, &o->ts, "tension", NULL, 2, FX_PLOT_SOLID);
     fx_plot_panel(p, 2, "angle phi between tether and debris x axis", "t, s", "phi, deg");
-    series(p, 2, &o->ts, "phi_deg", NULL, 3, FX_PLOT_SOLID);
+    fx_series_plot(p, 2, &o->ts, "phi_deg", NULL, 3, FX_PLOT_SOLID);
     fx_plot_panel(p, 3, "tug - debris distance", "t, s", "m");
-    series(p, 3, &o->ts, "distance", NULL, 4, FX_PLOT_SOLID);
-    return save(p, o->dir, "tow.png", err);
+    fx_series_plot(p, 3, &o->ts, "distance", NULL, 4, FX_PLOT_SOLID);
+    return fx_plot_save_in(p, o->dir, "tow.png", err);
 }
 
 static int plots(const fx_tow_out *o, double e0, fx_err *err)

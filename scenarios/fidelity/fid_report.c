@@ -12,6 +12,7 @@
 #include "cli.h"
 #include "plot.h"
 #include "record.h"
+#include "series.h"
 #include "spectrum.h"
 
 #define NSTRING 5 /* analytic string frequencies marked */
@@ -107,15 +108,6 @@ static void analyse(const fid_study *st, analysis *a)
 
 /* ---- plots ---- */
 
-static int save(fx_plot *p, const char *dir, const char *name, fx_err *err)
-{
-    char path[1200];
-    snprintf(path, sizeof path, "%s/plots/%s", dir, name);
-    int rc = fx_plot_save(p, path, err);
-    fx_plot_free(p);
-    return rc;
-}
-
 static int finest(const fid_study *st, const char *model)
 {
     int b = -1;
@@ -146,7 +138,7 @@ static int plot_tension(const fid_study *st, const analysis *a, fx_err *err)
     snprintf(title, sizeof title, "zoom %.1f - %.1f s, every model", z0, z1);
     fx_plot_panel(p, 1, title, "t, s", "T, N");
     for (int i = 0; i < st->n; i++) if (st->r[i].ok) line(p, 1, st, i, FC_TENSION, z0, z1, -1);
-    return save(p, st->dir, "tension.png", err);
+    return fx_plot_save_in(p, st->dir, "tension.png", err);
 }
 
 static int plot_midspan(const fid_study *st, const analysis *a, fx_err *err)
@@ -159,7 +151,7 @@ static int plot_midspan(const fid_study *st, const analysis *a, fx_err *err)
         if (!st->r[i].ok || !strcmp(st->m[i].model, "spring")) continue;
         line(p, strcmp(st->m[i].model, "lumped") ? 1 : 0, st, i, FC_MID_Z, 0, tend, -1);
     }
-    return save(p, st->dir, "midspan.png", err);
+    return fx_plot_save_in(p, st->dir, "midspan.png", err);
 }
 
 static void spectrum_line(fx_plot *p, int idx, const fid_study *st, int i, int col, double tmax, double fmax, int color)
@@ -201,7 +193,7 @@ static int plot_spectra(const fid_study *st, const analysis *a, fx_err *err)
         fx_plot_vline(p, 0, a->f_string[n], NULL);
     }
     fx_plot_vline(p, 0, a->f_axial, "tether axial mode sqrt(ct/m_red)");
-    return save(p, st->dir, "spectra.png", err);
+    return fx_plot_save_in(p, st->dir, "spectra.png", err);
 }
 
 /* x: N or n of the models of one kind; y from a per-model value */
@@ -239,7 +231,7 @@ static int plot_convergence(const fid_study *st, const analysis *a, fx_err *err)
         kind_series(p, 2 + c, st, kinds[c], a->rms_ma, "1 s moving average", 1);
         if (a->rms[0] > 0) fx_plot_hline(p, 2 + c, a->rms[0], "spring");
     }
-    return save(p, st->dir, "convergence.png", err);
+    return fx_plot_save_in(p, st->dir, "convergence.png", err);
 }
 
 static int plot_cost(const fid_study *st, fx_err *err)
@@ -257,7 +249,7 @@ static int plot_cost(const fid_study *st, fx_err *err)
         kind_series(p, c, st, kinds[c], y, "wall s", 0);
         if (st->r[0].ok && st->r[0].wall_s > 0) fx_plot_hline(p, c, st->r[0].wall_s, "spring");
     }
-    return save(p, st->dir, "cost.png", err);
+    return fx_plot_save_in(p, st->dir, "cost.png", err);
 }
 
 static int plots(const fid_study *st, const analysis *a, fx_err *err)

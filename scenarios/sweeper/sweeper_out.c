@@ -152,25 +152,6 @@ cJSON *fx_sw_summary(const fx_sweeper *s, const fx_run *r, int run_rc)
 
 /* ---- plots ---- */
 
-static void line(fx_plot *p, int idx, const fx_series *s, const char *name, const char *label, int color)
-{
-    int c = fx_series_col(s, name);
-    if (c < 0) return;
-    double *t = fx_series_get(s, 0), *y = fx_series_get(s, c);
-    if (t && y) fx_plot_series(p, idx, t, y, s->nrows, label, color, FX_PLOT_SOLID);
-    free(t);
-    free(y);
-}
-
-static int save(fx_plot *p, const char *dir, const char *name, fx_err *err)
-{
-    char path[1200];
-    snprintf(path, sizeof path, "%s/plots/%s", dir, name);
-    int rc = fx_plot_save(p, path, err);
-    fx_plot_free(p);
-    return rc;
-}
-
 static void phase_lines(fx_plot *p, int idx, const fx_sweeper *s)
 {
     for (int ph = FX_PH_CAPTURE; ph <= FX_PH_DEPARTURE; ph++)
@@ -182,9 +163,9 @@ static int plot_one(const fx_sw_out *o, const char *file, const char *title, con
 {
     fx_plot *p = fx_plot_new(1200, 500, 1, 1);
     fx_plot_panel(p, 0, title, "t, s", ylabel);
-    for (int i = 0; i < ncols; i++) line(p, 0, &o->ts, cols[i], labels ? labels[i] : NULL, i);
+    for (int i = 0; i < ncols; i++) fx_series_plot(p, 0, &o->ts, cols[i], labels ? labels[i] : NULL, i, FX_PLOT_SOLID);
     phase_lines(p, 0, o->s);
-    return save(p, o->dir, file, err);
+    return fx_plot_save_in(p, o->dir, file, err);
 }
 
 static int plots(const fx_sw_out *o, fx_err *err)

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "freq.h"
 #include "flex.h"
 
 typedef struct rig {
@@ -56,19 +57,5 @@ static inline rig rig_make(const char *model, const fx_tether_params *p, double 
 
 static inline void rig_free(rig *r) { fx_world_destroy(r->w); }
 
-/* Frequency (rad/s) of x(t) from its upward zero crossings (linear interpolation). */
-static inline double test_freq(const double *x, int n, double dt)
-{
-    double first = -1, last = -1;
-    int k = 0;
-    for (int i = 1; i < n; i++)
-        if (x[i - 1] < 0 && x[i] >= 0) {
-            double t = (i - 1 + x[i - 1] / (x[i - 1] - x[i])) * dt;
-            if (first < 0) first = t;
-            last = t;
-            k++;
-        }
-    return k > 1 ? 2 * M_PI * (k - 1) / (last - first) : NAN;
-}
 
 #endif

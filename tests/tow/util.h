@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "freq.h"
 #include "flex.h"
 #include "tow.h"
 
@@ -52,19 +53,5 @@ static inline void test_tow_config(fx_config *cfg, int n, const char *const *set
         if (fx_config_assign(cfg, *sets, "test", &err)) { printf("config: %s\n", err.msg); exit(1); }
 }
 
-/* Frequency (rad/s) of x(t) from its upward zero crossings (linear interpolation). */
-static inline double test_freq(const double *x, int n, double dt)
-{
-    double first = -1, last = -1;
-    int k = 0;
-    for (int i = 1; i < n; i++)
-        if (x[i - 1] < 0 && x[i] >= 0) {
-            double t = (i - 1 + x[i - 1] / (x[i - 1] - x[i])) * dt;
-            if (first < 0) first = t;
-            last = t;
-            k++;
-        }
-    return k > 1 ? 2 * M_PI * (k - 1) / (last - first) : NAN;
-}
 
 #endif
