@@ -84,7 +84,7 @@ typedef struct fx_tether_params {
 
 /* Lumped-chain integrators (flex/tether_lumped.c opens with the design note). */
 enum {
-    FX_LUMPED_AUTO = 0,     /* explicit while it is cheap, implicit beyond */
+    FX_LUMPED_AUTO = 0,     /* explicit while it is cheap, generalized-alpha beyond */
     FX_LUMPED_EXPLICIT = 1, /* velocity Verlet sub-steps */
     FX_LUMPED_IMPLICIT = 2, /* backward Euler, one block-tridiagonal solve per step */
     FX_LUMPED_GENALPHA = 3, /* generalized-alpha, Newton on block-tridiagonal solves */

@@ -31,7 +31,7 @@
  * so the chain plus the bodies exchange momentum to rounding: the impulse not
  * yet delivered is counted in momentum(). FX_LUMPED_AUTO picks explicit when it
  * needs at most EXPLICIT_MAX_SUB sub-steps per world step (measurements in
- * docs/fidelity.md), implicit otherwise. */
+ * docs/fidelity.md), generalized-alpha otherwise. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -407,12 +407,8 @@ static int implicit_step(lumped *L, double h)
  * mode (6 rad/s) and the string modes keep their amplitude over minutes
  * while the axial chain modes above 1/h are cut by rho_inf per step.
  * GA_RHO_INF: measured on the free-tether workload (docs/fidelity.md). */
-#ifndef GA_RHO_INF
 #define GA_RHO_INF 0.6
-#endif
-#ifndef GA_MAX_NEWTON
 #define GA_MAX_NEWTON 3 /* Newton iterations per step at most: 1 or 2 let the N = 200 free tether blow up; 3 used 1.003 on average */
-#endif
 #define GA_MAX_ACTIVE 8 /* active-set passes per Newton iteration at most (as implicit_step) */
 
 typedef struct galpha { double h, am, af, beta, gamma, ck; } galpha;
@@ -655,7 +651,9 @@ static void update_shape(lumped *L)
  * EXPLICIT_MAX_SUB sub-steps of the world step h, implicit beyond. */
 static int pick_scheme(const lumped *L, double h)
 {
-    return substeps_for(L, h) <= EXPLICIT_MAX_SUB ? FX_LUMPED_EXPLICIT : FX_LUMPED_IMPLICIT;
+    /* generalized-alpha beyond the explicit limit: as fast as backward Euler
+     * but without its 3-4 % tension loss (bench/tether, docs/fidelity.md) */
+    return substeps_for(L, h) <= EXPLICIT_MAX_SUB ? FX_LUMPED_EXPLICIT : FX_LUMPED_GENALPHA;
 }
 
 /* Before the first step: the chain starts where the scheme wants it, half a

@@ -316,7 +316,7 @@ static void verdict_sentence(const fid_study *st, const analysis *a, char *b, si
 static const char *scheme_name(const fid_result *r, const fid_model *m)
 {
     if (strcmp(m->model, "lumped")) return "-";
-    return r->scheme == FX_LUMPED_IMPLICIT ? "implicit BE" : "explicit VV";
+    return r->scheme == FX_LUMPED_IMPLICIT ? "implicit BE" : r->scheme == FX_LUMPED_GENALPHA ? "generalized-alpha" : "explicit VV";
 }
 
 static void write_tables(const fid_study *st, const analysis *a, FILE *md)
