@@ -128,16 +128,17 @@ int main(int argc, char **argv)
     static fx_cli cli;
     static fid_keys keys;
     static fid_study st;
-    fx_config cfg;
+    fx_config cfg = {0};
     fx_err err = {{0}};
     dInitODE2(0);
     int rc = configure(&cli, &keys, &cfg, argc, argv, &err);
-    if (rc == 1) { dCloseODE(); return 0; }
+    if (rc == 1) { fx_config_free(&cfg); dCloseODE(); return 0; }
     if (!rc) rc = study(&st, &cfg, cli.out, &err);
     st.cli = &cli;
     if (!rc) rc = prepare_out(cli.out, &err);
     if (rc) {
         fprintf(stderr, "flexode-fidelity: %s\n", err.msg);
+        fx_config_free(&cfg);
         dCloseODE();
         return fx_exit_status(rc);
     }
