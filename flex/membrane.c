@@ -26,6 +26,7 @@
  * within the sub-steps the plane moves with the body. */
 #include "membrane.h"
 
+#include <assert.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -54,9 +55,16 @@ typedef struct fx_membrane {
     double *bw0, *bww;             /* 3nb: w x br0 and w x (w x br0), per step */
     int *bidx;                     /* nb boundary node indices */
     unsigned char *fixed;
-    int *li, *lj;                  /* links */
+    int *li, *lj;                  /* links (energy, sub-step count; the sub-step uses the grid below) */
     double *lk, *ll0, *lc;
-    double *fl;                    /* 3 per link: its force on the first node (scratch) */
+    double ku, lu0, cu, kv, lv0, cv; /* N/m, m, N s/m: every u edge alike, every v edge alike */
+    int ju0, ju1;                  /* rows [ju0, ju1) carry u edges (a string: row 0) */
+    double *fu, *fv;               /* 3n each, 3nx of zeros before: force of the u / v edge starting at
+                                    * a node on that node; zero where there is no edge (scratch) */
+    double *fuv_mem;               /* the allocation behind fu, fv */
+    int *cidx, ncon;               /* nodes with a contact plane this step, ascending */
+    double *vold;                  /* 3 per contact node: its velocity before the sub-step (scratch) */
+    double *esc;                   /* n: edges' squared lengths, then tensions (scratch) */
     signed char *plane;            /* contact body per node, -1: none */
     unsigned char *touch;
     double *sb, *nb_, *chi, *depth;/* plane point and normal in body axes (from CoM), chi, last depth */
@@ -139,10 +147,17 @@ static int alloc_arrays(fx_membrane *m, size_t nl)
     m->bidx = calloc(n, sizeof *m->bidx); m->br0 = calloc(3 * n, sizeof *m->br0); m->brr = calloc(3 * n, sizeof *m->brr);
     m->bw0 = calloc(3 * n, sizeof *m->bw0); m->bww = calloc(3 * n, sizeof *m->bww);
     m->li = calloc(nl, sizeof *m->li); m->lj = calloc(nl, sizeof *m->lj);
-    m->lk = calloc(nl, sizeof *m->lk); m->fl = calloc(3 * nl, sizeof *m->fl); m->ll0 = calloc(nl, sizeof *m->ll0); m->lc = calloc(nl, sizeof *m->lc);
+    m->lk = calloc(nl, sizeof *m->lk); m->ll0 = calloc(nl, sizeof *m->ll0); m->lc = calloc(nl, sizeof *m->lc);
+    size_t pad = 3 * (size_t)m->p.nx;
+    m->fuv_mem = calloc(2 * (pad + 3 * n), sizeof *m->fuv_mem);
+    m->cidx = calloc(n, sizeof *m->cidx); m->vold = calloc(3 * n, sizeof *m->vold);
+    m->esc = calloc(n, sizeof *m->esc);
     if (!m->x || !m->v || !m->f || !m->a || !m->p0 || !m->sb || !m->nb_ || !m->chi || !m->depth || !m->fixed ||
-        !m->plane || !m->touch || !m->bidx || !m->br0 || !m->brr || !m->bw0 || !m->bww || !m->li || !m->lj || !m->fl || !m->lk || !m->ll0 || !m->lc)
+        !m->plane || !m->touch || !m->bidx || !m->br0 || !m->brr || !m->bw0 || !m->bww || !m->li || !m->lj || !m->lk || !m->ll0 || !m->lc ||
+        !m->fuv_mem || !m->cidx || !m->vold || !m->esc)
         return FX_ENOMEM;
+    m->fu = m->fuv_mem + pad;
+    m->fv = m->fu + 3 * n + pad;
     memset(m->plane, -1, n);
     return FX_OK;
 }
@@ -174,8 +189,11 @@ static void build_links(fx_membrane *m)
     if (ny == 1) {
         double k = p->et / m->dx;
         for (int i = 0; i + 1 < p->nx; i++) add_link(m, i, i + 1, p->tension, k, m->dx, beta * p->tension / m->dx);
+        m->ju0 = 0, m->ju1 = 1;
+        m->ku = m->lk[0], m->lu0 = m->ll0[0], m->cu = m->lc[0];
         return;
     }
+    m->ju0 = 1, m->ju1 = ny - 1;
     for (int j = 0; j < ny; j++)
         for (int i = 0; i < p->nx; i++) {
             int a = j * p->nx + i;
@@ -184,6 +202,11 @@ static void build_links(fx_membrane *m)
             if (bu) add_link(m, a, a + 1, p->tension * m->dy, p->et * m->dy / m->dx, m->dx, beta * p->tension * m->dy / m->dx);
             if (bv) add_link(m, a, a + p->nx, p->tension * m->dx, p->et * m->dx / m->dy, m->dy, beta * p->tension * m->dx / m->dy);
         }
+    /* the first link is a v edge of row 0, the u edges start in row 1 */
+    int qu = p->nx - 2;
+    assert(m->lj[0] - m->li[0] == p->nx && m->lj[qu] - m->li[qu] == 1);
+    m->kv = m->lk[0], m->lv0 = m->ll0[0], m->cv = m->lc[0];
+    m->ku = m->lk[qu], m->lu0 = m->ll0[qu], m->cu = m->lc[qu];
 }
 
 static void place_nodes(fx_membrane *m, fx_body *frame)
@@ -208,7 +231,8 @@ static void membrane_destroy(fx_elem *e)
     fx_membrane *m = (fx_membrane *)e;
     free(m->x); free(m->v); free(m->f); free(m->a); free(m->p0); free(m->sb); free(m->nb_);
     free(m->chi); free(m->depth); free(m->fixed); free(m->plane); free(m->touch); free(m->bidx);
-    free(m->br0); free(m->brr); free(m->bw0); free(m->bww); free(m->li); free(m->lj); free(m->lk); free(m->fl); free(m->ll0); free(m->lc);
+    free(m->br0); free(m->brr); free(m->bw0); free(m->bww); free(m->li); free(m->lj); free(m->lk); free(m->ll0); free(m->lc);
+    free(m->fuv_mem); free(m->cidx); free(m->vold); free(m->esc);
     if (m->probe) dGeomDestroy(m->probe);
 }
 
@@ -335,33 +359,66 @@ static int membrane_apply(fx_elem *e, fx_world *w)
         fx_v3_sub(r, m->p0 + 3 * m->bidx[b], m->fr.b->com_g);
         fx_m3_mul(m->br0 + 3 * b, m->fr.R0, r);
     }
-    for (int q = 0; q < m->n; q++)
-        if (!m->fixed[q]) detect_node(m, q);
+    m->ncon = 0;
+    for (int q = 0; q < m->n; q++) {
+        if (m->fixed[q]) continue;
+        detect_node(m, q);
+        if (m->plane[q] >= 0) m->cidx[m->ncon++] = q;
+    }
     return FX_OK;
 }
 
-/* Two passes: per-link forces (independent, no aliasing), then the scatter. */
+/* One edge family: the edge from node q to q + dq for q = q0 + i, i < len,
+ * force on node q into fe[3q..3q+2]. Constant stiffness, free length and
+ * dashpot, no index arrays, one call for all rows (the caller zeroes the
+ * edges that wrap past a row's end). Three passes so that the sqrt and the division,
+ * the expensive part, run as one straight loop GCC vectorizes (the node
+ * arrays interleave x, y, z, which the other two passes read in place).
+ * sc: len doubles of scratch. */
+static void edge_run(const double *restrict x, const double *restrict v, double *restrict fe, double *restrict sc,
+                     int q0, int len, int dq, double k, double l0, double c)
+{
+    x += 3 * q0, v += 3 * q0, fe += 3 * q0, dq *= 3;
+    for (int i = 0; i < len; i++) {
+        const double *a = x + 3 * i, *b = a + dq;
+        double d0 = b[0] - a[0], d1 = b[1] - a[1], d2 = b[2] - a[2];
+        sc[i] = d0 * d0 + d1 * d1 + d2 * d2;
+    }
+    for (int i = 0; i < len; i++) {
+        double s = k * (1.0 - l0 / sqrt(sc[i]));
+        sc[i] = s > 0 ? s : 0.0; /* tension only: a membrane wrinkles */
+    }
+    for (int i = 0; i < len; i++) {
+        const double *a = x + 3 * i, *b = a + dq, *va = v + 3 * i, *vb = va + dq;
+        double *o = fe + 3 * i, s = sc[i];
+        o[0] = s * (b[0] - a[0]) + c * (vb[0] - va[0]);
+        o[1] = s * (b[1] - a[1]) + c * (vb[1] - va[1]);
+        o[2] = s * (b[2] - a[2]) + c * (vb[2] - va[2]);
+    }
+}
+
+/* Edge forces, then each node's sum f = -fv(a - nx) - fu(a - 1) + fu(a) + fv(a):
+ * the order in which the old per-link scatter added them (v edge from the
+ * row below, u edge from the left, then the node's own u and v edges), so
+ * the sum is the same to the bit. Missing edges (along the frame, past the
+ * grid's ends) are zeros in fu, fv that are never written. */
 static void link_forces(fx_membrane *m)
 {
-    const double *restrict x = m->x, *restrict v = m->v, *restrict lk = m->lk, *restrict l0 = m->ll0, *restrict lc = m->lc;
-    const int *restrict li = m->li, *restrict lj = m->lj;
-    double *restrict fl = m->fl, *restrict f = m->f;
-    int nl = m->nl;
-    for (int q = 0; q < nl; q++) {
-        int i = 3 * li[q], j = 3 * lj[q];
-        double d0 = x[j] - x[i], d1 = x[j + 1] - x[i + 1], d2 = x[j + 2] - x[i + 2];
-        double l = sqrt(d0 * d0 + d1 * d1 + d2 * d2);
-        double s = lk[q] * (1.0 - l0[q] / l), c = lc[q];
-        s = s > 0 ? s : 0.0; /* tension only: a membrane wrinkles */
-        fl[3 * q] = s * d0 + c * (v[j] - v[i]);
-        fl[3 * q + 1] = s * d1 + c * (v[j + 1] - v[i + 1]);
-        fl[3 * q + 2] = s * d2 + c * (v[j + 2] - v[i + 2]);
+    int nx = m->p.nx, ny = m->p.ny, n3 = 3 * m->n;
+    /* u: rows ju0 .. ju1 - 1, the last node of each row wraps to the next row */
+    edge_run(m->x, m->v, m->fu, m->esc, m->ju0 * nx, (m->ju1 - m->ju0) * nx - 1, 1, m->ku, m->lu0, m->cu);
+    for (int j = m->ju0; j < m->ju1; j++) fx_v3_set(m->fu + 3 * (j * nx + nx - 1), 0, 0, 0);
+    /* v: rows 0 .. ny - 2, columns 1 .. nx - 2; the frame's sides (columns 0, nx - 1) carry nothing */
+    if (ny > 1) {
+        edge_run(m->x, m->v, m->fv, m->esc, 1, (ny - 2) * nx + nx - 2, nx, m->kv, m->lv0, m->cv);
+        for (int j = 0; j + 1 < ny; j++) {
+            fx_v3_set(m->fv + 3 * j * nx, 0, 0, 0);
+            fx_v3_set(m->fv + 3 * (j * nx + nx - 1), 0, 0, 0);
+        }
     }
-    for (int q = 0; q < nl; q++) {
-        int i = 3 * li[q], j = 3 * lj[q];
-        f[i] += fl[3 * q]; f[i + 1] += fl[3 * q + 1]; f[i + 2] += fl[3 * q + 2];
-        f[j] -= fl[3 * q]; f[j + 1] -= fl[3 * q + 1]; f[j + 2] -= fl[3 * q + 2];
-    }
+    const double *restrict fu = m->fu, *restrict fv = m->fv;
+    double *restrict f = m->f;
+    for (int i = 0; i < n3; i++) f[i] = ((-fv[i - 3 * nx] - fu[i - 3]) + fu[i]) + fv[i];
 }
 
 /* ride() for every boundary node, with the cross products done once per
@@ -433,30 +490,26 @@ static void contact_node(fx_membrane *m, int q, double tau, double hs, const dou
 }
 
 /* The relative-gravity field (1e-6 of the membrane's own forces) is
- * evaluated once per world step, at its first sub-step. */
+ * evaluated once per world step, at its first sub-step. Every node is
+ * integrated in one flat loop; the boundary nodes' values are garbage until
+ * the next ride_boundary puts them back on the frame (their force went to the
+ * frame already). */
 static void substep(fx_membrane *m, int k, double tau, double hs)
 {
-    int n = m->n;
+    int n3 = 3 * m->n;
     ride_boundary(m, tau);
     /* boundary nodes' mass is the frame's: the frame's own field moves them,
      * so only interior nodes use a */
-    if (m->accel && k == 0) m->accel(m->accel_data, n, m->x, m->v, m->a);
-    memset(m->f, 0, 3 * (size_t)n * sizeof *m->f);
+    if (m->accel && k == 0) m->accel(m->accel_data, m->n, m->x, m->v, m->a);
     link_forces(m);
     frame_reaction(m, hs);
-    double hm = hs / m->mnode, sum = 0;
-    const double *a = m->a;
-    for (int q = 0; q < n; q++) {
-        if (m->fixed[q]) continue;
-        double *x = m->x + 3 * q, *v = m->v + 3 * q, *f = m->f + 3 * q, vold[3] = {v[0], v[1], v[2]};
-        v[0] += hm * f[0] + hs * a[3 * q];
-        v[1] += hm * f[1] + hs * a[3 * q + 1];
-        v[2] += hm * f[2] + hs * a[3 * q + 2];
-        if (m->plane[q] >= 0) contact_node(m, q, tau, hs, vold);
-        x[0] += hs * v[0]; x[1] += hs * v[1]; x[2] += hs * v[2];
-        sum += v[0] + v[1] + v[2]; /* a NaN or inf anywhere shows in the sum */
-    }
-    m->vsum = sum;
+    for (int c = 0; c < m->ncon; c++) fx_v3_copy(m->vold + 3 * c, m->v + 3 * m->cidx[c]);
+    double hm = hs / m->mnode;
+    double *restrict x = m->x, *restrict v = m->v;
+    const double *restrict f = m->f, *restrict a = m->a;
+    for (int i = 0; i < n3; i++) v[i] += hm * f[i] + hs * a[i];
+    for (int c = 0; c < m->ncon; c++) contact_node(m, m->cidx[c], tau, hs, m->vold + 3 * c);
+    for (int i = 0; i < n3; i++) x[i] += hs * v[i];
 }
 
 static void finish_body(cbody *c, double h, double f_out[3])
@@ -478,6 +531,10 @@ static int membrane_advance(fx_elem *e, fx_world *w, double h)
     m->st.depth_max = 0;
     for (int k = 0; k < m->nsub; k++) substep(m, k, k * hs, hs);
     ride_boundary(m, h); /* boundary nodes at the end of the step */
+    double sum = 0; /* a NaN or inf anywhere shows in the sum */
+    for (int q = 0; q < m->n; q++)
+        if (!m->fixed[q]) sum += m->v[3 * q] + m->v[3 * q + 1] + m->v[3 * q + 2];
+    m->vsum = sum;
     memset(&m->st.f_contact, 0, sizeof m->st.f_contact);
     memset(&m->st.f_frame, 0, sizeof m->st.f_frame);
     finish_body(&m->fr, h, m->st.f_frame);
