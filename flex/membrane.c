@@ -375,6 +375,8 @@ static int membrane_apply(fx_elem *e, fx_world *w)
  * the expensive part, run as one straight loop GCC vectorizes (the node
  * arrays interleave x, y, z, which the other two passes read in place).
  * sc: len doubles of scratch. */
+/* 256-bit sqrt/div where the CPU has them; no FMA, so the same bits (ifunc) */
+__attribute__((target_clones("avx2", "default")))
 static void edge_run(const double *restrict x, const double *restrict v, double *restrict fe, double *restrict sc,
                      int q0, int len, int dq, double k, double l0, double c)
 {
