@@ -64,7 +64,7 @@ typedef struct fx_membrane {
     double *fuv_mem;               /* the allocation behind fu, fv */
     int *cidx, ncon;               /* nodes with a contact plane this step, ascending */
     double *vold;                  /* 3 per contact node: its velocity before the sub-step (scratch) */
-    double *esc;                   /* n: edges' squared lengths, then tensions (scratch) */
+    double *esc;                   /* 4n: edge_run's scratch */
     signed char *plane;            /* contact body per node, -1: none */
     unsigned char *touch;
     double *sb, *nb_, *chi, *depth;/* plane point and normal in body axes (from CoM), chi, last depth */
@@ -151,7 +151,7 @@ static int alloc_arrays(fx_membrane *m, size_t nl)
     size_t pad = 3 * (size_t)m->p.nx;
     m->fuv_mem = calloc(2 * (pad + 3 * n), sizeof *m->fuv_mem);
     m->cidx = calloc(n, sizeof *m->cidx); m->vold = calloc(3 * n, sizeof *m->vold);
-    m->esc = calloc(n, sizeof *m->esc);
+    m->esc = calloc(4 * n, sizeof *m->esc);
     if (!m->x || !m->v || !m->f || !m->a || !m->p0 || !m->sb || !m->nb_ || !m->chi || !m->depth || !m->fixed ||
         !m->plane || !m->touch || !m->bidx || !m->br0 || !m->brr || !m->bw0 || !m->bww || !m->li || !m->lj || !m->lk || !m->ll0 || !m->lc ||
         !m->fuv_mem || !m->cidx || !m->vold || !m->esc)
@@ -371,32 +371,49 @@ static int membrane_apply(fx_elem *e, fx_world *w)
 /* One edge family: the edge from node q to q + dq for q = q0 + i, i < len,
  * force on node q into fe[3q..3q+2]. Constant stiffness, free length and
  * dashpot, no index arrays, one call for all rows (the caller zeroes the
- * edges that wrap past a row's end). Three passes so that the sqrt and the division,
- * the expensive part, run as one straight loop GCC vectorizes (the node
- * arrays interleave x, y, z, which the other two passes read in place).
- * sc: len doubles of scratch. */
+ * edges that wrap past a row's end). The node arrays interleave x, y, z, so
+ * the passes are either flat over the 3 len components or over the edges,
+ * each a straight loop GCC vectorizes; the arithmetic is the one-loop
+ * version's, operation for operation (d0^2 + d1^2 + d2^2, then
+ * k (1 - l0 / l), then s d + c dv). sc: 4 len doubles of scratch. */
 /* 256-bit sqrt/div where the CPU has them; no FMA, so the same bits (ifunc) */
 __attribute__((target_clones("avx2", "default")))
 static void edge_run(const double *restrict x, const double *restrict v, double *restrict fe, double *restrict sc,
                      int q0, int len, int dq, double k, double l0, double c)
 {
+    double *restrict c3 = sc + len; /* 3 len: squared components, then s repeated per component */
+    int n3 = 3 * len;
     x += 3 * q0, v += 3 * q0, fe += 3 * q0, dq *= 3;
-    for (int i = 0; i < len; i++) {
-        const double *a = x + 3 * i, *b = a + dq;
-        double d0 = b[0] - a[0], d1 = b[1] - a[1], d2 = b[2] - a[2];
-        sc[i] = d0 * d0 + d1 * d1 + d2 * d2;
+    for (int i = 0; i < n3; i++) {
+        double d = x[i + dq] - x[i];
+        c3[i] = d * d;
     }
+    for (int i = 0; i < len; i++) sc[i] = c3[3 * i] + c3[3 * i + 1] + c3[3 * i + 2];
     for (int i = 0; i < len; i++) {
         double s = k * (1.0 - l0 / sqrt(sc[i]));
         sc[i] = s > 0 ? s : 0.0; /* tension only: a membrane wrinkles */
     }
-    for (int i = 0; i < len; i++) {
-        const double *a = x + 3 * i, *b = a + dq, *va = v + 3 * i, *vb = va + dq;
-        double *o = fe + 3 * i, s = sc[i];
-        o[0] = s * (b[0] - a[0]) + c * (vb[0] - va[0]);
-        o[1] = s * (b[1] - a[1]) + c * (vb[1] - va[1]);
-        o[2] = s * (b[2] - a[2]) + c * (vb[2] - va[2]);
-    }
+    for (int i = 0; i < len; i++) c3[3 * i] = c3[3 * i + 1] = c3[3 * i + 2] = sc[i];
+    for (int i = 0; i < n3; i++) fe[i] = c3[i] * (x[i + dq] - x[i]) + c * (v[i + dq] - v[i]);
+}
+
+/* The flat node loops, cloned like edge_run. */
+__attribute__((target_clones("avx2", "default")))
+static void node_sum(double *restrict f, const double *restrict fu, const double *restrict fv, int n3, int row)
+{
+    for (int i = 0; i < n3; i++) f[i] = ((-fv[i - row] - fu[i - 3]) + fu[i]) + fv[i];
+}
+
+__attribute__((target_clones("avx2", "default")))
+static void kick(double *restrict v, const double *restrict f, const double *restrict a, double hm, double hs, int n3)
+{
+    for (int i = 0; i < n3; i++) v[i] += hm * f[i] + hs * a[i];
+}
+
+__attribute__((target_clones("avx2", "default")))
+static void drift(double *restrict x, const double *restrict v, double hs, int n3)
+{
+    for (int i = 0; i < n3; i++) x[i] += hs * v[i];
 }
 
 /* Edge forces, then each node's sum f = -fv(a - nx) - fu(a - 1) + fu(a) + fv(a):
@@ -418,9 +435,7 @@ static void link_forces(fx_membrane *m)
             fx_v3_set(m->fv + 3 * (j * nx + nx - 1), 0, 0, 0);
         }
     }
-    const double *restrict fu = m->fu, *restrict fv = m->fv;
-    double *restrict f = m->f;
-    for (int i = 0; i < n3; i++) f[i] = ((-fv[i - 3 * nx] - fu[i - 3]) + fu[i]) + fv[i];
+    node_sum(m->f, m->fu, m->fv, n3, 3 * nx);
 }
 
 /* ride() for every boundary node, with the cross products done once per
@@ -506,12 +521,9 @@ static void substep(fx_membrane *m, int k, double tau, double hs)
     link_forces(m);
     frame_reaction(m, hs);
     for (int c = 0; c < m->ncon; c++) fx_v3_copy(m->vold + 3 * c, m->v + 3 * m->cidx[c]);
-    double hm = hs / m->mnode;
-    double *restrict x = m->x, *restrict v = m->v;
-    const double *restrict f = m->f, *restrict a = m->a;
-    for (int i = 0; i < n3; i++) v[i] += hm * f[i] + hs * a[i];
+    kick(m->v, m->f, m->a, hs / m->mnode, hs, n3);
     for (int c = 0; c < m->ncon; c++) contact_node(m, m->cidx[c], tau, hs, m->vold + 3 * c);
-    for (int i = 0; i < n3; i++) x[i] += hs * v[i];
+    drift(m->x, m->v, hs, n3);
 }
 
 static void finish_body(cbody *c, double h, double f_out[3])
