@@ -80,7 +80,8 @@ const fx_param_def fx_sw_keys[] = {
     {"run.duration", FX_T_DOUBLE, "1500", FX_P_POS, 0, 0, NULL, "s", "simulated time limit (the run ends when departure is done)"},
     {"run.dt", FX_T_DOUBLE, "0.001", FX_P_POS, 0, 0.05, NULL, "s", "fixed step (the membrane sub-steps inside it)"},
     {"run.sample_dt", FX_T_DOUBLE, "0.1", FX_P_POS, 0, 0, NULL, "s", "timeseries.csv sample interval"},
-    FX_RENDER_KEYS,
+    /* oblique side view (auto camera direction): the membrane edge-on enough that its bulge and the debris in it show */
+    FX_RENDER_KEYS_VIEW("-40,-10,12", "0,0,0"),
     {0},
 };
 
