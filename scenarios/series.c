@@ -1,6 +1,7 @@
 /* scenarios/series.c — sampled columns, streamed and kept. */
 #include "series.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -69,4 +70,17 @@ int fx_plot_save_in(fx_plot *p, const char *dir, const char *name, fx_err *err)
     int rc = fx_plot_save(p, path, err);
     fx_plot_free(p);
     return rc;
+}
+
+double fx_rms_rel(const double *x, const double *ref, int n, int w)
+{
+    double sx = 0, sr = 0, num = 0, den = 0;
+    for (int k = 0; k < n; k++) {
+        sx += x[k]; sr += ref[k];
+        if (k >= w) { sx -= x[k - w]; sr -= ref[k - w]; }
+        if (k < w - 1) continue;
+        num += (sx - sr) * (sx - sr);
+        den += sr * sr;
+    }
+    return den > 0 ? sqrt(num / den) : NAN;
 }

@@ -27,6 +27,11 @@ void fx_series_close(fx_series *s);
 /* Plots column `name` against t (column 0) on panel idx; nothing if absent. */
 void fx_series_plot(fx_plot *p, int idx, const fx_series *s, const char *name, const char *label, int color,
                     int style);
+/* Relative RMS difference sqrt(sum (a - b)^2 / sum b^2) over the first n
+ * samples of x against ref, of moving averages over w samples (w = 1: raw);
+ * NAN when ref is all zero. The fidelity study and bench/tether share it. */
+double fx_rms_rel(const double *x, const double *ref, int n, int w);
+
 /* Saves p as dir/plots/name and frees it. */
 int fx_plot_save_in(fx_plot *p, const char *dir, const char *name, fx_err *err);
 

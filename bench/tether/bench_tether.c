@@ -23,6 +23,7 @@
 #include <time.h>
 
 #include "flex.h"
+#include "series.h"
 #include "run.h"
 
 #define L0 50.0
@@ -165,18 +166,10 @@ static result run_ode(int N, double h, double dur, double tmax)
 
 /* ---- comparison ---- */
 
+/* 1 s moving-average relative RMS tension error (issue 3) */
 static double ma_err(const double *x, const double *ref, int n)
 {
-    int w = (int)(1.0 / DT_S + 0.5);
-    double sx = 0, sr = 0, num = 0, den = 0;
-    for (int k = 0; k < n; k++) {
-        sx += x[k]; sr += ref[k];
-        if (k >= w) { sx -= x[k - w]; sr -= ref[k - w]; }
-        if (k < w - 1) continue;
-        num += (sx - sr) * (sx - sr);
-        den += sr * sr;
-    }
-    return sqrt(num / den);
+    return fx_rms_rel(x, ref, n, (int)(1.0 / DT_S + 0.5));
 }
 
 static void row(int N, const char *what, const result *r, double dur)

@@ -56,20 +56,6 @@ static void pick_reference(const fid_study *st, analysis *a)
     a->t_cmp = tb < tend ? tb : tend;
 }
 
-/* sum (a - b)^2 / sum b^2 over the first n rows, raw or as moving averages over w rows */
-static double rms_rel(const double *x, const double *ref, int n, int w)
-{
-    double sx = 0, sr = 0, num = 0, den = 0;
-    for (int k = 0; k < n; k++) {
-        sx += x[k]; sr += ref[k];
-        if (k >= w) { sx -= x[k - w]; sr -= ref[k - w]; }
-        if (k < w - 1) continue;
-        num += (sx - sr) * (sx - sr);
-        den += sr * sr;
-    }
-    return den > 0 ? sqrt(num / den) : NAN;
-}
-
 static int same_verdict(const fid_result *r, const fid_result *ref)
 {
     for (int i = 0; i < 2; i++) {
@@ -97,8 +83,8 @@ static void analyse(const fid_study *st, analysis *a)
         const fid_series *s = &st->s[i];
         int n = rows_before(s, a->t_cmp);
         if (n > nr) n = nr;
-        a->rms[i] = st->r[i].ok ? rms_rel(s->col[FC_TENSION], rs->col[FC_TENSION], n, 1) : NAN;
-        a->rms_ma[i] = st->r[i].ok ? rms_rel(s->col[FC_TENSION], rs->col[FC_TENSION], n, w) : NAN;
+        a->rms[i] = st->r[i].ok ? fx_rms_rel(s->col[FC_TENSION], rs->col[FC_TENSION], n, 1) : NAN;
+        a->rms_ma[i] = st->r[i].ok ? fx_rms_rel(s->col[FC_TENSION], rs->col[FC_TENSION], n, w) : NAN;
         for (int j = 0; j < 3; j++) a->freq[i][j] = st->r[i].pluck_f[j];
         a->same[i] = same_verdict(&st->r[i], &st->r[a->ref]);
         a->nsame += a->same[i];
