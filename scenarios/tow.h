@@ -27,6 +27,11 @@ typedef struct fx_tow {
 int fx_tow_build(fx_tow *tow, const fx_config *cfg, fx_err *err);
 void fx_tow_free(fx_tow *tow);
 
+/* The tether.* keys as tether parameters (tether.integrator included). */
+fx_tether_params fx_tow_tether_params(const fx_config *cfg);
+/* The tug's thruster from tug.thrust, tug.burn_start and tug.burn_end. */
+int fx_tow_add_thrust(fx_tow *tow, const fx_config *cfg, fx_err *err);
+
 /* Angle between the tether chord (A -> tug) and the debris x axis, rad. */
 double fx_tow_phi(const fx_tow *tow);
 

@@ -68,6 +68,11 @@ static int add_tug(fx_tow *tow, const fx_config *cfg, const double A_w[3], fx_er
     d.shape = FX_SHAPE_SPHERE;
     d.dims[0] = r;
     if (!(tow->tug = fx_world_add_body(tow->w, &d, err))) return FX_EINPUT;
+    return fx_tow_add_thrust(tow, cfg, err);
+}
+
+int fx_tow_add_thrust(fx_tow *tow, const fx_config *cfg, fx_err *err)
+{
     fx_thruster th = {.body = tow->tug, .frame = FX_FRAME_WORLD};
     snprintf(th.name, sizeof th.name, "tug");
     fx_cfg_v3(cfg, "tug.thrust", th.force);
@@ -126,7 +131,7 @@ static int add_panels(fx_tow *tow, const fx_config *cfg, fx_err *err)
     return fx_world_add_elem(tow->w, tow->panels, err);
 }
 
-static int add_tether(fx_tow *tow, const fx_config *cfg, fx_err *err)
+fx_tether_params fx_tow_tether_params(const fx_config *cfg)
 {
     fx_tether_params tp = {
         .l0 = fx_cfg_d(cfg, "tether.l0"),
@@ -140,6 +145,12 @@ static int add_tether(fx_tow *tow, const fx_config *cfg, fx_err *err)
     static const char *const integ[] = {"auto", "explicit", "implicit", "genalpha"}; /* FX_LUMPED_* order */
     for (int i = 0; i < 4; i++)
         if (!strcmp(fx_cfg_s(cfg, "tether.integrator"), integ[i])) tp.scheme = i;
+    return tp;
+}
+
+static int add_tether(fx_tow *tow, const fx_config *cfg, fx_err *err)
+{
+    fx_tether_params tp = fx_tow_tether_params(cfg);
     double tug_pt[3] = {0, 0, 0};
     tow->tether = fx_tether_create(fx_cfg_s(cfg, "tether.model"), &tp, tow->debris, tow->attach_g, tow->tug, tug_pt, err);
     if (!tow->tether) return FX_EINPUT;

@@ -110,20 +110,12 @@ int fid_free_build(fx_tow *tow, const fx_config *cfg, fx_err *err)
     double l0 = fx_cfg_d(cfg, "tether.l0"), o[3] = {0, 0, 0}, bow = fx_cfg_d(cfg, "free.bow");
     if (!(tow->debris = free_body(tow->w, "debris", fx_cfg_d(cfg, "debris.mass"), 0, err))) return FX_EINPUT;
     if (!(tow->tug = free_body(tow->w, "tug", fx_cfg_d(cfg, "tug.mass"), l0, err))) return FX_EINPUT;
-    fx_thruster th = {.body = tow->tug, .frame = FX_FRAME_WORLD};
-    snprintf(th.name, sizeof th.name, "tug");
-    fx_cfg_v3(cfg, "tug.thrust", th.force);
-    th.t_on = fx_cfg_d(cfg, "tug.burn_start");
-    th.t_off = fx_cfg_d(cfg, "tug.burn_end");
-    if (!(tow->thrust = fx_world_add_thruster(tow->w, &th))) return fx_errf(err, FX_ENOMEM, "out of memory");
-    fx_tether_params tp = {
-        .l0 = l0, .ct = fx_cfg_d(cfg, "tether.ct"), .dt = fx_cfg_d(cfg, "tether.dt"),
-        .density = fx_cfg_d(cfg, "tether.density"), .segments = fx_cfg_i(cfg, "tether.segments"),
-        .modes = fx_cfg_i(cfg, "tether.modes"), .zeta = fx_cfg_d(cfg, "tether.zeta"),
-    };
+    int rc = fx_tow_add_thrust(tow, cfg, err);
+    if (rc) return rc;
+    fx_tether_params tp = fx_tow_tether_params(cfg);
     const char *model = fx_cfg_s(cfg, "tether.model");
     if (!(tow->tether = fx_tether_create(model, &tp, tow->debris, o, tow->tug, o, err))) return FX_EINPUT;
-    int rc = fx_world_add_elem(tow->w, tow->tether, err);
+    rc = fx_world_add_elem(tow->w, tow->tether, err);
     if (rc) return rc;
     if (!strcmp(model, "lumped")) bow_lumped(tow->tether, bow);
     else if (!strcmp(model, "modal")) fx_modal_tether_project(tow->tether, bow_shape, &bow);
