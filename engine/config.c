@@ -280,17 +280,6 @@ void fx_cfg_v3(const fx_config *c, const char *key, double out[3])
     fx_v3_copy(out, v->v);
 }
 
-void fx_cfg_text(const fx_config *c, int i, char *buf, size_t n)
-{
-    const fx_value *v = &c->vals[i];
-    switch (c->defs[i].type) {
-    case FX_T_STRING: snprintf(buf, n, "%s", v->s); break;
-    case FX_T_INT: snprintf(buf, n, "%d", (int)v->v[0]); break;
-    case FX_T_DOUBLE: snprintf(buf, n, "%.17g", v->v[0]); break;
-    case FX_T_VEC3: snprintf(buf, n, "%.17g,%.17g,%.17g", v->v[0], v->v[1], v->v[2]); break;
-    }
-}
-
 void fx_config_print_keys(const fx_config *c, void *file)
 {
     FILE *f = file;

@@ -63,8 +63,6 @@ double fx_cfg_d(const fx_config *c, const char *key);
 int fx_cfg_i(const fx_config *c, const char *key);
 void fx_cfg_v3(const fx_config *c, const char *key, double out[3]);
 const char *fx_cfg_s(const fx_config *c, const char *key);
-/* The value as --set text (round-trips exactly: doubles with %.17g). */
-void fx_cfg_text(const fx_config *c, int i, char *buf, size_t n);
 
 /* Prints the key table (for --help-keys) to a FILE*. */
 void fx_config_print_keys(const fx_config *c, void *file);

@@ -116,7 +116,7 @@ fx_body *fx_world_add_body(fx_world *w, const fx_body_def *d, fx_err *err)
     return b;
 }
 
-fx_body *fx_world_find_body(fx_world *w, const char *name)
+fx_body *fx_world_find_body(const fx_world *w, const char *name)
 {
     for (int i = 0; i < w->nbodies; i++)
         if (strcmp(w->bodies[i]->name, name) == 0) return w->bodies[i];

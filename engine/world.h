@@ -166,7 +166,7 @@ struct fx_world {
 fx_world *fx_world_create(double h);
 void fx_world_destroy(fx_world *w);
 fx_body *fx_world_add_body(fx_world *w, const fx_body_def *def, fx_err *err);
-fx_body *fx_world_find_body(fx_world *w, const char *name);
+fx_body *fx_world_find_body(const fx_world *w, const char *name);
 
 /* One step of design.md: control, apply (pass 0, pass 1), collide, ODE step,
  * advance, t += h. Returns 0, or FX_ENUMERIC with w->err naming the step and

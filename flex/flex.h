@@ -56,7 +56,6 @@ typedef struct fx_panel_params {
 fx_elem *fx_modal_create(fx_body *host, double bus_mass, const double bus_inertia[9], const double bus_com_g[3],
                          const fx_panel_params *panels, int npanels, fx_err *err);
 
-int fx_modal_npanels(const fx_elem *e);
 /* Sets mode j of panel i (initial conditions, tests). */
 void fx_modal_set_state(fx_elem *e, int panel, int mode, double q, double qd);
 /* Modal coordinate j of panel i (tip deflection of that mode, m); after a
@@ -64,10 +63,6 @@ void fx_modal_set_state(fx_elem *e, int panel, int mode, double q, double qd);
 double fx_modal_q(const fx_elem *e, int panel, int mode);
 double fx_modal_tip(const fx_elem *e, int panel);          /* m, sum of the q */
 double fx_modal_break_time(const fx_elem *e, int panel);   /* s, or NAN */
-fx_body *fx_modal_free_body(const fx_elem *e, int panel);  /* after a break, else NULL */
-const fx_beam_modes *fx_modal_modes(const fx_elem *e, int panel);
-/* Strain energy of all attached panels, J. */
-double fx_modal_strain_energy(const fx_elem *e);
 
 /* ---- tethers: one interface, three models ---- */
 
@@ -139,8 +134,6 @@ void fx_modal_tether_eta(const fx_elem *e, double s, double out_w[3]);
 /* Current angular frequency of mode n, rad/s: (n pi / l) sqrt(T / rho_s). */
 double fx_modal_tether_omega(const fx_elem *e, int n);
 
-/* Is e a tether (of any model)? */
-int fx_is_tether(const fx_elem *e);
 /* Initializes the shared part of a tether; used by the model constructors. */
 void fx_tether_init(fx_tether *t, const fx_elem_ops *ops, const fx_tether_params *p, fx_body *a,
                     const double pa_g[3], fx_body *b, const double pb_g[3]);

@@ -158,12 +158,6 @@ static void read_host(const fx_body *b, host_state *hs)
     fx_m3_tmul(hs->w_b, hs->R, hs->w_w);
 }
 
-static void rho_of(const fx_modal *md, const panel *p, double rho[3])
-{
-    (void)md;
-    fx_v3_copy(rho, p->rho);
-}
-
 /* Elastic momentum of the attached panels in host axes: w x c + sum n W',
  * with c = sum n W the first moment of the deformation. */
 static void elastic_momentum_b(const fx_modal *md, const double w_b[3], double out[3])
@@ -429,7 +423,7 @@ static void free_panel_body(fx_modal *md, panel *p, fx_world *w, int idx)
     read_host(md->host, &hs);
     const double *n = p->p.bend_b, *tau = p->p.span_b;
     double rho[3], s_cm[3], u_cm[3], t1[3], H[3];
-    rho_of(md, p, rho);
+    fx_v3_copy(rho, p->rho);
     sums s = panel_sums(p, p->q, p->qd);
     double l = p->p.length, m = p->m;
     fx_v3_copy(s_cm, rho);
@@ -524,7 +518,7 @@ static double modal_energy(const fx_elem *e)
         const panel *p = &md->pn[i];
         if (!p->attached) continue;
         double rho[3];
-        rho_of(md, p, rho);
+        fx_v3_copy(rho, p->rho);
         sums s = panel_sums(p, p->q, p->qd);
         add_delta_inertia(dI, rho, p, &s);
         fx_v3_axpy(c, s.W, p->p.bend_b);
@@ -653,8 +647,6 @@ void fx_modal_set_state(fx_elem *e, int i, int j, double q, double qd)
     md->pn[i].qd[j] = qd;
 }
 
-int fx_modal_npanels(const fx_elem *e) { return ((const fx_modal *)e)->np; }
-
 double fx_modal_q(const fx_elem *e, int i, int j)
 {
     const fx_modal *md = (const fx_modal *)e;
@@ -670,15 +662,4 @@ double fx_modal_tip(const fx_elem *e, int i)
 }
 
 double fx_modal_break_time(const fx_elem *e, int i) { return ((const fx_modal *)e)->pn[i].t_break; }
-fx_body *fx_modal_free_body(const fx_elem *e, int i) { return ((const fx_modal *)e)->pn[i].free_body; }
-const fx_beam_modes *fx_modal_modes(const fx_elem *e, int i) { return &((const fx_modal *)e)->pn[i].bm; }
 
-double fx_modal_strain_energy(const fx_elem *e)
-{
-    const fx_modal *md = (const fx_modal *)e;
-    double E = 0;
-    for (int i = 0; i < md->np; i++)
-        for (int j = 0; md->pn[i].attached && j < md->pn[i].p.modes; j++)
-            E += 0.5 * md->pn[i].K[j] * md->pn[i].q[j] * md->pn[i].q[j];
-    return E;
-}

@@ -31,11 +31,6 @@ void fx_tether_update_slack(fx_tether *t, fx_world *w, int slack_now)
     fx_world_event(w, slack_now ? "slack" : "taut", "tether=%s length=%.6g", t->base.name, t->length);
 }
 
-int fx_is_tether(const fx_elem *e)
-{
-    return strncmp(e->ops->kind, "tether_", 7) == 0;
-}
-
 /* ---- the massless spring ---- */
 
 static int spring_apply(fx_elem *e, fx_world *w)

@@ -63,13 +63,6 @@ void rd_world_bounds(const fx_world *w, rd_bounds *b)
     }
 }
 
-const fx_body *rd_find_body(const fx_world *w, const char *name)
-{
-    for (int i = 0; i < w->nbodies; i++)
-        if (!strcmp(w->bodies[i]->name, name)) return w->bodies[i];
-    return NULL;
-}
-
 static void unit_dir(double d[3], const double eye[3], const double target[3])
 {
     fx_v3_sub(d, eye, target);
@@ -163,7 +156,7 @@ int rd_main_camera(fx_renderer *r, const fx_world *w, const double band[2], rd_c
         fx_v3_copy(c->eye, o->eye);
         fx_v3_copy(c->target, o->target);
     } else {
-        const fx_body *b = rd_find_body(w, r->follow);
+        const fx_body *b = fx_world_find_body(w, r->follow);
         if (!b) return fx_errf(err, FX_EINPUT, "render.follow = %s: no body of that name", r->follow);
         fx_body_point_w(b, org, c->target);
         fx_v3_add(c->eye, c->target, o->eye);
@@ -235,7 +228,7 @@ void rd_inset_dir(const fx_renderer *r, const fx_world *w, const double prev[3],
 
 int rd_inset_camera(const fx_renderer *r, const fx_world *w, rd_camera *c)
 {
-    const fx_body *b = rd_find_body(w, r->follow);
+    const fx_body *b = fx_world_find_body(w, r->follow);
     if (!b) return 0;
     /* the largest reach seen so far: the close-up keeps its scale after a panel breaks off */
     double ctr[3], dir[3];

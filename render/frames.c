@@ -154,7 +154,7 @@ int fx_frames_check(const fx_config *cfg, const fx_cli *cli, const fx_world *w, 
     if (rc) return rc;
     const fx_param_def *d = fx_config_def(cfg, "render.follow");
     int follow_set = d && strcmp(cfg->vals[d - cfg->defs].origin, "default") != 0;
-    if ((o.camera == FX_CAM_FOLLOW || follow_set) && !rd_find_body(w, o.follow))
+    if ((o.camera == FX_CAM_FOLLOW || follow_set) && !fx_world_find_body(w, o.follow))
         return fx_errf(err, FX_EINPUT, "render.follow = %s: no body of that name", o.follow);
     return FX_OK;
 }

@@ -98,7 +98,6 @@ void rd_inset_dir(const fx_renderer *r, const fx_world *w, const double prev[3],
 void rd_view_make(rd_view *v, const rd_camera *c, int x, int y, int w, int h);
 /* Projects a world point to output pixels (top-left origin); 0 when behind the eye. */
 int rd_project(const rd_view *v, const double p[3], double *px, double *py);
-const fx_body *rd_find_body(const fx_world *w, const char *name);
 /* Radius of the sphere about the geometric origin that holds the body's shape, m. */
 double rd_body_extent(const fx_body *b);
 

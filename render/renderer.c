@@ -145,7 +145,7 @@ void fx_renderer_track(fx_renderer *r, const fx_world *w)
     rd_trails_track(r, w);
     rd_world_bounds(w, &b);
     for (int i = 0; i < w->nthrusters; i++) r->thrust_ref = fmax(r->thrust_ref, fx_v3_norm(w->thrusters[i]->f_w));
-    const fx_body *fb = rd_find_body(w, r->follow);
+    const fx_body *fb = fx_world_find_body(w, r->follow);
     if (fb) {
         double c[3];
         r->inset_reach = fmax(r->inset_reach, rd_inset_reach(w, fb, c));
