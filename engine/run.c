@@ -38,10 +38,13 @@ static void progress(fx_run *r, double t0, int final)
     fflush(stderr);
 }
 
-static int watchdog(fx_run *r)
+/* The energy audit at a sample: E and W for the watchdog and the recorders. */
+static int audit(fx_run *r)
 {
+    r->energy = fx_world_energy(r->w);
+    r->work = fx_run_thrust_work(r->w);
     if (!(r->blowup > 0)) return FX_OK;
-    double E = fx_world_energy(r->w), W = fx_run_thrust_work(r->w);
+    double E = r->energy, W = r->work;
     if (!isfinite(E))
         return fx_errf(&r->err, FX_ENUMERIC, "step %ld (t = %.6g s): energy is not finite", r->w->steps, r->w->t);
     if (E - W - r->e0 > r->blowup * (fabs(r->e0) + fabs(W) + 1.0))
@@ -63,7 +66,7 @@ int fx_run_loop(fx_run *r)
     for (;;) {
         long k = w->steps;
         if (ns && k % ns == 0) {
-            if ((rc = watchdog(r))) break;
+            if ((rc = audit(r))) break;
             if (r->sample && (rc = r->sample(r, r->data))) break;
         }
         if (nf && k % nf == 0 && r->frame && (rc = r->frame(r, r->data))) break;

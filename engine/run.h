@@ -17,12 +17,13 @@ typedef struct fx_run {
     /* Checks E - W stays below blowup * (|E0| + |W| + 1 J); 0 disables. Elements
      * that dissipate only lower E, so a growth means the integration diverged. */
     double blowup;
-    int (*sample)(struct fx_run *r, void *data);  /* called at t = 0 and every sample_dt */
+    int (*sample)(struct fx_run *r, void *data);  /* called at t = 0 and every sample_dt; r->energy, r->work are current */
     int (*frame)(struct fx_run *r, void *data);   /* called at t = 0 and every frame_dt */
     int (*stop)(struct fx_run *r, void *data);    /* optional: nonzero ends the run early (ok) */
     void *data;
     /* outputs */
     double e0;          /* J, energy at t = 0 */
+    double energy, work;/* J, fx_world_energy and thrust work at the current sample (set before sample()) */
     double wall_s;      /* s, wall time of the loop */
     fx_err err;
 } fx_run;

@@ -68,8 +68,8 @@ int fx_tow_out_sample(fx_tow_out *o, fx_run *r)
         if (on && fabs(tip) > o->max_abs_tip[i]) o->max_abs_tip[i] = fabs(tip);
     }
     row[n++] = th->midspan;
-    row[n++] = fx_world_energy(r->w);
-    row[n++] = fx_run_thrust_work(r->w);
+    row[n++] = r->energy;
+    row[n++] = r->work;
     fx_world_momentum(r->w, p);
     for (int k = 0; k < 3; k++) row[n++] = p[k];
     if (th->tension_b > o->tension_max) o->tension_max = th->tension_b;

@@ -65,8 +65,8 @@ int fx_sw_out_sample(fx_sw_out *o, fx_run *r)
     for (int k = 0; k < 3; k++) row[n++] = c[k];
     const dReal *x = dBodyGetPosition(s->debris->id);
     for (int k = 0; k < 3; k++) row[n++] = x[k];
-    row[n++] = fx_world_energy(r->w);
-    row[n++] = fx_run_thrust_work(r->w);
+    row[n++] = r->energy;
+    row[n++] = r->work;
     fx_sw_momentum(s, p);
     for (int k = 0; k < 3; k++) row[n++] = p[k];
     fx_err err;
