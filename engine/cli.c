@@ -87,13 +87,11 @@ static int parse_one(fx_cli *c, int *i, int argc, char **argv, const fx_param_de
     if (!strcmp(o, "--quiet")) { c->quiet = 1; return FX_OK; }
     if (!strcmp(o, "--frames")) { c->frames = 1; return FX_OK; }
     if (!strcmp(o, "--video")) { c->video = 1; c->frames = 1; return FX_OK; }
-    if ((rc = need_arg(*i, argc, argv, err))) {
-        if (strncmp(o, "--", 2) != 0 || (strcmp(o, "--config") && strcmp(o, "--set") && strcmp(o, "--out") &&
-                                          strcmp(o, "--duration") && strcmp(o, "--dt") && strcmp(o, "--fps") &&
-                                          strcmp(o, "--size")))
-            return fx_errf(err, FX_EINPUT, "%s: unknown option (see --help)", o);
-        return rc;
-    }
+    static const char *const with_value[] = {"--config", "--set", "--out", "--duration", "--dt", "--size", "--fps", NULL};
+    int known = 0;
+    for (const char *const *w = with_value; *w && !known; w++) known = !strcmp(o, *w);
+    if (!known) return fx_errf(err, FX_EINPUT, "%s: unknown option (see --help)", o);
+    if ((rc = need_arg(*i, argc, argv, err))) return rc;
     const char *v = argv[++*i];
     if (!strcmp(o, "--config")) { c->config_path = v; return FX_OK; }
     if (!strcmp(o, "--set")) return add_set(c, v, err);
@@ -101,14 +99,10 @@ static int parse_one(fx_cli *c, int *i, int argc, char **argv, const fx_param_de
     if (!strcmp(o, "--duration")) return set_key(c, "run.duration", v, err);
     if (!strcmp(o, "--dt")) return set_key(c, "run.dt", v, err);
     if (!strcmp(o, "--size")) return parse_size(c, v, err);
-    if (!strcmp(o, "--fps")) {
-        char *end;
-        c->fps = strtod(v, &end);
-        if (*end || !(c->fps > 0) || c->fps > 1000) return fx_errf(err, FX_EINPUT, "--fps %s: must be a number in (0, 1000]", v);
-        return FX_OK;
-    }
-    --*i;
-    return fx_errf(err, FX_EINPUT, "%s: unknown option (see --help)", o);
+    char *end; /* --fps, the last of with_value */
+    c->fps = strtod(v, &end);
+    if (*end || !(c->fps > 0) || c->fps > 1000) return fx_errf(err, FX_EINPUT, "--fps %s: must be a number in (0, 1000]", v);
+    return FX_OK;
 }
 
 int fx_cli_parse(fx_cli *c, int argc, char **argv, const fx_param_def *defs, fx_err *err)
