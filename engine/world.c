@@ -1,7 +1,7 @@
 /* engine/world.c — bodies, thrusters, elements and the fixed step.
  *
  * The step (design.md): control -> apply pass 0 -> apply pass 1 -> collide ->
- * dWorldStep -> advance -> t += h. Force accumulators are zeroed by ODE after
+ * dWorldStep -> t += h -> advance (on the bodies' new time). Force accumulators are zeroed by ODE after
  * each step, so every force is applied again every step. */
 #include "world.h"
 
@@ -326,6 +326,9 @@ int fx_world_step(fx_world *w)
     dJointGroupEmpty(w->contacts);
     if (!ok) return fx_errf(&w->err, FX_ENUMERIC, "step %ld (t = %.6g s): ODE step failed (out of memory)", w->steps, w->t);
     account_thrusters(w);
+    /* the bodies are at t + h now: advance and its events run on that clock */
+    w->steps++;
+    w->t = w->steps * w->h; /* no accumulated round-off in t */
     for (int i = 0; i < w->nelems; i++) {
         fx_elem *e = w->elems[i];
         if (!e->ops->advance) continue;
@@ -335,8 +338,6 @@ int fx_world_step(fx_world *w)
             return rc;
         }
     }
-    w->steps++;
-    w->t = w->steps * w->h; /* no accumulated round-off in t */
     return check_bodies(w);
 }
 

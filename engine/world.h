@@ -92,8 +92,9 @@ typedef struct fx_elem_ops {
     /* (required) step stage 1: add forces and torques to ODE bodies from the
      * current state; never integrates. Returns 0 or FX_ENUMERIC. */
     int (*apply)(fx_elem *e, fx_world *w);
-    /* (optional) step stage 4, after ODE advanced the bodies: integrate the
-     * element's own state over h, check its events; never touches ODE bodies
+    /* (optional) step stage 4, after ODE advanced the bodies and w->t moved to
+     * their new time: integrate the element's own state over h, check its
+     * events (stamped with that time); never touches ODE bodies
      * except to create new ones (a panel breaking off). */
     int (*advance)(fx_elem *e, fx_world *w, double h);
     /* (required) energy the element holds beyond its bodies' rigid kinetic
@@ -169,8 +170,9 @@ fx_body *fx_world_add_body(fx_world *w, const fx_body_def *def, fx_err *err);
 fx_body *fx_world_find_body(const fx_world *w, const char *name);
 
 /* One step of design.md: control, apply (pass 0, pass 1), collide, ODE step,
- * advance, t += h. Returns 0, or FX_ENUMERIC with w->err naming the step and
- * the element or body that went wrong. */
+ * t += h, advance (elements integrate to, and stamp events at, the new t).
+ * Returns 0, or FX_ENUMERIC with w->err naming the step and the element or
+ * body that went wrong. */
 int fx_world_step(fx_world *w);
 
 /* Energy of everything (rigid kinetic + elements), J, and total linear momentum. */

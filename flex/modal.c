@@ -489,14 +489,10 @@ static int modal_advance(fx_elem *e, fx_world *w, double h)
         }
         if (!isfinite(tip))
             return fx_errf(&w->err, FX_ENUMERIC, "step %ld (t = %.6g s): element %s: panel %d deflection is not finite",
-                           w->steps, w->t + h, e->name, i + 1);
+                           w->steps, w->t, e->name, i + 1);
         if (fabs(tip) > p->p.break_q) {
-            /* the event carries the time at the end of this step */
-            double t = w->t;
-            w->t += h;
             fx_world_event(w, "panel_break", "panel=%d tip=%.6g", i + 1, tip);
-            w->t = t;
-            p->t_break = t + h;
+            p->t_break = w->t;
             free_panel_body(md, p, w, i);
             p->attached = 0;
             refresh_host_mass(md);

@@ -708,15 +708,10 @@ static int lumped_apply(fx_elem *e, fx_world *w)
     return FX_OK;
 }
 
-/* After ODE's step: the next window, centred on the bodies' new time. Events
- * carry that time (as the panels' breaks do). */
+/* After ODE's step: the next window, centred on the bodies' new time (w->t). */
 static int lumped_advance(fx_elem *e, fx_world *w, double h)
 {
-    double t0 = w->t;
-    w->t += h;
-    int rc = integrate((lumped *)e, w, h);
-    w->t = t0;
-    return rc;
+    return integrate((lumped *)e, w, h);
 }
 
 static double lumped_energy(const fx_elem *e)
