@@ -1,5 +1,5 @@
 # engine/: world, bodies, thrusters, step loop, configuration, recorders, plots.
-set(FX_ENGINE_SOURCES fx.c world.c config.c cli.c record.c run.c)
+set(FX_ENGINE_SOURCES fx.c world.c config.c cli.c record.c run.c scene.c scene_file.c)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot.c)
   list(APPEND FX_ENGINE_SOURCES plot.c)
 endif()
@@ -7,3 +7,5 @@ add_library(fx_engine STATIC ${FX_ENGINE_SOURCES})
 target_include_directories(fx_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fx_engine PUBLIC PkgConfig::ODE PkgConfig::CCD PkgConfig::LIBCONFIG
                       PkgConfig::CJSON PkgConfig::CAIRO m)
+# scene.c takes the render.* key rows (a macro of render/render.h) for the scene's render section
+target_include_directories(fx_engine PRIVATE ${CMAKE_SOURCE_DIR}/render)

@@ -94,6 +94,11 @@ static int parse_value(const fx_param_def *d, const char *text, fx_value *out, f
     return FX_OK;
 }
 
+int fx_param_parse(const fx_param_def *d, const char *text, fx_value *out, fx_err *err)
+{
+    return parse_value(d, text, out, err);
+}
+
 int fx_config_init(fx_config *c, const fx_param_def *defs, fx_err *err)
 {
     c->defs = defs;
@@ -230,6 +235,11 @@ static void format_value(const fx_param_def *d, const fx_value *v, char *buf, si
     }
 }
 
+void fx_param_format(const fx_param_def *d, const fx_value *v, char *buf, size_t n)
+{
+    format_value(d, v, buf, n);
+}
+
 /* Keys have at most one dot: "case" at the top, "tether.ct" in group tether. */
 int fx_config_write(const fx_config *c, const char *path, const char *header, fx_err *err)
 {
@@ -262,12 +272,18 @@ int fx_config_write(const fx_config *c, const char *path, const char *header, fx
     return FX_OK;
 }
 
+/* A key that no table has, or read with the wrong type, is a programming
+ * error: it stops the program in every build type (an assert would vanish
+ * under NDEBUG and index vals[-1]). The scenario front-ends read their keys
+ * once, at start-up, when they build the scene, so it shows on the first run. */
 static const fx_value *get(const fx_config *c, const char *key, fx_type t)
 {
     int i = find(c, key);
-    assert(i >= 0 && "key not in the parameter table");
-    assert(c->defs[i].type == t && "key read with the wrong type");
-    (void)t;
+    if (i < 0 || c->defs[i].type != t) {
+        fprintf(stderr, "flexode: internal error: key %s %s\n", key,
+                i < 0 ? "is in no parameter table" : "read with the wrong type");
+        abort();
+    }
     return &c->vals[i];
 }
 

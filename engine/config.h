@@ -64,6 +64,12 @@ int fx_cfg_i(const fx_config *c, const char *key);
 void fx_cfg_v3(const fx_config *c, const char *key, double out[3]);
 const char *fx_cfg_s(const fx_config *c, const char *key);
 
+/* One value against one definition (the scene tables reuse the checks and
+ * messages): text in --set syntax, errors name d->key. */
+int fx_param_parse(const fx_param_def *d, const char *text, fx_value *out, fx_err *err);
+/* One value in libconfig syntax, doubles with 17 significant digits. */
+void fx_param_format(const fx_param_def *d, const fx_value *v, char *buf, size_t n);
+
 /* Prints the key table (for --help-keys) to a FILE*. */
 void fx_config_print_keys(const fx_config *c, void *file);
 

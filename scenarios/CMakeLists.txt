@@ -1,10 +1,16 @@
 # scenarios/: one executable per scenario family, plus the scene builders they share.
-add_library(fx_scen STATIC series.c tow_model.c tow_out.c)
-target_include_directories(fx_scen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# app/: the scene builder, the generic recorder and the skeleton every main runs.
+set(FX_APP_DIR ${CMAKE_SOURCE_DIR}/app)
+add_library(fx_scen STATIC series.c tow_model.c tow_out.c
+            ${FX_APP_DIR}/scene_build.c ${FX_APP_DIR}/scene_out.c ${FX_APP_DIR}/app.c)
+target_include_directories(fx_scen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${FX_APP_DIR})
 target_link_libraries(fx_scen PUBLIC fx_flex fx_render fx_engine)
 
 add_executable(flexode-tow tow_main.c)
 target_link_libraries(flexode-tow PRIVATE fx_scen)
+
+add_executable(flexode-run ${FX_APP_DIR}/run_main.c)
+target_link_libraries(flexode-run PRIVATE fx_scen)
 
 foreach(extra fidelity sweeper)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${extra}/CMakeLists.txt)

@@ -7,6 +7,8 @@
 
 #include "config.h"
 #include "flex.h"
+#include "scene.h"
+#include "scene_build.h"
 #include "world.h"
 
 extern const fx_param_def fx_tow_keys[];
@@ -23,7 +25,13 @@ typedef struct fx_tow {
     int npanels, nmodes;
 } fx_tow;
 
-/* Builds the world (FX_EINPUT naming the key on a bad combination). */
+/* The tow's flat keys as a scene (bodies debris and tug, panels panel1/2,
+ * tether main, thruster thrust; the tow's columns and results as outputs). */
+int fx_tow_scene(fx_scene *sc, const fx_config *cfg, fx_err *err);
+/* Picks the tow's bodies and elements out of a world built from that scene. */
+int fx_tow_from_built(fx_tow *tow, const fx_scene *sc, const fx_built *b);
+
+/* Builds the world through the scene (FX_EINPUT naming the key on a bad combination). */
 int fx_tow_build(fx_tow *tow, const fx_config *cfg, fx_err *err);
 void fx_tow_free(fx_tow *tow);
 

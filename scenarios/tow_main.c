@@ -1,19 +1,15 @@
 /* scenarios/tow_main.c — flexode-tow: the tethered tow of seed 000, paper
- * cases 1-3 (physics.md §1). Parse -> configure -> build -> run -> outputs. */
+ * cases 1-3 (docs/model.md §1). Its flat keys become a scene (fx_tow_scene),
+ * which runs through the skeleton every executable shares (app/app.c). */
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
-#include "record.h"
-#include "render.h"
-#include "run.h"
-#include "series.h"
+#include "app.h"
 #include "tow.h"
 #include "tow_out.h"
 
 static const fx_cli_alias aliases[] = {
-    {"--case", "case", "paper case 1, 2 or 3 (physics.md §1)"},
+    {"--case", "case", "paper case 1, 2 or 3 (docs/model.md §1)"},
     {"--tether", "tether.model", "spring, lumped or modal"},
     {0},
 };
@@ -21,96 +17,53 @@ static const fx_cli_alias aliases[] = {
 static const char usage_extra[] =
     "Outputs in --out: timeseries.csv, events.csv, summary.json, run.cfg, plots/*.png\n"
     "(and frames/ with --frames). Rerun a run with --config OUT/run.cfg.\n"
+    "The same runs as scene files: flexode-run scenarios/scenes/tow_case2.cfg\n"
     "Examples:\n"
     "  flexode-tow --case 2                      # resonance: the panels break\n"
     "  flexode-tow --case 2 --set panel.break_q=inf --out out/case2-nobreak\n";
 
-typedef struct app {
-    fx_cli cli;
-    fx_config cfg;
-    fx_tow tow;
-    fx_tow_out out;
-    fx_frames *frames;
-} app;
+static fx_tow tow;
 
-static int frame_cb(fx_run *r, void *data)
+static int built(fx_app *a, fx_err *err)
 {
-    app *a = data;
-    char l0[80], l1[80], l2[96];
-    snprintf(l0, sizeof l0, "t = %6.2f s   case %d   %s tether", r->w->t, fx_cfg_i(&a->cfg, "case"),
+    (void)err;
+    a->user = &tow;
+    return fx_tow_from_built(&tow, &a->sc, &a->b);
+}
+
+static void overlay(const fx_app *a, char l[3][96])
+{
+    snprintf(l[0], 96, "t = %6.2f s   case %d   %s tether", a->b.w->t, fx_cfg_i(&a->cfg, "case"),
              fx_cfg_s(&a->cfg, "tether.model"));
-    snprintf(l1, sizeof l1, "T = %7.2f N   phi = %5.1f deg", ((fx_tether *)a->tow.tether)->tension_b,
-             fx_tow_phi(&a->tow) * 180 / M_PI);
-    l2[0] = 0;
-    for (int i = 0; i < a->tow.npanels; i++) {
-        size_t n = strlen(l2);
-        double tb = fx_modal_break_time(a->tow.panels, i);
-        if (isnan(tb)) snprintf(l2 + n, sizeof l2 - n, "panel %d tip %+6.1f mm   ", i + 1, 1e3 * fx_modal_tip(a->tow.panels, i));
-        else snprintf(l2 + n, sizeof l2 - n, "panel %d BROKE at %.2f s   ", i + 1, tb);
+    snprintf(l[1], 96, "T = %7.2f N   phi = %5.1f deg", ((fx_tether *)tow.tether)->tension_b,
+             fx_tow_phi(&tow) * 180 / M_PI);
+    l[2][0] = 0;
+    for (int i = 0; i < tow.npanels; i++) {
+        size_t n = strlen(l[2]);
+        double tb = fx_modal_break_time(tow.panels, i);
+        if (isnan(tb)) snprintf(l[2] + n, 96 - n, "panel %d tip %+6.1f mm   ", i + 1, 1e3 * fx_modal_tip(tow.panels, i));
+        else snprintf(l[2] + n, 96 - n, "panel %d BROKE at %.2f s   ", i + 1, tb);
     }
-    const char *lines[3] = {l0, l1, l2};
-    fx_err err;
-    int rc = fx_frames_write(a->frames, r->w, lines, 3, &err);
-    if (rc) r->err = err;
-    return rc;
 }
 
-static int sample_cb(fx_run *r, void *data)
-{
-    return fx_tow_out_sample(&((app *)data)->out, r);
-}
-
-static int setup(app *a, int argc, char **argv, fx_err *err)
-{
-    a->cli.prog = "flexode-tow";
-    a->cli.purpose = "tethered tow of a debris with flexible solar panels (Aslanov & Yudintsev 2014)";
-    a->cli.usage_extra = usage_extra;
-    a->cli.aliases = aliases;
-    a->cli.out = "out/tow";
-    int rc = fx_cli_parse(&a->cli, argc, argv, fx_tow_keys, err);
-    if (rc) return rc;
-    if ((rc = fx_config_init(&a->cfg, fx_tow_keys, err))) return rc;
-    if ((rc = fx_cli_config(&a->cli, &a->cfg, fx_tow_case_rows, err))) return rc;
-    if ((rc = fx_tow_build(&a->tow, &a->cfg, err))) return rc;
-    if (a->cli.frames && (rc = fx_frames_check(&a->cfg, &a->cli, a->tow.w, err))) return rc;
-    /* everything is valid: only now touch the output directory */
-    if ((rc = fx_outdir_prepare(a->cli.out, err))) return rc;
-    if (a->cli.frames && !(a->frames = fx_frames_open(a->cli.out, &a->cli, &a->cfg, err))) return FX_EINPUT;
-    return fx_tow_out_open(&a->out, &a->tow, &a->cfg, a->cli.out, err);
-}
+static const fx_app_def def = {
+    .prog = "flexode-tow",
+    .purpose = "tethered tow of a debris with flexible solar panels (Aslanov & Yudintsev 2014)",
+    .usage_extra = usage_extra,
+    .out_default = "out/tow",
+    .aliases = aliases,
+    .keys = fx_tow_keys,
+    .rows = fx_tow_case_rows,
+    .scene_from_config = fx_tow_scene,
+    .built = built,
+    .overlay = overlay,
+    .plots = fx_tow_plots,
+    .run_cfg_header = "# flexode-tow: the complete effective configuration.\n"
+                      "# Rerun with: flexode-tow --config run.cfg\n",
+};
 
 int main(int argc, char **argv)
 {
-    static app a;
-    fx_err err = {{0}};
-    dInitODE2(0);
-    int rc = setup(&a, argc, argv, &err);
-    if (rc == 1) { dCloseODE(); return 0; } /* --help, --version */
-    if (rc) {
-        fprintf(stderr, "flexode-tow: %s\n", err.msg);
-        dCloseODE();
-        return fx_exit_status(rc);
-    }
-    fx_run run = {
-        .w = a.tow.w,
-        .label = "flexode-tow",
-        .duration = fx_cfg_d(&a.cfg, "run.duration"),
-        .sample_dt = fx_cfg_d(&a.cfg, "run.sample_dt"),
-        .frame_dt = a.frames ? 1.0 / a.cli.fps : 0,
-        .quiet = a.cli.quiet,
-        .blowup = 10.0,
-        .sample = sample_cb,
-        .frame = a.frames ? frame_cb : NULL,
-        .data = &a,
-    };
-    int run_rc = fx_run_loop(&run);
-    if (run_rc) fprintf(stderr, "flexode-tow: %s\n", run.err.msg);
-    rc = fx_tow_out_close(&a.out, &run, run_rc, &err);
-    if (rc) fprintf(stderr, "flexode-tow: %s\n", err.msg);
-    if (a.frames && fx_frames_close(a.frames, a.cli.video, a.cli.quiet, &err)) fprintf(stderr, "flexode-tow: %s\n", err.msg);
-    if (!a.cli.quiet && !run_rc) fprintf(stderr, "flexode-tow: wrote %s/ (plots in %s/plots/)\n", a.cli.out, a.cli.out);
-    fx_tow_free(&a.tow);
-    fx_config_free(&a.cfg);
-    dCloseODE();
-    return run_rc ? 1 : rc ? 1 : 0;
+    static fx_app a;
+    return fx_app_main(&def, &a, argc, argv);
 }

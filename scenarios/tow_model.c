@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "render.h"
+#include "scene_build.h"
 
 /* Defaults are the paper's Table 1 (case 1); physics.md §1 gives each number. */
 const fx_param_def fx_tow_keys[] = {
@@ -56,21 +57,6 @@ const char *const *fx_tow_case_rows(int n)
     return n >= 1 && n <= 3 ? rows[n - 1] : NULL;
 }
 
-static int add_tug(fx_tow *tow, const fx_config *cfg, const double A_w[3], fx_err *err)
-{
-    double m = fx_cfg_d(cfg, "tug.mass"), r = 0.5; /* a 0.5 m sphere: a small rigid body */
-    fx_body_def d = fx_body_def_default();
-    d.name = "tug";
-    d.mass = m;
-    d.inertia[0] = d.inertia[4] = d.inertia[8] = 0.4 * m * r * r;
-    /* physics.md §1: l(0) = l0 along x0, so the tug starts at A + (l0, 0, 0) */
-    fx_v3_set(d.pos_w, A_w[0] + fx_cfg_d(cfg, "tether.l0"), A_w[1], A_w[2]);
-    d.shape = FX_SHAPE_SPHERE;
-    d.dims[0] = r;
-    if (!(tow->tug = fx_world_add_body(tow->w, &d, err))) return FX_EINPUT;
-    return fx_tow_add_thrust(tow, cfg, err);
-}
-
 int fx_tow_add_thrust(fx_tow *tow, const fx_config *cfg, fx_err *err)
 {
     fx_thruster th = {.body = tow->tug, .frame = FX_FRAME_WORLD};
@@ -80,55 +66,6 @@ int fx_tow_add_thrust(fx_tow *tow, const fx_config *cfg, fx_err *err)
     th.t_off = fx_cfg_d(cfg, "tug.burn_end");
     if (!(tow->thrust = fx_world_add_thruster(tow->w, &th))) return fx_errf(err, FX_ENOMEM, "out of memory");
     return FX_OK;
-}
-
-static int add_debris(fx_tow *tow, const fx_config *cfg, fx_err *err)
-{
-    double J[3];
-    fx_cfg_v3(cfg, "debris.inertia", J);
-    fx_body_def d = fx_body_def_default();
-    d.name = "debris";
-    d.mass = fx_cfg_d(cfg, "debris.mass");
-    d.inertia[0] = J[0]; d.inertia[4] = J[1]; d.inertia[8] = J[2];
-    fx_cfg_v3(cfg, "debris.spin", d.omega_b);
-    d.shape = FX_SHAPE_BOX;
-    fx_v3_set(d.dims, 2.0, 1.6, 1.6); /* drawing only: a 2 x 1.6 x 1.6 m bus */
-    tow->debris = fx_world_add_body(tow->w, &d, err);
-    return tow->debris ? FX_OK : FX_EINPUT;
-}
-
-/* physics.md §1 geometry: panel 1 at (x_p, +root_y, 0) spanning +y, panel 2 at
- * (x_p, -root_y, 0) spanning -y, bending along z (or x). */
-static int add_panels(fx_tow *tow, const fx_config *cfg, fx_err *err)
-{
-    fx_panel_params pp[2];
-    int n = fx_cfg_i(cfg, "panel.count");
-    double xp = fx_cfg_d(cfg, "panel.root_x") * (strcmp(fx_cfg_s(cfg, "panel.mount"), "aft") ? 1 : -1);
-    double J[3], Ib[9] = {0}, c0[3] = {0, 0, 0};
-    for (int i = 0; i < n; i++) {
-        double side = i == 0 ? 1.0 : -1.0;
-        fx_panel_params *p = &pp[i];
-        memset(p, 0, sizeof *p);
-        p->length = fx_cfg_d(cfg, "panel.length");
-        p->ej = fx_cfg_d(cfg, "panel.ej");
-        p->mu = fx_cfg_d(cfg, "panel.mu");
-        p->zeta = fx_cfg_d(cfg, "panel.zeta");
-        p->width = fx_cfg_d(cfg, "panel.width");
-        p->modes = fx_cfg_i(cfg, "panel.modes");
-        p->break_q = fx_cfg_d(cfg, "panel.break_q");
-        fx_v3_set(p->root_g, xp, side * fx_cfg_d(cfg, "panel.root_y"), 0);
-        fx_v3_set(p->span_b, 0, side, 0);
-        if (strcmp(fx_cfg_s(cfg, "panel.bend"), "x") == 0) fx_v3_set(p->bend_b, 1, 0, 0);
-        else fx_v3_set(p->bend_b, 0, 0, 1);
-    }
-    tow->npanels = n;
-    tow->nmodes = fx_cfg_i(cfg, "panel.modes");
-    if (n == 0) return FX_OK;
-    fx_cfg_v3(cfg, "debris.inertia", J);
-    Ib[0] = J[0]; Ib[4] = J[1]; Ib[8] = J[2];
-    tow->panels = fx_modal_create(tow->debris, fx_cfg_d(cfg, "debris.mass"), Ib, c0, pp, n, err);
-    if (!tow->panels) return FX_EINPUT;
-    return fx_world_add_elem(tow->w, tow->panels, err);
 }
 
 fx_tether_params fx_tow_tether_params(const fx_config *cfg)
@@ -148,32 +85,189 @@ fx_tether_params fx_tow_tether_params(const fx_config *cfg)
     return tp;
 }
 
-static int add_tether(fx_tow *tow, const fx_config *cfg, fx_err *err)
+/* ---- the tow as a scene (docs/scenes.md; tow_case*.cfg are its files) ---- */
+
+static void *add(fx_scene *sc, const char *sec, const char *name, int *rc, fx_err *err)
 {
-    fx_tether_params tp = fx_tow_tether_params(cfg);
-    double tug_pt[3] = {0, 0, 0};
-    tow->tether = fx_tether_create(fx_cfg_s(cfg, "tether.model"), &tp, tow->debris, tow->attach_g, tow->tug, tug_pt, err);
-    if (!tow->tether) return FX_EINPUT;
-    return fx_world_add_elem(tow->w, tow->tether, err);
+    void *e = fx_scene_add(sc, sec, name, err);
+    if (!e) *rc = FX_EINPUT;
+    return e;
 }
 
-int fx_tow_build(fx_tow *tow, const fx_config *cfg, fx_err *err)
+/* The bus: a box drawn 2 x 1.6 x 1.6 m; its mass and inertia are the bus's
+ * without panels (the modal element adds the undeformed panels). */
+static fx_scene_body *tow_debris(fx_scene *sc, const fx_config *cfg, int *rc, fx_err *err)
 {
-    memset(tow, 0, sizeof *tow);
-    tow->w = fx_world_create(fx_cfg_d(cfg, "run.dt"));
-    if (!tow->w) return fx_errf(err, FX_ENOMEM, "out of memory");
+    fx_scene_body *d = add(sc, "bodies", "debris", rc, err);
+    if (!d) return NULL;
+    d->mass = fx_cfg_d(cfg, "debris.mass");
+    fx_cfg_v3(cfg, "debris.inertia", d->inertia);
+    fx_cfg_v3(cfg, "debris.spin", d->omega);
+    snprintf(d->shape, sizeof d->shape, "box");
+    fx_v3_set(d->dims, 2.0, 1.6, 1.6);
+    return d;
+}
+
+/* docs/model.md §1 geometry: panel 1 at (x_p, +root_y, 0) spanning +y, panel 2
+ * at (x_p, -root_y, 0) spanning -y, bending along z (or x). */
+static int tow_panels(fx_scene *sc, const fx_config *cfg, fx_err *err)
+{
+    int n = fx_cfg_i(cfg, "panel.count"), rc = FX_OK;
+    double xp = fx_cfg_d(cfg, "panel.root_x") * (strcmp(fx_cfg_s(cfg, "panel.mount"), "aft") ? 1 : -1);
+    for (int i = 0; i < n; i++) {
+        double side = i == 0 ? 1.0 : -1.0;
+        char name[16];
+        snprintf(name, sizeof name, "panel%d", i + 1);
+        fx_scene_panel *p = add(sc, "appendages", name, &rc, err);
+        if (!p) return rc;
+        snprintf(p->host, sizeof p->host, "debris");
+        p->length = fx_cfg_d(cfg, "panel.length");
+        p->ej = fx_cfg_d(cfg, "panel.ej");
+        p->mu = fx_cfg_d(cfg, "panel.mu");
+        p->zeta = fx_cfg_d(cfg, "panel.zeta");
+        p->width = fx_cfg_d(cfg, "panel.width");
+        p->modes = fx_cfg_i(cfg, "panel.modes");
+        p->break_q = fx_cfg_d(cfg, "panel.break_q");
+        fx_v3_set(p->root, xp, side * fx_cfg_d(cfg, "panel.root_y"), 0);
+        fx_v3_set(p->span, 0, side, 0);
+        if (strcmp(fx_cfg_s(cfg, "panel.bend"), "x") == 0) fx_v3_set(p->bend, 1, 0, 0);
+        else fx_v3_set(p->bend, 0, 0, 1);
+    }
+    return FX_OK;
+}
+
+/* The tug: a 0.5 m sphere; docs/model.md §1: l(0) = l0 along x0, so it starts
+ * at A + (l0, 0, 0), thrusting tug.thrust (world frame). */
+static int tow_tug(fx_scene *sc, const fx_config *cfg, fx_err *err)
+{
+    int rc = FX_OK;
+    double m = fx_cfg_d(cfg, "tug.mass"), r = 0.5;
+    fx_scene_body *t = add(sc, "bodies", "tug", &rc, err);
+    if (!t) return rc;
+    t->mass = m;
+    fx_v3_set(t->inertia, 0.4 * m * r * r, 0.4 * m * r * r, 0.4 * m * r * r);
+    snprintf(t->at, sizeof t->at, "debris");
+    fx_cfg_v3(cfg, "tether.attach", t->at_point);
+    fx_v3_set(t->pos, fx_cfg_d(cfg, "tether.l0"), 0, 0);
+    snprintf(t->shape, sizeof t->shape, "sphere");
+    fx_v3_set(t->dims, r, 0, 0);
+    fx_scene_thruster *th = add(sc, "thrusters", "thrust", &rc, err);
+    if (!th) return rc;
+    snprintf(th->body, sizeof th->body, "tug");
+    fx_cfg_v3(cfg, "tug.thrust", th->force);
+    snprintf(th->frame, sizeof th->frame, "world");
+    th->t_on = fx_cfg_d(cfg, "tug.burn_start");
+    th->t_off = fx_cfg_d(cfg, "tug.burn_end");
+    return FX_OK;
+}
+
+static int tow_tether(fx_scene *sc, const fx_config *cfg, fx_err *err)
+{
+    int rc = FX_OK;
+    fx_scene_tether *t = add(sc, "tethers", "main", &rc, err);
+    if (!t) return rc;
+    fx_tether_params tp = fx_tow_tether_params(cfg);
+    static const char *const integ[] = {"auto", "explicit", "implicit", "genalpha"};
+    snprintf(t->model, sizeof t->model, "%s", fx_cfg_s(cfg, "tether.model"));
+    snprintf(t->a, sizeof t->a, "debris");
+    fx_cfg_v3(cfg, "tether.attach", t->a_point);
+    snprintf(t->b, sizeof t->b, "tug");
+    t->l0 = tp.l0; t->ct = tp.ct; t->dt = tp.dt; t->density = tp.density;
+    t->segments = tp.segments; t->modes = tp.modes; t->zeta = tp.zeta;
+    snprintf(t->integrator, sizeof t->integrator, "%s", integ[tp.scheme]);
+    return FX_OK;
+}
+
+/* timeseries.csv and summary.json exactly as flexode-tow wrote them before scenes. */
+static void tow_outputs(fx_scene *sc, const fx_config *cfg)
+{
+    fx_scene_outputs *o = &sc->outputs;
+    static const char *const head[] = {"t", "x=debris.x", "y=debris.y", "z=debris.z", "tug_x=tug.x", "tug_y=tug.y",
+                                       "tug_z=tug.z", "tension=main.tension", "length=main.length",
+                                       "phi_deg=main.phi_deg", "distance=main.distance", "wx=debris.wx",
+                                       "wy=debris.wy", "wz=debris.wz"};
+    static const char *const tail[] = {"midspan=main.midspan", "energy", "work", "px", "py", "pz"};
+    snprintf(o->scenario, sizeof o->scenario, "tow");
+    o->mean_t0 = 20;
+    o->mean_t1 = 100;
+    int n = 0, np = sc->npanels, nm = fx_cfg_i(cfg, "panel.modes");
+    for (size_t i = 0; i < sizeof head / sizeof *head; i++) snprintf(o->columns[n++], FX_SCENE_STR, "%s", head[i]);
+    for (int i = 0; i < np; i++) {
+        for (int j = 0; j < nm; j++) snprintf(o->columns[n++], FX_SCENE_STR, "q%d_%d=panel%d.q%d", i + 1, j + 1, i + 1, j + 1);
+        snprintf(o->columns[n++], FX_SCENE_STR, "tip%d=panel%d.tip", i + 1, i + 1);
+    }
+    for (size_t i = 0; i < sizeof tail / sizeof *tail; i++) snprintf(o->columns[n++], FX_SCENE_STR, "%s", tail[i]);
+    o->ncolumns = n;
+    static const char *const res[] = {"panel_break_t=[%s]", "max_abs_tip=[%s]", "max_abs_q=max(%s)"};
+    static const char *const what[] = {"break_t", "max_abs_tip", "max_abs_tip"};
+    for (int k = 0; k < 3; k++) {
+        char list[FX_SCENE_STR] = "";
+        for (int i = 0; i < np; i++) {
+            size_t l = strlen(list);
+            snprintf(list + l, sizeof list - l, "%spanel%d.%s", i ? "," : "", i + 1, what[k]);
+        }
+        snprintf(o->results[k], FX_SCENE_STR, res[k], list);
+    }
+    snprintf(o->results[3], FX_SCENE_STR, "tension_max=main.tension_max");
+    snprintf(o->results[4], FX_SCENE_STR, "tension_mean_20_100=main.tension_mean");
+    o->nresults = 5;
+}
+
+int fx_tow_scene(fx_scene *sc, const fx_config *cfg, fx_err *err)
+{
+    fx_scene_init(sc);
     if (fx_cfg_d(cfg, "tug.burn_end") <= fx_cfg_d(cfg, "tug.burn_start"))
         return fx_errf(err, FX_EINPUT, "tug.burn_end = %g: must be after tug.burn_start = %g",
                        fx_cfg_d(cfg, "tug.burn_end"), fx_cfg_d(cfg, "tug.burn_start"));
-    fx_cfg_v3(cfg, "tether.attach", tow->attach_g);
-    int rc;
-    if ((rc = add_debris(tow, cfg, err))) return rc;
-    /* panels first: they move the debris's centre of mass, not its geometric origin */
-    if ((rc = add_panels(tow, cfg, err))) return rc;
-    double A_w[3];
-    fx_body_point_w(tow->debris, tow->attach_g, A_w);
-    if ((rc = add_tug(tow, cfg, A_w, err))) return rc;
-    return add_tether(tow, cfg, err);
+    int rc = FX_OK;
+    snprintf(sc->title, sizeof sc->title, "tow, paper case %d (docs/model.md §1)", fx_cfg_i(cfg, "case"));
+    if (!tow_debris(sc, cfg, &rc, err)) return rc;
+    if ((rc = tow_panels(sc, cfg, err))) return rc;
+    if ((rc = tow_tug(sc, cfg, err))) return rc;
+    if ((rc = tow_tether(sc, cfg, err))) return rc;
+    sc->run.duration = fx_cfg_d(cfg, "run.duration");
+    sc->run.dt = fx_cfg_d(cfg, "run.dt");
+    sc->run.sample_dt = fx_cfg_d(cfg, "run.sample_dt");
+    tow_outputs(sc, cfg);
+    for (int i = 0; fx_scene_render_defs[i].key; i++) {
+        const fx_param_def *d = fx_config_def(cfg, fx_scene_render_defs[i].key);
+        if (d) sc->render[i] = cfg->vals[d - cfg->defs];
+    }
+    return FX_OK;
+}
+
+int fx_tow_from_built(fx_tow *tow, const fx_scene *sc, const fx_built *b)
+{
+    memset(tow, 0, sizeof *tow);
+    tow->w = b->w;
+    tow->debris = b->bodies[0];
+    tow->tug = b->bodies[1];
+    tow->tether = b->tethers[0];
+    tow->panels = b->modal[0];
+    tow->thrust = b->thrusters[0];
+    fx_v3_copy(tow->attach_g, sc->tethers[0].a_point);
+    tow->npanels = sc->npanels;
+    tow->nmodes = sc->npanels ? sc->panels[0].modes : 0;
+    return FX_OK;
+}
+
+/* The tow's world through the scene builder (app/scene_build.c): the same
+ * code flexode-run runs on scenarios/scenes/tow_case*.cfg. */
+int fx_tow_build(fx_tow *tow, const fx_config *cfg, fx_err *err)
+{
+    fx_built b;
+    memset(tow, 0, sizeof *tow);
+    fx_scene *sc = malloc(sizeof *sc); /* some 20 kB: off the stack */
+    if (!sc) return fx_errf(err, FX_ENOMEM, "out of memory");
+    int rc = fx_tow_scene(sc, cfg, err);
+    if (!rc) rc = fx_scene_validate(sc, err);
+    if (!rc) {
+        rc = fx_scene_build(sc, &b, err);
+        if (rc) tow->w = b.w;
+        else rc = fx_tow_from_built(tow, sc, &b);
+    }
+    free(sc);
+    return rc;
 }
 
 void fx_tow_free(fx_tow *tow)

@@ -1,98 +1,13 @@
-/* scenarios/tow_out.c — flexode-tow's recorders, summary and plots. */
+/* scenarios/tow_out.c — flexode-tow's plots (the paper's figures); the
+ * recording itself is the generic recorder's (app/scene_out.c). */
 #include "tow_out.h"
 
 #include <stdlib.h>
 #include <string.h>
 
+#include "app.h"
 #include "cli.h"
 #include "plot.h"
-
-static const char *const fixed_cols[] = {"t", "x", "y", "z", "tug_x", "tug_y", "tug_z", "tension", "length", "phi_deg",
-                                         "distance", "wx", "wy", "wz"};
-static const char *const tail_cols[] = {"energy", "work", "px", "py", "pz"};
-#define NFIXED ((int)(sizeof fixed_cols / sizeof *fixed_cols))
-#define NTAIL ((int)(sizeof tail_cols / sizeof *tail_cols))
-
-int fx_tow_out_open(fx_tow_out *o, const fx_tow *tow, const fx_config *cfg, const char *dir, fx_err *err)
-{
-    memset(o, 0, sizeof *o);
-    o->tow = tow;
-    o->cfg = cfg;
-    o->dir = dir;
-    char path[1200];
-    int rc = fx_config_write(cfg, fx_path(path, sizeof path, dir, "run.cfg"),
-                             "# flexode-tow: the complete effective configuration.\n"
-                             "# Rerun with: flexode-tow --config run.cfg\n", err);
-    if (rc) return rc;
-    const char *names[FX_SERIES_MAX_COLS];
-    int n = 0, k = 0;
-    for (int i = 0; i < NFIXED; i++) names[n++] = fixed_cols[i];
-    for (int i = 0; i < tow->npanels; i++) {
-        for (int j = 0; j < tow->nmodes; j++) {
-            snprintf(o->names[k], sizeof o->names[k], "q%d_%d", i + 1, j + 1);
-            names[n++] = o->names[k++];
-        }
-        snprintf(o->names[k], sizeof o->names[k], "tip%d", i + 1);
-        names[n++] = o->names[k++];
-    }
-    names[n++] = "midspan";
-    for (int i = 0; i < NTAIL; i++) names[n++] = tail_cols[i];
-    if ((rc = fx_series_open(&o->ts, fx_path(path, sizeof path, dir, "timeseries.csv"), names, n, err))) return rc;
-    return fx_events_open(&o->ev, fx_path(path, sizeof path, dir, "events.csv"), err);
-}
-
-int fx_tow_out_sample(fx_tow_out *o, fx_run *r)
-{
-    const fx_tow *tow = o->tow;
-    const fx_tether *th = (const fx_tether *)tow->tether;
-    double row[FX_SERIES_MAX_COLS], c[3], tg[3], p[3], zero[3] = {0, 0, 0};
-    int n = 0;
-    fx_body_point_w(tow->debris, zero, c);
-    fx_body_point_w(tow->tug, zero, tg);
-    const dReal *om = dBodyGetAngularVel(tow->debris->id);
-    double d[3];
-    fx_v3_sub(d, tg, c);
-    row[n++] = r->w->t;
-    for (int k = 0; k < 3; k++) row[n++] = c[k];
-    for (int k = 0; k < 3; k++) row[n++] = tg[k];
-    row[n++] = th->tension_b;
-    row[n++] = th->length;
-    row[n++] = fx_tow_phi(tow) * 180.0 / M_PI;
-    row[n++] = fx_v3_norm(d);
-    for (int k = 0; k < 3; k++) row[n++] = om[k];
-    for (int i = 0; i < tow->npanels; i++) {
-        int on = isnan(fx_modal_break_time(tow->panels, i));
-        for (int j = 0; j < tow->nmodes; j++) row[n++] = on ? fx_modal_q(tow->panels, i, j) : NAN;
-        double tip = fx_modal_tip(tow->panels, i);
-        row[n++] = on ? tip : NAN;
-        if (on && fabs(tip) > o->max_abs_tip[i]) o->max_abs_tip[i] = fabs(tip);
-    }
-    row[n++] = th->midspan;
-    row[n++] = r->energy;
-    row[n++] = r->work;
-    fx_world_momentum(r->w, p);
-    for (int k = 0; k < 3; k++) row[n++] = p[k];
-    if (th->tension_b > o->tension_max) o->tension_max = th->tension_b;
-    fx_err err;
-    int rc = fx_series_add(&o->ts, row, &err);
-    if (rc) r->err = err;
-    fx_events_flush(&o->ev, r->w);
-    return rc;
-}
-
-double fx_tow_out_mean(const fx_series *s, const char *name, double t0, double t1)
-{
-    int c = fx_series_col(s, name);
-    double sum = 0;
-    int n = 0;
-    for (int r = 0; c >= 0 && r < s->nrows; r++) {
-        double t = s->data[(size_t)r * s->ncols];
-        if (t < t0 || t > t1) continue;
-        sum += s->data[(size_t)r * s->ncols + c];
-        n++;
-    }
-    return n ? sum / n : NAN;
-}
 
 /* ---- plots ---- */
 
@@ -111,10 +26,10 @@ static int plot_deflection(const fx_tow_out *o, fx_err *err)
         for (int j = 0; j < tow->nmodes; j++) {
             snprintf(name, sizeof name, "q%d_%d", i + 1, j + 1);
             snprintf(label, sizeof label, "mode %d", j + 1);
-            fx_series_plot(p, i, &o->ts, name, label, j + 1, FX_PLOT_SOLID);
+            fx_series_plot(p, i, o->ts, name, label, j + 1, FX_PLOT_SOLID);
         }
         snprintf(name, sizeof name, "tip%d", i + 1);
-        fx_series_plot(p, i, &o->ts, name, "total", 0, FX_PLOT_SOLID);
+        fx_series_plot(p, i, o->ts, name, "total", 0, FX_PLOT_SOLID);
         if (isfinite(qb)) {
             fx_plot_hline(p, i, qb, "break_q");
             fx_plot_hline(p, i, -qb, NULL);
@@ -128,13 +43,13 @@ static int plot_one(const fx_tow_out *o, const char *file, const char *title, co
 {
     fx_plot *p = fx_plot_new(1200, 500, 1, 1);
     fx_plot_panel(p, 0, title, "t, s", ylabel);
-    fx_series_plot(p, 0, &o->ts, col, NULL, 0, FX_PLOT_SOLID);
+    fx_series_plot(p, 0, o->ts, col, NULL, 0, FX_PLOT_SOLID);
     return fx_plot_save_in(p, o->dir, file, err);
 }
 
 static int plot_energy(const fx_tow_out *o, double e0, fx_err *err)
 {
-    const fx_series *s = &o->ts;
+    const fx_series *s = o->ts;
     int ce = fx_series_col(s, "energy"), cw = fx_series_col(s, "work");
     double *t = fx_series_get(s, 0), *e = fx_series_get(s, ce), *wk = fx_series_get(s, cw);
     double *res = malloc((size_t)(s->nrows ? s->nrows : 1) * sizeof *res);
@@ -158,16 +73,16 @@ static int plot_overview(const fx_tow_out *o, fx_err *err)
     fx_plot *p = fx_plot_new(1400, 900, 2, 2);
     snprintf(title, sizeof title, "case %d: panel tip deflections", fx_cfg_i(o->cfg, "case"));
     fx_plot_panel(p, 0, title, "t, s", "q, m");
-    fx_series_plot(p, 0, &o->ts, "tip1", "q1 (panel 1)", 0, FX_PLOT_SOLID);
-    fx_series_plot(p, 0, &o->ts, "tip2", "q2 (panel 2)", 1, FX_PLOT_SOLID);
+    fx_series_plot(p, 0, o->ts, "tip1", "q1 (panel 1)", 0, FX_PLOT_SOLID);
+    fx_series_plot(p, 0, o->ts, "tip2", "q2 (panel 2)", 1, FX_PLOT_SOLID);
     double qb = fx_cfg_d(o->cfg, "panel.break_q");
     if (isfinite(qb)) { fx_plot_hline(p, 0, qb, "|q_b|"); fx_plot_hline(p, 0, -qb, NULL); }
     fx_plot_panel(p, 1, "tether tension T", "t, s", "T, N");
-    fx_series_plot(p, 1, &o->ts, "tension", NULL, 2, FX_PLOT_SOLID);
+    fx_series_plot(p, 1, o->ts, "tension", NULL, 2, FX_PLOT_SOLID);
     fx_plot_panel(p, 2, "angle phi between tether and debris x axis", "t, s", "phi, deg");
-    fx_series_plot(p, 2, &o->ts, "phi_deg", NULL, 3, FX_PLOT_SOLID);
+    fx_series_plot(p, 2, o->ts, "phi_deg", NULL, 3, FX_PLOT_SOLID);
     fx_plot_panel(p, 3, "tug - debris distance", "t, s", "m");
-    fx_series_plot(p, 3, &o->ts, "distance", NULL, 4, FX_PLOT_SOLID);
+    fx_series_plot(p, 3, o->ts, "distance", NULL, 4, FX_PLOT_SOLID);
     return fx_plot_save_in(p, o->dir, "tow.png", err);
 }
 
@@ -183,43 +98,11 @@ static int plots(const fx_tow_out *o, double e0, fx_err *err)
     return plot_energy(o, e0, err);
 }
 
-static cJSON *summary(const fx_tow_out *o, const fx_run *r, int run_rc)
+/* The tow's paper figures from the generic recorder's series (its columns
+ * keep the tow's names: tip1, tension, phi_deg, distance, energy, work). */
+int fx_tow_plots(const fx_scene_out *so, double e0, void *app_data, fx_err *err)
 {
-    const fx_tow *tow = o->tow;
-    cJSON *s = fx_summary_new("tow", o->cfg);
-    cJSON_AddStringToObject(s, "status", run_rc ? "failed" : "ok");
-    if (run_rc) cJSON_AddStringToObject(s, "error", r->err.msg);
-    cJSON *br = cJSON_AddArrayToObject(s, "panel_break_t");
-    cJSON *mx = cJSON_AddArrayToObject(s, "max_abs_tip");
-    double maxq = 0;
-    for (int i = 0; i < tow->npanels; i++) {
-        double tb = fx_modal_break_time(tow->panels, i);
-        cJSON_AddItemToArray(br, isnan(tb) ? cJSON_CreateNull() : cJSON_CreateNumber(tb));
-        cJSON_AddItemToArray(mx, cJSON_CreateNumber(o->max_abs_tip[i]));
-        if (o->max_abs_tip[i] > maxq) maxq = o->max_abs_tip[i];
-    }
-    cJSON_AddNumberToObject(s, "max_abs_q", maxq);
-    cJSON_AddNumberToObject(s, "tension_max", o->tension_max);
-    fx_json_num(s, "tension_mean_20_100", fx_tow_out_mean(&o->ts, "tension", 20, 100));
-    cJSON_AddNumberToObject(s, "t_end", r->w->t);
-    cJSON_AddNumberToObject(s, "steps", (double)r->w->steps);
-    double E = fx_world_energy(r->w), W = fx_run_thrust_work(r->w);
-    cJSON_AddNumberToObject(s, "energy_initial", r->e0);
-    cJSON_AddNumberToObject(s, "energy_residual", E - W - r->e0);
-    cJSON_AddNumberToObject(s, "wall_s", r->wall_s);
-    fx_json_num(s, "real_time_factor", r->wall_s > 0 ? r->w->t / r->wall_s : NAN);
-    return s;
-}
-
-int fx_tow_out_close(fx_tow_out *o, const fx_run *r, int run_rc, fx_err *err)
-{
-    fx_events_close(&o->ev, r->w);
-    fx_csv_close(&o->ts.csv);
-    char path[1200];
-    cJSON *s = summary(o, r, run_rc);
-    int rc = fx_summary_write(s, fx_path(path, sizeof path, o->dir, "summary.json"), err);
-    cJSON_Delete(s);
-    if (!rc) rc = plots(o, r->e0, err);
-    fx_series_close(&o->ts);
-    return rc;
+    const fx_app *a = app_data;
+    fx_tow_out o = {.tow = a->user, .cfg = &a->cfg, .dir = so->dir, .ts = &so->ts};
+    return plots(&o, e0, err);
 }

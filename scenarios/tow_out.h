@@ -1,10 +1,11 @@
-/* scenarios/tow_out.h — what flexode-tow records: timeseries.csv columns
- * (design.md), events.csv, summary.json, run.cfg and the paper-style plots. */
+/* scenarios/tow_out.h — flexode-tow's plots: tow.png (the paper's Figs. 4-6),
+ * deflection.png, tension.png, phi.png, distance.png, energy.png. The time
+ * series, events and summary are the generic recorder's (app/scene_out.h),
+ * with the tow's columns and results named in its scene's outputs. */
 #ifndef FX_TOW_OUT_H
 #define FX_TOW_OUT_H
 
-#include "record.h"
-#include "run.h"
+#include "scene_out.h"
 #include "series.h"
 #include "tow.h"
 
@@ -12,20 +13,10 @@ typedef struct fx_tow_out {
     const fx_tow *tow;
     const fx_config *cfg;
     const char *dir;
-    fx_series ts;
-    fx_events_file ev;
-    char names[FX_SERIES_MAX_COLS][16]; /* qI_J, tipI column names */
-    double max_abs_tip[2];              /* m, per panel while attached */
-    double tension_max;                 /* N */
+    const fx_series *ts;
 } fx_tow_out;
 
-/* Writes run.cfg, opens timeseries.csv and events.csv. */
-int fx_tow_out_open(fx_tow_out *o, const fx_tow *tow, const fx_config *cfg, const char *dir, fx_err *err);
-int fx_tow_out_sample(fx_tow_out *o, fx_run *r);
-/* summary.json (with the run's status) and plots; frees the recorders. */
-int fx_tow_out_close(fx_tow_out *o, const fx_run *r, int run_rc, fx_err *err);
-
-/* Mean of column `name` over t in [t0, t1] (NAN when no sample). */
-double fx_tow_out_mean(const fx_series *s, const char *name, double t0, double t1);
+/* fx_scene_plots_fn: app_data is the fx_app whose user is the fx_tow. */
+int fx_tow_plots(const fx_scene_out *so, double e0, void *app_data, fx_err *err);
 
 #endif

@@ -1,0 +1,177 @@
+/* app/scene_build.c — scene -> world with the flex/ constructors. */
+#include "scene_build.h"
+
+#include <string.h>
+
+int fx_scene_body_index(const fx_scene *sc, const char *name)
+{
+    for (int i = 0; i < sc->nbodies; i++)
+        if (!strcmp(sc->bodies[i].name, name)) return i;
+    return -1;
+}
+
+static int shape_code(const char *s)
+{
+    if (!strcmp(s, "box")) return FX_SHAPE_BOX;
+    if (!strcmp(s, "sphere")) return FX_SHAPE_SPHERE;
+    if (!strcmp(s, "cylinder")) return FX_SHAPE_CYLINDER;
+    return FX_SHAPE_NONE;
+}
+
+/* Full inertia matrix (row-major) from principal moments and products. */
+static void inertia9(const fx_scene_body *sb, double I[9])
+{
+    memset(I, 0, 9 * sizeof *I);
+    I[0] = sb->inertia[0]; I[4] = sb->inertia[1]; I[8] = sb->inertia[2];
+    I[1] = I[3] = sb->inertia_off[0];
+    I[2] = I[6] = sb->inertia_off[1];
+    I[5] = I[7] = sb->inertia_off[2];
+}
+
+/* Unit quaternion (w, x, y, z) of a rotation vector. */
+static void rotvec_quat(const double r[3], double q[4])
+{
+    double a = fx_v3_norm(r);
+    q[0] = 1; q[1] = q[2] = q[3] = 0;
+    if (!(a > 0)) return;
+    double s = sin(0.5 * a) / a;
+    q[0] = cos(0.5 * a); q[1] = s * r[0]; q[2] = s * r[1]; q[3] = s * r[2];
+}
+
+static int add_body(const fx_scene *sc, fx_built *b, int i, fx_err *err)
+{
+    const fx_scene_body *sb = &sc->bodies[i];
+    fx_body_def d = fx_body_def_default();
+    d.name = sb->name;
+    d.mass = sb->mass;
+    inertia9(sb, d.inertia);
+    fx_v3_copy(d.com_g, sb->com);
+    fx_v3_copy(d.pos_w, sb->pos);
+    if (*sb->at) {
+        /* relative placement: the at point's current world position plus pos
+         * (a zero offset component leaves the coordinate untouched, bit for bit) */
+        double A_w[3];
+        fx_body_point_w(b->bodies[fx_scene_body_index(sc, sb->at)], sb->at_point, A_w);
+        for (int k = 0; k < 3; k++) d.pos_w[k] = sb->pos[k] != 0 ? A_w[k] + sb->pos[k] : A_w[k];
+    }
+    rotvec_quat(sb->rot, d.quat);
+    fx_v3_copy(d.vel_w, sb->vel);
+    fx_v3_copy(d.omega_b, sb->omega);
+    d.shape = shape_code(sb->shape);
+    fx_v3_copy(d.dims, sb->dims);
+    d.collide = sb->collide;
+    b->bodies[i] = fx_world_add_body(b->w, &d, err);
+    return b->bodies[i] ? FX_OK : FX_EINPUT;
+}
+
+/* Every panel hosted by body i, in one modal element (docs/model.md §2). */
+static int add_panels(const fx_scene *sc, fx_built *b, int i, fx_err *err)
+{
+    fx_panel_params pp[FX_SCENE_MAX_PANELS];
+    int idx[FX_SCENE_MAX_PANELS], n = 0;
+    for (int k = 0; k < sc->npanels; k++) {
+        const fx_scene_panel *p = &sc->panels[k];
+        if (strcmp(p->host, sc->bodies[i].name)) continue;
+        fx_panel_params *q = &pp[n];
+        memset(q, 0, sizeof *q);
+        q->length = p->length;
+        q->ej = p->ej;
+        q->mu = p->mu;
+        q->zeta = p->zeta;
+        q->width = p->width;
+        q->modes = p->modes;
+        q->break_q = p->break_q;
+        fx_v3_copy(q->root_g, p->root);
+        fx_v3_copy(q->span_b, p->span);
+        fx_v3_copy(q->bend_b, p->bend);
+        idx[n++] = k;
+    }
+    if (n == 0) return FX_OK;
+    double I[9];
+    inertia9(&sc->bodies[i], I);
+    fx_elem *e = fx_modal_create(b->bodies[i], sc->bodies[i].mass, I, sc->bodies[i].com, pp, n, err);
+    if (!e) return FX_EINPUT;
+    int rc = fx_world_add_elem(b->w, e, err);
+    if (rc) return rc;
+    b->modal[i] = e;
+    for (int j = 0; j < n; j++) {
+        b->panel_elem[idx[j]] = e;
+        b->panel_idx[idx[j]] = j;
+    }
+    return FX_OK;
+}
+
+static int add_thruster(const fx_scene *sc, fx_built *b, int i, fx_err *err)
+{
+    const fx_scene_thruster *st = &sc->thrusters[i];
+    fx_thruster th = {.body = b->bodies[fx_scene_body_index(sc, st->body)],
+                      .frame = strcmp(st->frame, "body") ? FX_FRAME_WORLD : FX_FRAME_BODY};
+    snprintf(th.name, sizeof th.name, "%s", st->name);
+    fx_v3_copy(th.point_g, st->point);
+    fx_v3_copy(th.force, st->force);
+    th.t_on = st->t_on;
+    th.t_off = st->t_off;
+    if (!(b->thrusters[i] = fx_world_add_thruster(b->w, &th))) return fx_errf(err, FX_ENOMEM, "out of memory");
+    return FX_OK;
+}
+
+static int add_tether(const fx_scene *sc, fx_built *b, int i, fx_err *err)
+{
+    const fx_scene_tether *t = &sc->tethers[i];
+    fx_tether_params tp = {
+        .l0 = t->l0, .ct = t->ct, .dt = t->dt, .density = t->density,
+        .segments = t->segments, .modes = t->modes, .zeta = t->zeta,
+    };
+    static const char *const integ[] = {"auto", "explicit", "implicit", "genalpha"}; /* FX_LUMPED_* order */
+    for (int k = 0; k < 4; k++)
+        if (!strcmp(t->integrator, integ[k])) tp.scheme = k;
+    fx_body *a = b->bodies[fx_scene_body_index(sc, t->a)], *bb = b->bodies[fx_scene_body_index(sc, t->b)];
+    fx_elem *e = fx_tether_create(t->model, &tp, a, t->a_point, bb, t->b_point, err);
+    if (!e) {
+        char inner[sizeof err->msg];
+        snprintf(inner, sizeof inner, "%s", err->msg);
+        return fx_errf(err, FX_EINPUT, "tethers.%s: %s", t->name, inner);
+    }
+    /* events say tether=<name>: the model kind while the scene has one tether
+     * (the bytes the tow wrote before scenes), the scene's name when there are several */
+    if (sc->ntethers > 1) snprintf(e->name, sizeof e->name, "%s", t->name);
+    b->tethers[i] = e;
+    return fx_world_add_elem(b->w, e, err);
+}
+
+int fx_scene_build(const fx_scene *sc, fx_built *b, fx_err *err)
+{
+    memset(b, 0, sizeof *b);
+    b->w = fx_world_create(sc->run.dt);
+    if (!b->w) return fx_errf(err, FX_ENOMEM, "out of memory");
+    int rc;
+    for (int i = 0; i < sc->nbodies; i++) {
+        if ((rc = add_body(sc, b, i, err))) return rc;
+        if ((rc = add_panels(sc, b, i, err))) return rc;
+    }
+    for (int i = 0; i < sc->nthrusters; i++)
+        if ((rc = add_thruster(sc, b, i, err))) return rc;
+    for (int i = 0; i < sc->ntethers; i++)
+        if ((rc = add_tether(sc, b, i, err))) return rc;
+    return FX_OK;
+}
+
+void fx_built_free(fx_built *b)
+{
+    if (b->w) fx_world_destroy(b->w);
+    b->w = NULL;
+}
+
+double fx_built_tether_phi(const fx_scene *sc, const fx_built *b, int i)
+{
+    const fx_scene_tether *t = &sc->tethers[i];
+    const fx_body *a = b->bodies[fx_scene_body_index(sc, t->a)], *bb = b->bodies[fx_scene_body_index(sc, t->b)];
+    double A[3], B[3], d[3], R[9], xb[3];
+    fx_body_point_w(a, t->a_point, A);
+    fx_body_point_w(bb, t->b_point, B);
+    fx_v3_sub(d, B, A);
+    fx_body_rot(a, R);
+    fx_v3_set(xb, R[0], R[3], R[6]);
+    double c = fx_v3_dot(d, xb) / fx_v3_norm(d);
+    return acos(c > 1 ? 1 : c < -1 ? -1 : c);
+}

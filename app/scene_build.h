@@ -1,0 +1,35 @@
+/* app/scene_build.h — scene -> world (docs/scenes.md): the one builder every
+ * executable uses. It calls the flex/ constructors in the scene's order:
+ * each body and then the appendage panels it hosts (they move its centre of
+ * mass, not its geometric frame), then thrusters, then tethers. That order
+ * is the tow's (scenarios/tow_model.c), so a tow built from a scene is the
+ * same world, step for step. */
+#ifndef FX_SCENE_BUILD_H
+#define FX_SCENE_BUILD_H
+
+#include "flex.h"
+#include "scene.h"
+#include "world.h"
+
+typedef struct fx_built {
+    fx_world *w;
+    fx_body *bodies[FX_SCENE_MAX_BODIES];          /* scene order */
+    fx_elem *modal[FX_SCENE_MAX_BODIES];           /* the modal element on body i, or NULL */
+    fx_elem *panel_elem[FX_SCENE_MAX_PANELS];      /* element that holds panel i */
+    int panel_idx[FX_SCENE_MAX_PANELS];            /* its index in that element */
+    fx_elem *tethers[FX_SCENE_MAX_TETHERS];
+    fx_thruster *thrusters[FX_SCENE_MAX_THRUSTERS];
+} fx_built;
+
+/* Builds the world of a validated scene (fx_scene_validate); FX_EINPUT names
+ * the element when a constructor refuses it. On failure b->w may be set:
+ * fx_built_free it. */
+int fx_scene_build(const fx_scene *sc, fx_built *b, fx_err *err);
+void fx_built_free(fx_built *b);
+
+/* Index of a body by name, -1 if none. */
+int fx_scene_body_index(const fx_scene *sc, const char *name);
+/* Angle between tether i's chord (a point -> b point) and body a's x axis, rad. */
+double fx_built_tether_phi(const fx_scene *sc, const fx_built *b, int i);
+
+#endif

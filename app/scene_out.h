@@ -1,0 +1,69 @@
+/* app/scene_out.h — the generic recorder of a scene run (docs/scenes.md
+ * "Outputs"): timeseries.csv with the channels outputs.columns lists (each
+ * element's channels by default), events.csv, summary.json with each
+ * element's results (or the outputs.results aliases), run.cfg, and default
+ * plots per element kind. Channels and results by element kind:
+ *   world:     t, energy, work, px, py, pz
+ *   body:      x, y, z (geometric origin), vx, vy, vz, wx, wy, wz (world), tilt_deg
+ *   panel:     q1 .. qN (mode tip deflections, m; nan after a break), tip
+ *              results break_t (s or null), max_abs_tip (m)
+ *   tether:    tension (at b), tension_a, length, phi_deg (chord vs a's x axis),
+ *              distance (between the bodies' origins), midspan, slack
+ *              results tension_max, tension_mean (over outputs.mean_t0..mean_t1)
+ *   thruster:  fx, fy, fz (world), work;  results work, impulse */
+#ifndef FX_SCENE_OUT_H
+#define FX_SCENE_OUT_H
+
+#include "record.h"
+#include "run.h"
+#include "scene.h"
+#include "scene_build.h"
+#include "series.h"
+
+typedef struct fx_chan {
+    int kind;   /* FX_CH_* */
+    int elem;   /* index in its kind's list */
+    int chan;   /* channel index in its kind */
+} fx_chan;
+
+enum { FX_CH_WORLD = 0, FX_CH_BODY, FX_CH_PANEL, FX_CH_TETHER, FX_CH_THRUSTER };
+
+typedef struct fx_scene_out fx_scene_out;
+/* A front-end's own plots (the tow's paper figures) instead of the defaults. */
+typedef int (*fx_scene_plots_fn)(const fx_scene_out *o, double e0, void *data, fx_err *err);
+
+struct fx_scene_out {
+    const fx_scene *sc;
+    const fx_built *b;
+    const char *dir;
+    fx_series ts;
+    fx_events_file ev;
+    int ncols;
+    fx_chan cols[FX_SCENE_MAX_COLS];
+    char names[FX_SCENE_MAX_COLS][FX_SCENE_STR];
+    /* results tracked at every sample */
+    double max_abs_tip[FX_SCENE_MAX_PANELS];
+    double tension_max[FX_SCENE_MAX_TETHERS], tension_sum[FX_SCENE_MAX_TETHERS];
+    int tension_n[FX_SCENE_MAX_TETHERS];
+    double tilt_max[FX_SCENE_MAX_BODIES];
+    /* set by the caller before open */
+    const fx_config *params;   /* summary "parameters": a front-end's flat keys; NULL: the scene */
+    fx_scene_plots_fn plots;   /* NULL: default plots per element kind */
+    void *plots_data;
+};
+
+/* Resolves outputs.columns and outputs.results against the scene (no world
+ * needed): FX_EINPUT naming the entry. Call before --out is touched. */
+int fx_scene_out_check(const fx_scene *sc, fx_err *err);
+/* Opens timeseries.csv and events.csv (run.cfg is the caller's). */
+int fx_scene_out_open(fx_scene_out *o, const fx_scene *sc, const fx_built *b, const char *dir, fx_err *err);
+int fx_scene_out_sample(fx_scene_out *o, fx_run *r);
+/* summary.json (with the run's status) and the plots; frees the recorders. */
+int fx_scene_out_close(fx_scene_out *o, const fx_run *r, int run_rc, fx_err *err);
+
+/* Column index of channel "<element>.<channel>" in the series, or -1. */
+int fx_scene_out_col(const fx_scene_out *o, const char *channel);
+/* The scene as JSON (summary "parameters" of flexode-run). */
+cJSON *fx_scene_json(const fx_scene *sc);
+
+#endif

@@ -1,0 +1,462 @@
+/* engine/scene.c — the scene's key tables, defaults, --set and validation.
+ *
+ * Every key of every element kind is one row below, bound to its field with
+ * offsetof; nothing else in the program names a scene key as a string. The
+ * values are checked by the same code as the flat scenario keys
+ * (fx_param_parse), so a message reads "tethers.main.ct = -5: must be > 0 (N/m)". */
+#include "scene.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "render.h"
+
+const fx_param_def fx_scene_render_defs[] = {FX_RENDER_KEYS, {0}};
+
+#define KEY(type, k, field, def, flags, lo, hi, choices, unit, help) \
+    {{k, type, def, flags, lo, hi, choices, unit, help}, offsetof(ST, field), FX_SK_SCALAR, 0, 0}
+#define KD(k, field, def, flags, unit, help) KEY(FX_T_DOUBLE, k, field, def, flags, 0, 0, NULL, unit, help)
+#define KV(k, field, def, flags, unit, help) KEY(FX_T_VEC3, k, field, def, flags, 0, 0, NULL, unit, help)
+#define KI(k, field, def, lo, hi, help) KEY(FX_T_INT, k, field, def, 0, lo, hi, NULL, "", help)
+#define KS(k, field, def, choices, help) KEY(FX_T_STRING, k, field, def, 0, 0, 0, choices, "", help)
+#define KL(k, field, count, max, help) \
+    {{k, FX_T_STRING, "", 0, 0, 0, NULL, "", help}, offsetof(ST, field), FX_SK_LIST, offsetof(ST, count), max}
+#define KEND {{0}, 0, 0, 0, 0}
+
+#define ST fx_scene_body
+static const fx_scene_key body_keys[] = {
+    KD("mass", mass, "1", FX_P_POS, "kg", "mass"),
+    KV("inertia", inertia, "1,1,1", FX_P_POS, "kg m^2", "principal moments about the centre of mass, body axes"),
+    KV("inertia_off", inertia_off, "0,0,0", 0, "kg m^2", "products of inertia Ixy, Ixz, Iyz"),
+    KV("com", com, "0,0,0", 0, "m", "centre of mass in the geometric frame"),
+    KS("at", at, "", NULL, "place relative to a point of this body (listed before); empty: pos is absolute"),
+    KV("at_point", at_point, "0,0,0", 0, "m", "that point, in the geometric frame of `at`"),
+    KV("pos", pos, "0,0,0", 0, "m", "world position of the geometric origin (offset from the `at` point)"),
+    KV("rot", rot, "0,0,0", 0, "rad", "initial attitude: rotation vector (axis x angle), world"),
+    KV("vel", vel, "0,0,0", 0, "m/s", "initial velocity of the centre of mass, world"),
+    KV("omega", omega, "0,0,0", 0, "rad/s", "initial angular velocity, body axes"),
+    KS("shape", shape, "none", "none|box|sphere|cylinder", "drawing and (collide = 1) collision shape"),
+    KV("dims", dims, "1,1,1", FX_P_NONNEG, "m", "box: sides; sphere: radius, -, -; cylinder: radius, length (z), -"),
+    KI("collide", collide, "0", 0, 1, "1: give it an ODE geom (contacts)"),
+    KEND,
+};
+#undef ST
+
+/* Defaults: the tow's panel (docs/model.md §1-2). */
+#define ST fx_scene_panel
+static const fx_scene_key panel_keys[] = {
+    KS("host", host, "", NULL, "body the panel is clamped to"),
+    KV("root", root, "0,0,0", 0, "m", "root in the host's geometric frame"),
+    KV("span", span, "0,1,0", 0, "", "unit vector along the panel, host axes"),
+    KV("bend", bend, "0,0,1", 0, "", "unit deflection direction (normal to span), host axes"),
+    KD("length", length, "5", FX_P_POS, "m", "panel length"),
+    KD("ej", ej, "1840", FX_P_POS, "N m^2", "bending stiffness"),
+    KD("mu", mu, "10", FX_P_POS, "kg/m", "mass per length"),
+    KI("modes", modes, "3", 1, 12, "bending modes (cantilever, docs/model.md §2)"),
+    KD("zeta", zeta, "0", FX_P_NONNEG, "", "structural damping ratio of every mode"),
+    KD("width", width, "1", FX_P_POS, "m", "panel width (drawing; the free body after a break)"),
+    KD("break_q", break_q, "inf", FX_P_POS | FX_P_INF, "m", "tip deflection that breaks it off; inf: never"),
+    KEND,
+};
+#undef ST
+
+/* Defaults: the tow's tether, paper case 1 (docs/model.md §1, §3). */
+#define ST fx_scene_tether
+static const fx_scene_key tether_keys[] = {
+    KS("model", model, "spring", "spring|lumped|modal", "massless spring, lumped-mass chain or string modes (docs/model.md §3)"),
+    KS("a", a, "", NULL, "body at end a"),
+    KV("a_point", a_point, "0,0,0", 0, "m", "attachment on a, its geometric frame"),
+    KS("b", b, "", NULL, "body at end b"),
+    KV("b_point", b_point, "0,0,0", 0, "m", "attachment on b, its geometric frame"),
+    KD("l0", l0, "50", FX_P_POS, "m", "free length"),
+    KD("ct", ct, "15586", FX_P_POS, "N/m", "axial stiffness of the whole tether"),
+    KD("dt", dt, "0", FX_P_NONNEG, "N s/m", "axial damping of the whole tether"),
+    KD("density", density, "0.01123", FX_P_POS, "kg/m", "linear density (lumped, modal)"),
+    KI("segments", segments, "20", 1, 2000, "lumped: number of segments"),
+    KI("modes", modes, "5", 1, 50, "modal: string modes per plane"),
+    KS("integrator", integrator, "auto", "auto|explicit|implicit|genalpha", "lumped: chain integrator (flex/tether_lumped.c)"),
+    KD("zeta", zeta, "0", FX_P_NONNEG, "", "modal: string mode damping ratio"),
+    KEND,
+};
+#undef ST
+
+#define ST fx_scene_thruster
+static const fx_scene_key thruster_keys[] = {
+    KS("body", body, "", NULL, "body it pushes"),
+    KV("point", point, "0,0,0", 0, "m", "where the force acts, geometric frame"),
+    KV("force", force, "0,0,0", 0, "N", "force, in `frame`"),
+    KS("frame", frame, "world", "world|body", "frame of `force`"),
+    KD("t_on", t_on, "0", FX_P_NONNEG, "s", "on from"),
+    KD("t_off", t_off, "inf", FX_P_POS | FX_P_INF, "s", "off at"),
+    KEND,
+};
+#undef ST
+
+#define ST fx_scene_run
+static const fx_scene_key run_keys[] = {
+    KD("duration", duration, "200", FX_P_POS, "s", "simulated time"),
+    KEY(FX_T_DOUBLE, "dt", dt, "0.002", FX_P_POS, 0, 0.1, NULL, "s", "fixed step (the tow's convergence study: 2 ms)"),
+    KD("sample_dt", sample_dt, "0.02", FX_P_POS, "s", "timeseries.csv sample interval"),
+    KD("blowup", blowup, "10", FX_P_NONNEG, "", "energy watchdog: stop when E - W grows past this x (|E0| + |W| + 1 J); 0: off"),
+    KEND,
+};
+#undef ST
+
+#define ST fx_scene_outputs
+static const fx_scene_key output_keys[] = {
+    KS("scenario", scenario, "scene", NULL, "\"scenario\" in summary.json"),
+    KD("mean_t0", mean_t0, "20", FX_P_NONNEG, "s", "start of the window of each tether's tension_mean"),
+    KD("mean_t1", mean_t1, "100", FX_P_NONNEG, "s", "end of that window"),
+    KL("columns", columns, ncolumns, FX_SCENE_MAX_COLS, "timeseries.csv columns: \"channel\" or \"alias=channel\"; empty: every channel"),
+    KL("results", results, nresults, FX_SCENE_MAX_RESULTS,
+       "summary.json results: \"alias=elem.result\", \"alias=[a, b]\" or \"alias=max(a, b)\"; empty: every element's"),
+    KEND,
+};
+#undef ST
+
+#define ST fx_scene
+static const fx_scene_key scene_keys[] = {
+    KS("title", title, "", NULL, "one line describing the scene"),
+    KEND,
+};
+#undef ST
+
+#define NAMED(sec, what, doc, keys, type, arr, n, max) \
+    {sec, what, doc, keys, sizeof(type), offsetof(fx_scene, arr), offsetof(fx_scene, n), max}
+#define SINGLE(sec, what, doc, keys, type, field) {sec, what, doc, keys, sizeof(type), offsetof(fx_scene, field), (size_t)-1, 1}
+
+/* The "scene" group holds top-level keys (title); render is handled apart (its
+ * table is render/'s). */
+const fx_scene_kind fx_scene_kinds[] = {
+    SINGLE("scene", "scene", "what the scene is", scene_keys, fx_scene, title),
+    NAMED("bodies", "body", "rigid bodies (ODE)", body_keys, fx_scene_body, bodies, nbodies, FX_SCENE_MAX_BODIES),
+    NAMED("appendages", "panel", "cantilever panels of a modal appendage on a host body (docs/model.md §2)",
+          panel_keys, fx_scene_panel, panels, npanels, FX_SCENE_MAX_PANELS),
+    NAMED("tethers", "tether", "tethers between two body points (docs/model.md §3)", tether_keys, fx_scene_tether,
+          tethers, ntethers, FX_SCENE_MAX_TETHERS),
+    NAMED("thrusters", "thruster", "forces at body points with a schedule", thruster_keys, fx_scene_thruster,
+          thrusters, nthrusters, FX_SCENE_MAX_THRUSTERS),
+    SINGLE("run", "run", "run settings", run_keys, fx_scene_run, run),
+    SINGLE("outputs", "outputs", "what is recorded (timeseries.csv columns, summary.json results)", output_keys,
+           fx_scene_outputs, outputs),
+    {0},
+};
+
+const fx_scene_kind *fx_scene_kind_find(const char *section)
+{
+    for (const fx_scene_kind *k = fx_scene_kinds; k->section; k++)
+        if (!strcmp(k->section, section)) return k;
+    return NULL;
+}
+
+int fx_scene_count(const fx_scene *sc, const fx_scene_kind *k)
+{
+    if (k->n_off == (size_t)-1) return 1;
+    return *(const int *)((const char *)sc + k->n_off);
+}
+
+void *fx_scene_elem(const fx_scene *sc, const fx_scene_kind *k, int i)
+{
+    if (k->n_off == (size_t)-1) return (char *)sc + k->arr_off;
+    return (char *)sc + k->arr_off + (size_t)i * k->size;
+}
+
+/* ---- one value in and out of a field ---- */
+
+static void store(const fx_scene_key *key, void *elem, const fx_value *v)
+{
+    char *p = (char *)elem + key->off;
+    switch (key->d.type) {
+    case FX_T_DOUBLE: *(double *)p = v->v[0]; break;
+    case FX_T_INT: *(int *)p = (int)v->v[0]; break;
+    case FX_T_VEC3: memcpy(p, v->v, 3 * sizeof(double)); break;
+    case FX_T_STRING: snprintf(p, FX_SCENE_STR, "%s", v->s); break;
+    }
+}
+
+/* The field as an fx_value (for the writer and the summary). */
+fx_value fx_scene_key_value(const fx_scene_key *key, const void *elem)
+{
+    fx_value v;
+    memset(&v, 0, sizeof v);
+    const char *p = (const char *)elem + key->off;
+    switch (key->d.type) {
+    case FX_T_DOUBLE: v.v[0] = *(const double *)p; break;
+    case FX_T_INT: v.v[0] = *(const int *)p; break;
+    case FX_T_VEC3: memcpy(v.v, p, 3 * sizeof(double)); break;
+    case FX_T_STRING: snprintf(v.s, sizeof v.s, "%s", p); break;
+    }
+    return v;
+}
+
+/* A list value: items separated by ';' in --set text (libconfig lists in files). */
+static int set_list(const fx_scene_key *key, void *elem, const char *path, const char *text, fx_err *err)
+{
+    char (*items)[FX_SCENE_STR] = (void *)((char *)elem + key->off);
+    int *n = (int *)((char *)elem + key->count_off);
+    *n = 0;
+    const char *p = text;
+    while (*p) {
+        const char *semi = strchr(p, ';');
+        size_t len = semi ? (size_t)(semi - p) : strlen(p);
+        while (len && *p == ' ') { p++; len--; }
+        while (len && p[len - 1] == ' ') len--;
+        if (len) {
+            if (*n >= key->max) return fx_errf(err, FX_EINPUT, "%s: more than %d entries", path, key->max);
+            if (len >= FX_SCENE_STR) return fx_errf(err, FX_EINPUT, "%s = %.*s: too long", path, (int)len, p);
+            memcpy(items[*n], p, len);
+            items[*n][len] = 0;
+            (*n)++;
+        }
+        p = semi ? semi + 1 : p + strlen(p);
+    }
+    return FX_OK;
+}
+
+int fx_scene_key_set(const fx_scene_key *key, void *elem, const char *path, const char *text, fx_err *err)
+{
+    if (key->kind == FX_SK_LIST) return set_list(key, elem, path, text, err);
+    fx_param_def d = key->d;
+    d.key = path;
+    fx_value v;
+    int rc = fx_param_parse(&d, text, &v, err);
+    if (rc) return rc;
+    if (d.type == FX_T_STRING && strpbrk(v.s, "\"\\\n"))
+        return fx_errf(err, FX_EINPUT, "%s = %s: quotes, backslashes and newlines are not allowed", path, text);
+    store(key, elem, &v);
+    return FX_OK;
+}
+
+static void set_defaults(const fx_scene_kind *k, void *elem)
+{
+    for (const fx_scene_key *key = k->keys; key->d.key; key++) {
+        int rc = fx_scene_key_set(key, elem, key->d.key, key->d.def, NULL);
+        if (rc) { /* a default that violates its own row: a programming error, every build type */
+            fprintf(stderr, "flexode: internal error: default of %s.%s\n", k->section, key->d.key);
+            abort();
+        }
+    }
+}
+
+void fx_scene_init(fx_scene *sc)
+{
+    memset(sc, 0, sizeof *sc);
+    for (const fx_scene_kind *k = fx_scene_kinds; k->section; k++)
+        if (k->n_off == (size_t)-1) set_defaults(k, fx_scene_elem(sc, k, 0));
+    fx_err err;
+    for (int i = 0; fx_scene_render_defs[i].key; i++) {
+        if (i >= FX_SCENE_MAX_RENDER || fx_param_parse(&fx_scene_render_defs[i], fx_scene_render_defs[i].def, &sc->render[i], &err)) {
+            fprintf(stderr, "flexode: internal error: render key %s\n", fx_scene_render_defs[i].key);
+            abort();
+        }
+        snprintf(sc->render[i].origin, sizeof sc->render[i].origin, "default");
+    }
+}
+
+const fx_scene_kind *fx_scene_find(const fx_scene *sc, const char *name, int *index)
+{
+    for (const fx_scene_kind *k = fx_scene_kinds; k->section; k++) {
+        if (k->n_off == (size_t)-1) continue;
+        for (int i = 0; i < fx_scene_count(sc, k); i++)
+            if (!strcmp((const char *)fx_scene_elem(sc, k, i), name)) {
+                if (index) *index = i;
+                return k;
+            }
+    }
+    return NULL;
+}
+
+static int valid_name(const char *s)
+{
+    if (!*s || strlen(s) >= FX_SCENE_NAME) return 0;
+    for (; *s; s++)
+        if (!(*s == '_' || (*s >= 'a' && *s <= 'z') || (*s >= 'A' && *s <= 'Z') || (*s >= '0' && *s <= '9'))) return 0;
+    return 1;
+}
+
+void *fx_scene_add(fx_scene *sc, const char *section, const char *name, fx_err *err)
+{
+    const fx_scene_kind *k = fx_scene_kind_find(section);
+    if (!k || k->n_off == (size_t)-1) {
+        fx_errf(err, FX_EINPUT, "%s: unknown element kind", section);
+        return NULL;
+    }
+    if (!valid_name(name)) {
+        fx_errf(err, FX_EINPUT, "%s.%s: element names are 1-%d letters, digits or _", section, name, FX_SCENE_NAME - 1);
+        return NULL;
+    }
+    if (!strcmp(name, "world") || fx_scene_find(sc, name, NULL)) {
+        fx_errf(err, FX_EINPUT, "%s.%s: the name is already taken (names are unique over the scene)", section, name);
+        return NULL;
+    }
+    int *n = (int *)((char *)sc + k->n_off);
+    if (*n >= k->max) {
+        fx_errf(err, FX_EINPUT, "%s.%s: more than %d %s elements", section, name, k->max, k->what);
+        return NULL;
+    }
+    void *e = fx_scene_elem(sc, k, (*n)++);
+    memset(e, 0, k->size);
+    snprintf(e, FX_SCENE_NAME, "%s", name);
+    set_defaults(k, e);
+    return e;
+}
+
+const fx_scene_key *fx_scene_key_find(const fx_scene_kind *k, const char *name)
+{
+    for (const fx_scene_key *key = k->keys; key->d.key; key++)
+        if (!strcmp(key->d.key, name)) return key;
+    return NULL;
+}
+
+static int set_render(fx_scene *sc, const char *path, const char *text, const char *origin, fx_err *err)
+{
+    for (int i = 0; fx_scene_render_defs[i].key; i++)
+        if (!strcmp(fx_scene_render_defs[i].key, path)) {
+            int rc = fx_param_parse(&fx_scene_render_defs[i], text, &sc->render[i], err);
+            if (!rc) snprintf(sc->render[i].origin, sizeof sc->render[i].origin, "%s", origin);
+            return rc;
+        }
+    return fx_errf(err, FX_EINPUT, "%s: unknown key (see --help-keys)", path);
+}
+
+int fx_scene_set(fx_scene *sc, const char *path, const char *text, const char *origin, fx_err *err)
+{
+    char sec[64], rest[128];
+    const char *dot = strchr(path, '.');
+    if (!dot || (size_t)(dot - path) >= sizeof sec || strlen(dot + 1) >= sizeof rest)
+        return fx_errf(err, FX_EINPUT, "%s: unknown key (expected section.element.key or section.key)", path);
+    memcpy(sec, path, (size_t)(dot - path));
+    sec[dot - path] = 0;
+    snprintf(rest, sizeof rest, "%s", dot + 1);
+    if (!strcmp(sec, "render")) return set_render(sc, path, text, origin, err);
+    const fx_scene_kind *k = fx_scene_kind_find(sec);
+    if (!k) return fx_errf(err, FX_EINPUT, "%s: unknown section %s (see --help-keys)", path, sec);
+    void *elem = fx_scene_elem(sc, k, 0);
+    const char *kname = rest;
+    if (k->n_off != (size_t)-1) {
+        char *d2 = strchr(rest, '.');
+        if (!d2) return fx_errf(err, FX_EINPUT, "%s: expected %s.<name>.<key>", path, sec);
+        *d2 = 0;
+        kname = d2 + 1;
+        int i = -1;
+        const fx_scene_kind *fk = fx_scene_find(sc, rest, &i);
+        if (fk != k) return fx_errf(err, FX_EINPUT, "%s: the scene has no %s named %s", path, k->what, rest);
+        elem = fx_scene_elem(sc, k, i);
+    }
+    const fx_scene_key *key = fx_scene_key_find(k, kname);
+    if (!key) return fx_errf(err, FX_EINPUT, "%s: unknown key of a %s (see --help-keys)", path, k->what);
+    return fx_scene_key_set(key, elem, path, text, err);
+}
+
+int fx_scene_assign(fx_scene *sc, const char *a, fx_err *err)
+{
+    const char *eq = strchr(a, '=');
+    if (!eq || eq == a) return fx_errf(err, FX_EINPUT, "--set %s: expected path=value", a);
+    char path[160];
+    size_t n = (size_t)(eq - a);
+    if (n >= sizeof path) return fx_errf(err, FX_EINPUT, "--set %s: path too long", a);
+    memcpy(path, a, n);
+    path[n] = 0;
+    return fx_scene_set(sc, path, eq + 1, "set", err);
+}
+
+fx_config fx_scene_render_config(const fx_scene *sc)
+{
+    fx_config c;
+    c.defs = fx_scene_render_defs;
+    for (c.n = 0; fx_scene_render_defs[c.n].key; c.n++) {}
+    c.vals = (fx_value *)sc->render;
+    return c;
+}
+
+/* ---- cross-checks ---- */
+
+static int body_index(const fx_scene *sc, const char *name)
+{
+    for (int i = 0; i < sc->nbodies; i++)
+        if (!strcmp(sc->bodies[i].name, name)) return i;
+    return -1;
+}
+
+static int need_body(const fx_scene *sc, const char *sec, const char *el, const char *key, const char *name, fx_err *err)
+{
+    if (!*name) return fx_errf(err, FX_EINPUT, "%s.%s.%s = \"\": a body is required", sec, el, key);
+    if (body_index(sc, name) < 0) return fx_errf(err, FX_EINPUT, "%s.%s.%s = \"%s\": no such body", sec, el, key, name);
+    return FX_OK;
+}
+
+static int unit_vector(const char *sec, const char *el, const char *key, const double v[3], fx_err *err)
+{
+    if (fabs(fx_v3_norm(v) - 1.0) > 1e-9)
+        return fx_errf(err, FX_EINPUT, "%s.%s.%s = %g,%g,%g: must be a unit vector", sec, el, key, v[0], v[1], v[2]);
+    return FX_OK;
+}
+
+static int check_body(const fx_scene *sc, int i, fx_err *err)
+{
+    const fx_scene_body *b = &sc->bodies[i];
+    if (*b->at) {
+        int j = body_index(sc, b->at);
+        if (j < 0 || j >= i)
+            return fx_errf(err, FX_EINPUT, "bodies.%s.at = \"%s\": %s", b->name, b->at,
+                           j < 0 ? "no such body" : "must be a body listed before this one");
+    }
+    int need = !strcmp(b->shape, "box") ? 3 : !strcmp(b->shape, "cylinder") ? 2 : !strcmp(b->shape, "sphere") ? 1 : 0;
+    for (int k = 0; k < need; k++)
+        if (!(b->dims[k] > 0))
+            return fx_errf(err, FX_EINPUT, "bodies.%s.dims = %g,%g,%g: a %s needs %d positive dimension%s", b->name,
+                           b->dims[0], b->dims[1], b->dims[2], b->shape, need, need > 1 ? "s" : "");
+    if (b->collide && !need)
+        return fx_errf(err, FX_EINPUT, "bodies.%s.collide = 1: needs a shape (box, sphere or cylinder)", b->name);
+    return FX_OK;
+}
+
+static int check_panel(const fx_scene *sc, const fx_scene_panel *p, fx_err *err)
+{
+    int rc;
+    if ((rc = need_body(sc, "appendages", p->name, "host", p->host, err))) return rc;
+    if ((rc = unit_vector("appendages", p->name, "span", p->span, err))) return rc;
+    if ((rc = unit_vector("appendages", p->name, "bend", p->bend, err))) return rc;
+    if (fabs(fx_v3_dot(p->span, p->bend)) > 1e-9)
+        return fx_errf(err, FX_EINPUT, "appendages.%s.bend = %g,%g,%g: must be normal to span", p->name, p->bend[0],
+                       p->bend[1], p->bend[2]);
+    return FX_OK;
+}
+
+static int check_tether(const fx_scene *sc, const fx_scene_tether *t, fx_err *err)
+{
+    int rc;
+    if ((rc = need_body(sc, "tethers", t->name, "a", t->a, err))) return rc;
+    if ((rc = need_body(sc, "tethers", t->name, "b", t->b, err))) return rc;
+    if (!strcmp(t->a, t->b))
+        return fx_errf(err, FX_EINPUT, "tethers.%s.b = \"%s\": must differ from a", t->name, t->b);
+    return FX_OK;
+}
+
+static int check_thruster(const fx_scene *sc, const fx_scene_thruster *t, fx_err *err)
+{
+    int rc = need_body(sc, "thrusters", t->name, "body", t->body, err);
+    if (rc) return rc;
+    if (!(t->t_off > t->t_on))
+        return fx_errf(err, FX_EINPUT, "thrusters.%s.t_off = %g: must be after t_on = %g", t->name, t->t_off, t->t_on);
+    return FX_OK;
+}
+
+int fx_scene_validate(const fx_scene *sc, fx_err *err)
+{
+    int rc;
+    if (sc->nbodies == 0) return fx_errf(err, FX_EINPUT, "bodies: the scene has no body");
+    for (int i = 0; i < sc->nbodies; i++)
+        if ((rc = check_body(sc, i, err))) return rc;
+    for (int i = 0; i < sc->npanels; i++)
+        if ((rc = check_panel(sc, &sc->panels[i], err))) return rc;
+    for (int i = 0; i < sc->ntethers; i++)
+        if ((rc = check_tether(sc, &sc->tethers[i], err))) return rc;
+    for (int i = 0; i < sc->nthrusters; i++)
+        if ((rc = check_thruster(sc, &sc->thrusters[i], err))) return rc;
+    if (!(sc->outputs.mean_t1 >= sc->outputs.mean_t0))
+        return fx_errf(err, FX_EINPUT, "outputs.mean_t1 = %g: must be >= outputs.mean_t0 = %g", sc->outputs.mean_t1,
+                       sc->outputs.mean_t0);
+    return FX_OK;
+}
