@@ -1,0 +1,9 @@
+# Scenes (docs/scenes.md): byte identity with the front-ends, the file's
+# round trip and errors, conservation with every element kind, the new
+# scenes' oracles, the generated key reference.
+set(FX_SCENES ${CMAKE_SOURCE_DIR}/scenarios/scenes)
+add_test(NAME scene_identity COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/identity.sh
+         $<TARGET_FILE:flexode-run> $<TARGET_FILE:flexode-tow> ${FX_SCENES} 20)
+set_tests_properties(scene_identity PROPERTIES LABELS cli TIMEOUT 600)
+
+fx_scale_timeouts()
