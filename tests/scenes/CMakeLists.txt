@@ -6,4 +6,10 @@ add_test(NAME scene_identity COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/identity.s
          $<TARGET_FILE:flexode-run> $<TARGET_FILE:flexode-tow> ${FX_SCENES} 20)
 set_tests_properties(scene_identity PROPERTIES LABELS cli TIMEOUT 600)
 
+add_test(NAME scene_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/errors.sh $<TARGET_FILE:flexode-run>)
+set_tests_properties(scene_errors PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME scene_roundtrip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/roundtrip.sh $<TARGET_FILE:flexode-run>
+         ${FX_SCENES}/tow_case2.cfg)
+set_tests_properties(scene_roundtrip PROPERTIES LABELS cli TIMEOUT 300)
+
 fx_scale_timeouts()
