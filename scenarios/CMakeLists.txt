@@ -6,7 +6,7 @@ target_link_libraries(fx_scen PUBLIC fx_flex fx_render fx_engine)
 add_executable(flexode-tow tow_main.c)
 target_link_libraries(flexode-tow PRIVATE fx_scen)
 
-foreach(extra fidelity sweeper)
+foreach(extra fidelity sweeper campaign)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${extra}/CMakeLists.txt)
     add_subdirectory(${extra})
   endif()

@@ -15,10 +15,13 @@ double fx_dv_plane(double v, double di)
     return 2.0 * v * sin(0.5 * fabs(di));
 }
 
+/* cos(theta) = cos^2 i + sin^2 i cos dO = 1 - 2 sin^2 i sin^2(dO/2), taken as
+ * theta = 2 asin(sin i |sin(dO/2)|): exact zero at dO = 0, where acos of a
+ * cosine one ulp below 1 would give 1e-8 rad. */
 double fx_node_angle(double i, double dO)
 {
-    double c = cos(i) * cos(i) + sin(i) * sin(i) * cos(dO);
-    return acos(c > 1 ? 1 : c < -1 ? -1 : c);
+    double s = fabs(sin(i) * sin(0.5 * dO));
+    return 2.0 * asin(s > 1 ? 1 : s);
 }
 
 double fx_dv_argp(double mu, double rp, double ra, double dw)
@@ -52,7 +55,7 @@ static double wrap_pi(double a)
  * apoapsis (slowest point); Hohmann from the current apoapsis to the
  * target's perigee (where the seed meets the debris), matching its perigee
  * speed; apsis-line rotation; phasing over k revolutions at perigee. */
-static void transfer(const fx_mission_params *p, const fx_elements *cur, const fx_elements *t, fx_leg *L)
+void fx_mission_transfer(int phasing_revs, const fx_elements *cur, const fx_elements *t, fx_leg *L)
 {
     const double mu = FX_MU_EARTH;
     double r1 = cur->ra, r2 = t->rp, at = 0.5 * (r1 + r2);
@@ -65,9 +68,9 @@ static void transfer(const fx_mission_params *p, const fx_elements *cur, const f
     /* phasing: one orbit of period T (1 + dtheta / (2 pi k)) lets the debris
      * catch up dtheta (a longer period when it trails, dtheta < 0 shorter) */
     double a2 = 0.5 * (t->rp + t->ra), T = 2 * M_PI * sqrt(a2 * a2 * a2 / mu);
-    double Tph = T * (1 + wrap_pi(t->phase) / (2 * M_PI * p->phasing_revs));
+    double dth = wrap_pi(t->phase), Tph = T * (1 + dth / (2 * M_PI * phasing_revs));
     double aph = cbrt(mu * pow(Tph / (2 * M_PI), 2));
-    L->dv_ph = 2.0 * fabs(fx_vis_viva(mu, t->rp, aph) - fx_vis_viva(mu, t->rp, a2));
+    L->dv_ph = dth == 0 ? 0.0 : 2.0 * fabs(fx_vis_viva(mu, t->rp, aph) - fx_vis_viva(mu, t->rp, a2));
     L->dv_leg = L->dv_i + L->dv_h1 + L->dv_h2 + L->dv_node + L->dv_argp + L->dv_ph;
 }
 
@@ -103,7 +106,7 @@ int fx_mission_run(const fx_mission_params *p, fx_leg *legs, fx_err *err)
         const fx_elements *t = &p->targets[k];
         fx_leg *L = &legs[k];
         memset(L, 0, sizeof *L);
-        transfer(p, &cur, t, L);
+        fx_mission_transfer(p->phasing_revs, &cur, t, L);
         L->fuel_leg = burn(&m, L->dv_leg, p->isp);
         /* the de-orbit: sweeper + debris together (physics.md §5) */
         double rb = p->deorbit_at_apogee ? t->ra : t->rp;

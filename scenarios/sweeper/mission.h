@@ -40,6 +40,12 @@ typedef struct fx_leg {
 /* Checks the parameters (messages name the field) and computes every leg. */
 int fx_mission_run(const fx_mission_params *p, fx_leg *legs, fx_err *err);
 
+/* The sweeper's burns from orbit cur to target t (dv_i ... dv_ph, dv_leg;
+ * the fuel fields are left alone): plane and node changes at cur's apoapsis,
+ * Hohmann from it to t's perigee, apsis rotation, phasing over phasing_revs
+ * revolutions. Exactly zero for a burn with nothing to change. */
+void fx_mission_transfer(int phasing_revs, const fx_elements *cur, const fx_elements *t, fx_leg *L);
+
 /* Closed forms (mu in m^3/s^2), each also used by the tests. */
 double fx_vis_viva(double mu, double r, double a);
 double fx_dv_plane(double v, double di);                       /* 2 v sin(di/2) */
