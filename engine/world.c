@@ -5,6 +5,8 @@
  * each step, so every force is applied again every step. */
 #include "world.h"
 
+#include "shaper.h"
+
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -56,7 +58,10 @@ void fx_world_destroy(fx_world *w)
         free(w->elems[i]);
     }
     for (int i = 0; i < w->nbodies; i++) free(w->bodies[i]);
-    for (int i = 0; i < w->nthrusters; i++) free(w->thrusters[i]);
+    for (int i = 0; i < w->nthrusters; i++) {
+        free((void *)w->thrusters[i]->shaper);
+        free(w->thrusters[i]);
+    }
     free(w->elems); free(w->bodies); free(w->thrusters); free(w->events);
     dJointGroupDestroy(w->contacts);
     dSpaceDestroy(w->space); /* destroys the geoms it holds */
@@ -218,6 +223,12 @@ fx_thruster *fx_world_add_thruster(fx_world *w, const fx_thruster *def)
     fx_thruster *t = malloc(sizeof *t);
     if (!t) return NULL;
     *t = *def;
+    if (def->shaper) {
+        fx_shaper *sh = malloc(sizeof *sh);
+        if (!sh) { free(t); return NULL; }
+        *sh = *def->shaper;
+        t->shaper = sh;
+    }
     memset(t->f_w, 0, sizeof t->f_w);
     memset(t->impulse, 0, sizeof t->impulse);
     t->work = 0;
@@ -260,7 +271,8 @@ static void apply_thrusters(fx_world *w)
 {
     for (int i = 0; i < w->nthrusters; i++) {
         fx_thruster *t = w->thrusters[i];
-        int on = w->t >= t->t_on && w->t < t->t_off;
+        double scale = t->shaper ? fx_shaper_scale_mean(t->shaper, t->t_on, t->t_off, w->t, w->t + w->h) : 1.0;
+        int on = t->shaper ? scale > 0 : w->t >= t->t_on && w->t < t->t_off;
         if (!on) {
             memset(t->f_w, 0, sizeof t->f_w);
             continue;
@@ -272,6 +284,7 @@ static void apply_thrusters(fx_world *w)
         } else {
             fx_v3_copy(t->f_w, t->force);
         }
+        if (t->shaper) fx_v3_scale(t->f_w, t->f_w, scale);
         fx_body_add_force_at(t->body, t->f_w, t->point_g);
     }
 }

@@ -7,6 +7,7 @@
 
 #include "config.h"
 #include "flex.h"
+#include "shaper.h"
 #include "world.h"
 
 extern const fx_param_def fx_tow_keys[];
@@ -21,6 +22,8 @@ typedef struct fx_tow {
     fx_thruster *thrust;
     double attach_g[3];  /* m, tether point on the debris (geometric frame = bus centre) */
     int npanels, nmodes;
+    fx_shaper shaper;    /* the tug's thrust profile (the world holds a copy); kind NONE: plain on/off */
+    double shaper_w_model; /* rad/s, the model's axial frequency (fx_tow_axial_freq) */
 } fx_tow;
 
 /* Builds the world (FX_EINPUT naming the key on a bad combination). */
@@ -31,6 +34,15 @@ void fx_tow_free(fx_tow *tow);
 fx_tether_params fx_tow_tether_params(const fx_config *cfg);
 /* The tug's thruster from tug.thrust, tug.burn_start and tug.burn_end. */
 int fx_tow_add_thrust(fx_tow *tow, const fx_config *cfg, fx_err *err);
+
+/* The tug's thrust shaper from the tug.shaper* keys (docs/shaping.md §3);
+ * FX_EINPUT naming the key on bad input. *w_model: fx_tow_axial_freq(). */
+int fx_tow_shaper(fx_shaper *sh, double *w_model, const fx_config *cfg, fx_err *err);
+/* The tether-debris axial mode of the rigid tow: sqrt(ct (m1 + m2')/(m1 m2'))
+ * rad/s with m2' = debris + panels (docs/model.md §1), and the damping ratio
+ * tether.dt gives it, dt / (2 sqrt(ct m_red)). */
+double fx_tow_axial_freq(const fx_config *cfg);
+double fx_tow_axial_zeta(const fx_config *cfg);
 
 /* Angle between the tether chord (A -> tug) and the debris x axis, rad. */
 double fx_tow_phi(const fx_tow *tow);

@@ -13,6 +13,14 @@ const fx_param_def fx_tow_keys[] = {
     {"tug.thrust", FX_T_VEC3, "20,0,0", 0, 0, 0, NULL, "N", "tug thrust, world frame"},
     {"tug.burn_start", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "s", "thrust on from"},
     {"tug.burn_end", FX_T_DOUBLE, "inf", FX_P_POS | FX_P_INF, 0, 0, NULL, "s", "thrust off at"},
+    /* thrust shaping (docs/shaping.md): none keeps the plain on/off burn */
+    {"tug.shaper", FX_T_STRING, "none", 0, 0, 0, "none|ramp|zv|zvd|ei|profile", "", "thrust profile of the burn's start and end"},
+    {"tug.shaper_freq", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "rad/s", "zv/zvd/ei design frequency; 0: the axial mode sqrt(ct (m1 + m2')/(m1 m2')), m2' debris + panels"},
+    {"tug.shaper_freq_error", FX_T_DOUBLE, "0", 0, -0.9, 9, NULL, "", "relative error put into the design frequency: w (1 + error)"},
+    {"tug.shaper_zeta", FX_T_DOUBLE, "-1", 0, -1, 0.99, NULL, "", "design damping ratio; -1: from tether.dt, dt / (2 sqrt(ct m_red))"},
+    {"tug.shaper_vtol", FX_T_DOUBLE, "0.05", 0, 0, 0.5, NULL, "", "ei: residual vibration tolerated at the design frequency"},
+    {"tug.ramp_time", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "s", "ramp: rise (and fall) time"},
+    {"tug.profile", FX_T_STRING, "", 0, 0, 0, NULL, "", "profile: magnitude points \"t,s t,s ...\" from burn_start (t in s, s in [0,1])"},
     {"debris.mass", FX_T_DOUBLE, "3000", FX_P_POS, 0, 0, NULL, "kg", "bus mass without panels"},
     {"debris.inertia", FX_T_VEC3, "2000,8000,8000", FX_P_POS, 0, 0, NULL, "kg m^2", "bus principal inertia"},
     {"debris.spin", FX_T_VEC3, "0.05,0,0", 0, 0, 0, NULL, "rad/s", "initial angular velocity, debris axes"},
@@ -71,6 +79,62 @@ static int add_tug(fx_tow *tow, const fx_config *cfg, const double A_w[3], fx_er
     return fx_tow_add_thrust(tow, cfg, err);
 }
 
+double fx_tow_axial_freq(const fx_config *cfg)
+{
+    double m1 = fx_cfg_d(cfg, "tug.mass");
+    double m2 = fx_cfg_d(cfg, "debris.mass") + fx_cfg_i(cfg, "panel.count") * fx_cfg_d(cfg, "panel.mu") * fx_cfg_d(cfg, "panel.length");
+    return sqrt(fx_cfg_d(cfg, "tether.ct") * (m1 + m2) / (m1 * m2));
+}
+
+double fx_tow_axial_zeta(const fx_config *cfg)
+{
+    double m1 = fx_cfg_d(cfg, "tug.mass");
+    double m2 = fx_cfg_d(cfg, "debris.mass") + fx_cfg_i(cfg, "panel.count") * fx_cfg_d(cfg, "panel.mu") * fx_cfg_d(cfg, "panel.length");
+    return fx_cfg_d(cfg, "tether.dt") / (2 * sqrt(fx_cfg_d(cfg, "tether.ct") * m1 * m2 / (m1 + m2)));
+}
+
+/* docs/shaping.md §3: the tug's shaper from the tug.shaper* keys. */
+int fx_tow_shaper(fx_shaper *sh, double *w_model, const fx_config *cfg, fx_err *err)
+{
+    const char *kind = fx_cfg_s(cfg, "tug.shaper"), *prof = fx_cfg_s(cfg, "tug.profile");
+    int k = fx_shaper_kind(kind);
+    double t0 = fx_cfg_d(cfg, "tug.burn_start"), t1 = fx_cfg_d(cfg, "tug.burn_end"), burn = t1 - t0;
+    double wm = fx_tow_axial_freq(cfg), z = fx_cfg_d(cfg, "tug.shaper_zeta"), f = fx_cfg_d(cfg, "tug.shaper_freq");
+    double ramp = fx_cfg_d(cfg, "tug.ramp_time");
+    *w_model = wm;
+    fx_shaper_none(sh);
+    if (k != FX_SHAPER_PROFILE && prof[0])
+        return fx_errf(err, FX_EINPUT, "tug.profile = %s: only used with tug.shaper = profile (not %s)", prof, kind);
+    if (k != FX_SHAPER_RAMP && ramp > 0)
+        return fx_errf(err, FX_EINPUT, "tug.ramp_time = %g: only used with tug.shaper = ramp (not %s)", ramp, kind);
+    if (z != -1 && z < 0)
+        return fx_errf(err, FX_EINPUT, "tug.shaper_zeta = %g: must be -1 (from tether.dt) or in [0, 0.99]", z);
+    if (z == -1) z = fx_tow_axial_zeta(cfg);
+    if (!(z < 0.99))
+        return fx_errf(err, FX_EINPUT, "tug.shaper_zeta = %g (from tether.dt = %g): must be < 0.99", z, fx_cfg_d(cfg, "tether.dt"));
+    double w = (f > 0 ? f : wm) * (1 + fx_cfg_d(cfg, "tug.shaper_freq_error"));
+    int rc = FX_OK;
+    switch (k) {
+    case FX_SHAPER_NONE: return FX_OK;
+    case FX_SHAPER_RAMP:
+        if (!(ramp > 0)) return fx_errf(err, FX_EINPUT, "tug.ramp_time = %g: must be > 0 with tug.shaper = ramp", ramp);
+        rc = fx_shaper_ramp(sh, ramp, err);
+        break;
+    case FX_SHAPER_ZV: rc = fx_shaper_zv(sh, w, z, err); break;
+    case FX_SHAPER_ZVD: rc = fx_shaper_zvd(sh, w, z, err); break;
+    case FX_SHAPER_EI: rc = fx_shaper_ei(sh, w, z, fx_cfg_d(cfg, "tug.shaper_vtol"), err); break;
+    case FX_SHAPER_PROFILE:
+        if (!prof[0]) return fx_errf(err, FX_EINPUT, "tug.profile = \"\": tug.shaper = profile needs points t,s");
+        return fx_shaper_profile_parse(sh, "tug.profile", prof, err);
+    default: return fx_errf(err, FX_EINPUT, "tug.shaper = %s: unknown kind", kind);
+    }
+    if (rc) return rc;
+    if (sh->duration > burn)
+        return fx_errf(err, FX_EINPUT, "tug.shaper = %s: its rise time %g s exceeds the burn (tug.burn_end - tug.burn_start = %g s)",
+                       kind, sh->duration, burn);
+    return FX_OK;
+}
+
 int fx_tow_add_thrust(fx_tow *tow, const fx_config *cfg, fx_err *err)
 {
     fx_thruster th = {.body = tow->tug, .frame = FX_FRAME_WORLD};
@@ -78,6 +142,9 @@ int fx_tow_add_thrust(fx_tow *tow, const fx_config *cfg, fx_err *err)
     fx_cfg_v3(cfg, "tug.thrust", th.force);
     th.t_on = fx_cfg_d(cfg, "tug.burn_start");
     th.t_off = fx_cfg_d(cfg, "tug.burn_end");
+    int rc = fx_tow_shaper(&tow->shaper, &tow->shaper_w_model, cfg, err);
+    if (rc) return rc;
+    if (tow->shaper.kind != FX_SHAPER_NONE) th.shaper = &tow->shaper;
     if (!(tow->thrust = fx_world_add_thruster(tow->w, &th))) return fx_errf(err, FX_ENOMEM, "out of memory");
     return FX_OK;
 }

@@ -37,6 +37,7 @@ int fx_tow_out_open(fx_tow_out *o, const fx_tow *tow, const fx_config *cfg, cons
     }
     names[n++] = "midspan";
     for (int i = 0; i < NTAIL; i++) names[n++] = tail_cols[i];
+    if (tow->shaper.kind != FX_SHAPER_NONE) names[n++] = "thrust"; /* N, |force| over the last step */
     if ((rc = fx_series_open(&o->ts, fx_path(path, sizeof path, dir, "timeseries.csv"), names, n, err))) return rc;
     return fx_events_open(&o->ev, fx_path(path, sizeof path, dir, "events.csv"), err);
 }
@@ -72,6 +73,7 @@ int fx_tow_out_sample(fx_tow_out *o, fx_run *r)
     row[n++] = r->work;
     fx_world_momentum(r->w, p);
     for (int k = 0; k < 3; k++) row[n++] = p[k];
+    if (tow->shaper.kind != FX_SHAPER_NONE) row[n++] = fx_v3_norm(tow->thrust->f_w);
     if (th->tension_b > o->tension_max) o->tension_max = th->tension_b;
     fx_err err;
     int rc = fx_series_add(&o->ts, row, &err);
@@ -154,8 +156,9 @@ static int plot_energy(const fx_tow_out *o, double e0, fx_err *err)
 /* The paper's Figs. 4-6 on one page: q1, q2, T and phi. */
 static int plot_overview(const fx_tow_out *o, fx_err *err)
 {
-    char title[96];
-    fx_plot *p = fx_plot_new(1400, 900, 2, 2);
+    char title[160];
+    int shaped = o->tow->shaper.kind != FX_SHAPER_NONE;
+    fx_plot *p = shaped ? fx_plot_new(1400, 1300, 3, 2) : fx_plot_new(1400, 900, 2, 2);
     snprintf(title, sizeof title, "case %d: panel tip deflections", fx_cfg_i(o->cfg, "case"));
     fx_plot_panel(p, 0, title, "t, s", "q, m");
     fx_series_plot(p, 0, &o->ts, "tip1", "q1 (panel 1)", 0, FX_PLOT_SOLID);
@@ -168,6 +171,22 @@ static int plot_overview(const fx_tow_out *o, fx_err *err)
     fx_series_plot(p, 2, &o->ts, "phi_deg", NULL, 3, FX_PLOT_SOLID);
     fx_plot_panel(p, 3, "tug - debris distance", "t, s", "m");
     fx_series_plot(p, 3, &o->ts, "distance", NULL, 4, FX_PLOT_SOLID);
+    if (shaped) {
+        const fx_shaper *sh = &o->tow->shaper;
+        double t0 = fx_cfg_d(o->cfg, "tug.burn_start"), t1 = fx_cfg_d(o->cfg, "tug.burn_end");
+        double end = t0 + 4 * (sh->duration > 0 ? sh->duration : 1) + 5;
+        if (sh->kind == FX_SHAPER_ZV || sh->kind == FX_SHAPER_ZVD || sh->kind == FX_SHAPER_EI)
+            snprintf(title, sizeof title, "thrust |F| (%s shaper, w = %.4g rad/s, zeta = %.3g, costs %.3g s)",
+                     fx_shaper_name(sh->kind), sh->w, sh->zeta, sh->duration);
+        else snprintf(title, sizeof title, "thrust |F| (%s, rise %.3g s)", fx_shaper_name(sh->kind), sh->duration);
+        fx_plot_panel(p, 4, title, "t, s", "N");
+        fx_series_plot(p, 4, &o->ts, "thrust", NULL, 5, FX_PLOT_SOLID);
+        fx_plot_xrange(p, 4, t0 > 1 ? t0 - 1 : 0, end);
+        if (isfinite(t1)) fx_plot_vline(p, 4, t1, "burn_end");
+        fx_plot_panel(p, 5, "tension at the burn's start", "t, s", "T, N");
+        fx_series_plot(p, 5, &o->ts, "tension", NULL, 2, FX_PLOT_SOLID);
+        fx_plot_xrange(p, 5, t0 > 1 ? t0 - 1 : 0, end);
+    }
     return fx_plot_save_in(p, o->dir, "tow.png", err);
 }
 
@@ -181,6 +200,42 @@ static int plots(const fx_tow_out *o, double e0, fx_err *err)
         return rc;
     if ((rc = plot_one(o, "distance.png", "tug - debris distance", "distance", "m", err))) return rc;
     return plot_energy(o, e0, err);
+}
+
+/* docs/shaping.md §3: the design, what it costs and how the tension behaves after it */
+static void shaper_json(cJSON *s, const fx_tow_out *o)
+{
+    const fx_shaper *sh = &o->tow->shaper;
+    cJSON *j = cJSON_AddObjectToObject(s, "shaper");
+    cJSON_AddStringToObject(j, "kind", fx_shaper_name(sh->kind));
+    int imp = sh->kind == FX_SHAPER_ZV || sh->kind == FX_SHAPER_ZVD || sh->kind == FX_SHAPER_EI;
+    if (imp) {
+        cJSON_AddItemToObject(j, "impulse_t", cJSON_CreateDoubleArray(sh->tau, sh->n));
+        cJSON_AddItemToObject(j, "impulse_a", cJSON_CreateDoubleArray(sh->amp, sh->n));
+        cJSON_AddNumberToObject(j, "design_w", sh->w);
+        cJSON_AddNumberToObject(j, "design_zeta", sh->zeta);
+        if (sh->kind == FX_SHAPER_EI) cJSON_AddNumberToObject(j, "vtol", sh->vtol);
+    } else if (sh->kind == FX_SHAPER_PROFILE) {
+        cJSON_AddItemToObject(j, "profile_t", cJSON_CreateDoubleArray(sh->tau, sh->n));
+        cJSON_AddItemToObject(j, "profile_s", cJSON_CreateDoubleArray(sh->amp, sh->n));
+    }
+    cJSON_AddNumberToObject(j, "model_w", o->tow->shaper_w_model);
+    cJSON_AddNumberToObject(j, "duration", sh->duration);
+    /* closed-form residual vibration at the model's axial frequency, undamped */
+    fx_json_num(j, "residual_at_model_w", fx_shaper_residual(sh, o->tow->shaper_w_model, 0));
+    /* tension after the shaper has finished (and 20 s later, to skip nothing slow) */
+    double ta = fx_cfg_d(o->cfg, "tug.burn_start") + sh->duration, tb = fx_cfg_d(o->cfg, "tug.burn_end");
+    int c = fx_series_col(&o->ts, "tension");
+    double lo = INFINITY, hi = -INFINITY;
+    for (int r = 0; c >= 0 && r < o->ts.nrows; r++) {
+        double t = o->ts.data[(size_t)r * o->ts.ncols];
+        if (t <= ta || t >= tb) continue;
+        double v = o->ts.data[(size_t)r * o->ts.ncols + c];
+        if (v < lo) lo = v;
+        if (v > hi) hi = v;
+    }
+    fx_json_num(j, "tension_min_after", isfinite(lo) ? lo : NAN);
+    fx_json_num(j, "tension_max_after", isfinite(hi) ? hi : NAN);
 }
 
 static cJSON *summary(const fx_tow_out *o, const fx_run *r, int run_rc)
@@ -199,6 +254,7 @@ static cJSON *summary(const fx_tow_out *o, const fx_run *r, int run_rc)
         if (o->max_abs_tip[i] > maxq) maxq = o->max_abs_tip[i];
     }
     cJSON_AddNumberToObject(s, "max_abs_q", maxq);
+    if (tow->shaper.kind != FX_SHAPER_NONE) shaper_json(s, o);
     cJSON_AddNumberToObject(s, "tension_max", o->tension_max);
     fx_json_num(s, "tension_mean_20_100", fx_tow_out_mean(&o->ts, "tension", 20, 100));
     cJSON_AddNumberToObject(s, "t_end", r->w->t);
