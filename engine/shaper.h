@@ -31,7 +31,7 @@ enum { FX_SHAPER_NONE = 0, FX_SHAPER_RAMP, FX_SHAPER_ZV, FX_SHAPER_ZVD, FX_SHAPE
 
 typedef struct fx_shaper {
     int kind;                 /* FX_SHAPER_* */
-    double w, zeta;           /* design frequency (rad/s) and damping ratio (ZV, ZVD, EI) */
+    double w, zeta;           /* design frequency (rad/s) and damping ratio (ZV, ZVD, EI; a ramp designed as one period) */
     double vtol;              /* EI: residual vibration allowed at the design frequency */
     int n;                    /* impulses (ZV 2, ZVD 3, EI 3) or profile points */
     double tau[FX_SHAPER_MAX];/* s, impulse times or profile times, from the start of the step */

@@ -19,7 +19,7 @@ const fx_param_def fx_tow_keys[] = {
     {"tug.shaper_freq_error", FX_T_DOUBLE, "0", 0, -0.9, 9, NULL, "", "relative error put into the design frequency: w (1 + error)"},
     {"tug.shaper_zeta", FX_T_DOUBLE, "-1", 0, -1, 0.99, NULL, "", "design damping ratio; -1: from tether.dt, dt / (2 sqrt(ct m_red))"},
     {"tug.shaper_vtol", FX_T_DOUBLE, "0.05", 0, 0, 0.5, NULL, "", "ei: residual vibration tolerated at the design frequency"},
-    {"tug.ramp_time", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "s", "ramp: rise (and fall) time"},
+    {"tug.ramp_time", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "s", "ramp: rise (and fall) time; 0: one period 2 pi/w of the design frequency"},
     {"tug.profile", FX_T_STRING, "", 0, 0, 0, NULL, "", "profile: magnitude points \"t,s t,s ...\" from burn_start (t in s, s in [0,1])"},
     {"debris.mass", FX_T_DOUBLE, "3000", FX_P_POS, 0, 0, NULL, "kg", "bus mass without panels"},
     {"debris.inertia", FX_T_VEC3, "2000,8000,8000", FX_P_POS, 0, 0, NULL, "kg m^2", "bus principal inertia"},
@@ -116,9 +116,9 @@ int fx_tow_shaper(fx_shaper *sh, double *w_model, const fx_config *cfg, fx_err *
     int rc = FX_OK;
     switch (k) {
     case FX_SHAPER_NONE: return FX_OK;
-    case FX_SHAPER_RAMP:
-        if (!(ramp > 0)) return fx_errf(err, FX_EINPUT, "tug.ramp_time = %g: must be > 0 with tug.shaper = ramp", ramp);
-        rc = fx_shaper_ramp(sh, ramp, err);
+    case FX_SHAPER_RAMP: /* 0: one period of the design frequency, where the ramp's |sinc| has its first zero */
+        rc = fx_shaper_ramp(sh, ramp > 0 ? ramp : 2 * M_PI / w, err);
+        if (!rc && !(ramp > 0)) { sh->w = w; sh->zeta = z; }
         break;
     case FX_SHAPER_ZV: rc = fx_shaper_zv(sh, w, z, err); break;
     case FX_SHAPER_ZVD: rc = fx_shaper_zvd(sh, w, z, err); break;

@@ -215,6 +215,8 @@ static void shaper_json(cJSON *s, const fx_tow_out *o)
         cJSON_AddNumberToObject(j, "design_w", sh->w);
         cJSON_AddNumberToObject(j, "design_zeta", sh->zeta);
         if (sh->kind == FX_SHAPER_EI) cJSON_AddNumberToObject(j, "vtol", sh->vtol);
+    } else if (sh->kind == FX_SHAPER_RAMP && sh->w > 0) {
+        cJSON_AddNumberToObject(j, "design_w", sh->w); /* the ramp lasts one period 2 pi/w */
     } else if (sh->kind == FX_SHAPER_PROFILE) {
         cJSON_AddItemToObject(j, "profile_t", cJSON_CreateDoubleArray(sh->tau, sh->n));
         cJSON_AddItemToObject(j, "profile_s", cJSON_CreateDoubleArray(sh->amp, sh->n));

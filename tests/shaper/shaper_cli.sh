@@ -24,7 +24,7 @@ expect2() {
 }
 expect2 "tug.shaper = zz: must be one of"          --set tug.shaper=zz
 expect2 "tug.shaper_freq = -1: must be >= 0"        --set tug.shaper=zv --set tug.shaper_freq=-1
-expect2 "tug.ramp_time = 0: must be > 0"            --set tug.shaper=ramp
+expect2 "tug.ramp_time = -1: must be >= 0"          --set tug.shaper=ramp --set tug.ramp_time=-1
 expect2 "tug.shaper = ramp: its rise time 20 s exceeds the burn" --set tug.shaper=ramp --set tug.ramp_time=20 --set tug.burn_end=10
 # case 1: ZVD at 6.0166 rad/s lasts 2 pi/w = 1.044 s, longer than a 1 s burn
 expect2 "tug.shaper = zvd: its rise time 1.04"      --set tug.shaper=zvd --set tug.burn_end=1

@@ -3,6 +3,9 @@
  *                   failure boundary (the fail_if threshold as a contour), and
  *                   beside it the failure map (0/1, or P(fail) per cell with draws);
  *   one grid key:   plots/line.png — outcome (or P(fail)) against the key;
+ *                   when the first of the two keys is a list of names (not
+ *                   numbers), also plots/curves.png — the outcome against the
+ *                   second key, one line per name, with the fail_if threshold;
  *   Monte Carlo:    plots/montecarlo.png — histogram of the outcome with the
  *                   threshold and P(fail) with its Wilson 95 % interval, and the
  *                   outcome against each uncertain key (the first three). */
@@ -156,6 +159,44 @@ out:
     return rc;
 }
 
+/* Two grid keys, the first categorical: the outcome against the second key,
+ * one line per value of the first (a log y axis when outcome_log). */
+static int plot_curves(const sw_spec *s, const sw_table *t, const char *path, const sw_expr *fx, fx_err *err)
+{
+    axis_xy ay = {0};
+    const sw_axis *a0 = &s->axes[0];
+    int nc = a0->n, n = s->axes[1].n, rc;
+    double *y = calloc((size_t)n, sizeof *y), level;
+    fx_plot *pl = fx_plot_new(1000, 620, 1, 1);
+    if (!y || !pl || (rc = axis_coords(&s->axes[1], &ay, 0))) { rc = FX_ENOMEM; goto out; }
+    char title[SW_KEY_MAX * 3 + 64];
+    snprintf(title, sizeof title, "%s against %s, one line per %s", s->outcome, s->axes[1].key, a0->key);
+    fx_plot_panel(pl, 0, title, ay.label, s->outcome);
+    fx_plot_logx(pl, 0, ay.logx);
+    fx_plot_logy(pl, 0, s->outcome_log);
+    for (int c = 0; c < nc; c++) {
+        for (int i = 0; i < n; i++) y[i] = t->outcome[c * n + ay.perm[i]]; /* axis 1 varies fastest */
+        fx_plot_series(pl, 0, ay.x, y, n, a0->val[c], c, FX_PLOT_SOLID);
+        fx_plot_series(pl, 0, ay.x, y, n, NULL, c, FX_PLOT_DOTS);
+    }
+    const char *name;
+    if (fx && sw_expr_threshold(fx, &name, &level) && strcmp(name, s->outcome) == 0 && isfinite(level))
+        fx_plot_hline(pl, 0, level, "fail_if threshold");
+    rc = fx_plot_save(pl, path, err);
+out:
+    fx_plot_free(pl);
+    free(y);
+    axis_free(&ay);
+    return rc;
+}
+
+static int categorical(const sw_axis *a)
+{
+    for (int i = 0; i < a->n; i++)
+        if (isfinite(a->num[i])) return 0;
+    return 1;
+}
+
 /* Bins of the shown outcome; returns the number of finite values. */
 static int histogram(const sw_spec *s, const sw_table *t, double *counts, int nb, double *lo, double *hi)
 {
@@ -241,6 +282,10 @@ int sw_plots(const sw_spec *s, const sw_plan *p, const sw_table *t, const char *
     if (!rc && s->naxes == 2) {
         snprintf(path, sizeof path, "%s/plots/safety_map.png", dir);
         rc = plot_map(s, t, path, fx, err);
+        if (!rc && s->nmc == 0 && categorical(&s->axes[0])) {
+            snprintf(path, sizeof path, "%s/plots/curves.png", dir);
+            rc = plot_curves(s, t, path, fx, err);
+        }
     } else if (!rc && s->naxes == 1) {
         snprintf(path, sizeof path, "%s/plots/line.png", dir);
         rc = plot_line(s, t, path, fx, err);
