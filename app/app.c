@@ -124,6 +124,7 @@ static int setup(fx_app *a, int argc, char **argv, fx_err *err)
     if ((rc = write_run_cfg(a, err))) return rc;
     a->out.params = d->keys ? &a->cfg : NULL;
     a->out.plots = d->plots;
+    a->out.result_hook = d->result_hook;
     a->out.plots_data = a;
     return fx_scene_out_open(&a->out, &a->sc, &a->b, a->cli.out, err);
 }

@@ -30,6 +30,7 @@ typedef struct fx_app_def {
     void (*overlay)(const fx_app *a, char lines[3][96]);
     /* (optional) the front-end's own plots instead of the defaults */
     fx_scene_plots_fn plots;
+    fx_scene_result_hook result_hook;
     const char *run_cfg_header;
 } fx_app_def;
 

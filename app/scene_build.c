@@ -3,6 +3,8 @@
 
 #include <string.h>
 
+#include "shaper.h"
+
 int fx_scene_body_index(const fx_scene *sc, const char *name)
 {
     for (int i = 0; i < sc->nbodies; i++)
@@ -111,6 +113,10 @@ static int add_thruster(const fx_scene *sc, fx_built *b, int i, fx_err *err)
     fx_v3_copy(th.force, st->force);
     th.t_on = st->t_on;
     th.t_off = st->t_off;
+    fx_shaper sh;
+    int rc = fx_scene_thruster_shaper(st, &sh, err);
+    if (rc) return rc;
+    if (sh.kind != FX_SHAPER_NONE) th.shaper = &sh; /* the world keeps a copy */
     if (!(b->thrusters[i] = fx_world_add_thruster(b->w, &th))) return fx_errf(err, FX_ENOMEM, "out of memory");
     return FX_OK;
 }

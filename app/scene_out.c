@@ -10,7 +10,7 @@
 static const char *const world_ch[] = {"t", "energy", "work", "px", "py", "pz", NULL};
 static const char *const body_ch[] = {"x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "tilt_deg", NULL};
 static const char *const tether_ch[] = {"tension", "tension_a", "length", "phi_deg", "distance", "midspan", "slack", NULL};
-static const char *const thruster_ch[] = {"fx", "fy", "fz", "work", NULL};
+static const char *const thruster_ch[] = {"fx", "fy", "fz", "work", "thrust", NULL};
 #define PANEL_TIP FX_MAX_MODES /* panel channel index of "tip"; q1..q12 are 0..11 */
 
 static const char *const body_res[] = {"tilt_max_deg", NULL};
@@ -194,11 +194,13 @@ int fx_scene_out_open(fx_scene_out *o, const fx_scene *sc, const fx_built *b, co
 {
     const fx_config *params = o->params;
     fx_scene_plots_fn plots = o->plots;
+    fx_scene_result_hook hook = o->result_hook;
     void *pd = o->plots_data;
     memset(o, 0, sizeof *o);
     o->params = params;
     o->plots = plots;
     o->plots_data = pd;
+    o->result_hook = hook;
     o->sc = sc;
     o->b = b;
     o->dir = dir;
@@ -270,7 +272,7 @@ static double chan_value(const fx_scene_out *o, const fx_chan *c, const fx_run *
     }
     default: {
         const fx_thruster *th = b->thrusters[c->elem];
-        return c->chan < 3 ? th->f_w[c->chan] : th->work;
+        return c->chan < 3 ? th->f_w[c->chan] : c->chan == 3 ? th->work : fx_v3_norm(th->f_w);
     }
     }
 }
@@ -348,6 +350,7 @@ static void add_aliased(const fx_scene_out *o, cJSON *s)
         if (parse_result(o->sc, o->sc->outputs.results[i], alias, &form, refs, &n, NULL)) continue; /* checked before the run */
         if (form == RES_ONE) {
             fx_json_num(s, alias, result_value(o, &refs[0]));
+            if (o->result_hook) o->result_hook(o, s, alias, o->plots_data);
         } else if (form == RES_ARRAY) {
             cJSON *a = cJSON_AddArrayToObject(s, alias);
             for (int k = 0; k < n; k++) cJSON_AddItemToArray(a, num_or_null(result_value(o, &refs[k])));
@@ -358,6 +361,7 @@ static void add_aliased(const fx_scene_out *o, cJSON *s)
                 if (k == 0 || v > m) m = v;
             }
             fx_json_num(s, alias, m);
+            if (o->result_hook) o->result_hook(o, s, alias, o->plots_data);
         }
     }
 }

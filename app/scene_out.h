@@ -10,7 +10,7 @@
  *   tether:    tension (at b), tension_a, length, phi_deg (chord vs a's x axis),
  *              distance (between the bodies' origins), midspan, slack
  *              results tension_max, tension_mean (over outputs.mean_t0..mean_t1)
- *   thruster:  fx, fy, fz (world), work;  results work, impulse */
+ *   thruster:  fx, fy, fz (world), work, thrust (|F| over the last step);  results work */
 #ifndef FX_SCENE_OUT_H
 #define FX_SCENE_OUT_H
 
@@ -32,6 +32,9 @@ typedef struct fx_scene_out fx_scene_out;
 /* A front-end's own plots (the tow's paper figures) instead of the defaults. */
 typedef int (*fx_scene_plots_fn)(const fx_scene_out *o, double e0, void *data, fx_err *err);
 
+/* Called after each aliased result is added (a front-end's extra blocks). */
+typedef void (*fx_scene_result_hook)(const fx_scene_out *o, cJSON *s, const char *alias, void *data);
+
 struct fx_scene_out {
     const fx_scene *sc;
     const fx_built *b;
@@ -49,7 +52,8 @@ struct fx_scene_out {
     /* set by the caller before open */
     const fx_config *params;   /* summary "parameters": a front-end's flat keys; NULL: the scene */
     fx_scene_plots_fn plots;   /* NULL: default plots per element kind */
-    void *plots_data;
+    fx_scene_result_hook result_hook; /* NULL: none */
+    void *plots_data;          /* passed to both */
 };
 
 /* Resolves outputs.columns and outputs.results against the scene (no world

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "render.h"
+#include "shaper.h"
 
 const fx_param_def fx_scene_render_defs[] = {FX_RENDER_KEYS, {0}};
 
@@ -89,6 +90,12 @@ static const fx_scene_key thruster_keys[] = {
     KS("frame", frame, "world", "world|body", "frame of `force`"),
     KD("t_on", t_on, "0", FX_P_NONNEG, "s", "on from"),
     KD("t_off", t_off, "inf", FX_P_POS | FX_P_INF, "s", "off at"),
+    KS("shaper", shaper, "none", "none|ramp|zv|zvd|ei|profile", "magnitude profile of the burn's start and end (docs/shaping.md)"),
+    KD("shaper_freq", shaper_freq, "0", FX_P_NONNEG, "rad/s", "zv/zvd/ei design frequency (> 0 for them); ramp: one period when ramp_time = 0"),
+    KEY(FX_T_DOUBLE, "shaper_zeta", shaper_zeta, "0", FX_P_NONNEG, 0, 0.99, NULL, "", "design damping ratio"),
+    KEY(FX_T_DOUBLE, "shaper_vtol", shaper_vtol, "0.05", FX_P_NONNEG, 0, 0.5, NULL, "", "ei: residual vibration tolerated at the design frequency"),
+    KD("ramp_time", ramp_time, "0", FX_P_NONNEG, "s", "ramp: rise (and fall) time; 0: one period 2 pi / shaper_freq"),
+    KS("profile", profile, "", NULL, "profile: magnitude points \"t,s t,s ...\" from t_on (s in [0, 1])"),
     KEND,
 };
 #undef ST
@@ -372,6 +379,41 @@ fx_config fx_scene_render_config(const fx_scene *sc)
 
 /* ---- cross-checks ---- */
 
+int fx_scene_thruster_shaper(const fx_scene_thruster *t, fx_shaper *sh, fx_err *err)
+{
+    int k = fx_shaper_kind(t->shaper), rc = FX_OK;
+    double w = t->shaper_freq, z = t->shaper_zeta;
+    fx_shaper_none(sh);
+    if (k != FX_SHAPER_PROFILE && t->profile[0])
+        return fx_errf(err, FX_EINPUT, "thrusters.%s.profile = %s: only used with shaper = profile (not %s)", t->name,
+                       t->profile, t->shaper);
+    if ((k == FX_SHAPER_ZV || k == FX_SHAPER_ZVD || k == FX_SHAPER_EI || (k == FX_SHAPER_RAMP && !(t->ramp_time > 0))) &&
+        !(w > 0))
+        return fx_errf(err, FX_EINPUT, "thrusters.%s.shaper_freq = %g: shaper = %s needs a design frequency > 0 (rad/s)",
+                       t->name, w, t->shaper);
+    switch (k) {
+    case FX_SHAPER_NONE: return FX_OK;
+    case FX_SHAPER_RAMP: /* as the tow's: without a ramp time, one period of the design frequency */
+        rc = fx_shaper_ramp(sh, t->ramp_time > 0 ? t->ramp_time : 2 * M_PI / w, err);
+        if (!rc && !(t->ramp_time > 0)) { sh->w = w; sh->zeta = z; }
+        break;
+    case FX_SHAPER_ZV: rc = fx_shaper_zv(sh, w, z, err); break;
+    case FX_SHAPER_ZVD: rc = fx_shaper_zvd(sh, w, z, err); break;
+    case FX_SHAPER_EI: rc = fx_shaper_ei(sh, w, z, t->shaper_vtol, err); break;
+    default: {
+        char key[96];
+        snprintf(key, sizeof key, "thrusters.%s.profile", t->name);
+        if (!t->profile[0]) return fx_errf(err, FX_EINPUT, "%s = \"\": shaper = profile needs points t,s", key);
+        return fx_shaper_profile_parse(sh, key, t->profile, err);
+    }
+    }
+    if (rc) return rc;
+    if (sh->duration > t->t_off - t->t_on)
+        return fx_errf(err, FX_EINPUT, "thrusters.%s.shaper = %s: its rise time %g s exceeds the burn (t_off - t_on = %g s)",
+                       t->name, t->shaper, sh->duration, t->t_off - t->t_on);
+    return FX_OK;
+}
+
 static int body_index(const fx_scene *sc, const char *name)
 {
     for (int i = 0; i < sc->nbodies; i++)
@@ -440,7 +482,8 @@ static int check_thruster(const fx_scene *sc, const fx_scene_thruster *t, fx_err
     if (rc) return rc;
     if (!(t->t_off > t->t_on))
         return fx_errf(err, FX_EINPUT, "thrusters.%s.t_off = %g: must be after t_on = %g", t->name, t->t_off, t->t_on);
-    return FX_OK;
+    fx_shaper sh;
+    return fx_scene_thruster_shaper(t, &sh, err);
 }
 
 int fx_scene_validate(const fx_scene *sc, fx_err *err)

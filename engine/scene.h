@@ -91,6 +91,13 @@ typedef struct fx_scene_thruster {
     double force[3];       /* N */
     char frame[FX_SCENE_STR]; /* world|body */
     double t_on, t_off;    /* s */
+    /* magnitude profile of the burn (engine/shaper.h, docs/shaping.md) */
+    char shaper[FX_SCENE_STR]; /* none|ramp|zv|zvd|ei|profile */
+    double shaper_freq;    /* rad/s, zv/zvd/ei design frequency (ramp: one period when ramp_time is 0) */
+    double shaper_zeta;    /* design damping ratio */
+    double shaper_vtol;    /* ei: residual vibration tolerated */
+    double ramp_time;      /* s, ramp rise time; 0: 2 pi / shaper_freq */
+    char profile[FX_SCENE_STR]; /* profile: "t,s t,s ..." */
 } fx_scene_thruster;
 
 typedef struct fx_scene_run {
@@ -188,6 +195,10 @@ const fx_scene_key *fx_scene_key_find(const fx_scene_kind *k, const char *name);
 fx_value fx_scene_key_value(const fx_scene_key *key, const void *elem);
 /* Sets one key of one element from --set text; errors name path. */
 int fx_scene_key_set(const fx_scene_key *key, void *elem, const char *path, const char *text, fx_err *err);
+
+/* The thruster's shaper designed from its keys (engine/shaper.h); FX_EINPUT naming the key. */
+struct fx_shaper;
+int fx_scene_thruster_shaper(const fx_scene_thruster *t, struct fx_shaper *sh, fx_err *err);
 
 /* Looks an element up by name over every kind: returns its kind and index. */
 const fx_scene_kind *fx_scene_find(const fx_scene *sc, const char *name, int *index);

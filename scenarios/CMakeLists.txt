@@ -12,7 +12,7 @@ target_link_libraries(flexode-tow PRIVATE fx_scen)
 add_executable(flexode-run ${FX_APP_DIR}/run_main.c)
 target_link_libraries(flexode-run PRIVATE fx_scen)
 
-foreach(extra fidelity sweeper)
+foreach(extra fidelity sweeper campaign)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${extra}/CMakeLists.txt)
     add_subdirectory(${extra})
   endif()

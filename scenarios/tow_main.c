@@ -28,7 +28,7 @@ static int built(fx_app *a, fx_err *err)
 {
     (void)err;
     a->user = &tow;
-    return fx_tow_from_built(&tow, &a->sc, &a->b);
+    return fx_tow_from_built(&tow, &a->sc, &a->b, &a->cfg);
 }
 
 static void overlay(const fx_app *a, char l[3][96])
@@ -58,6 +58,7 @@ static const fx_app_def def = {
     .built = built,
     .overlay = overlay,
     .plots = fx_tow_plots,
+    .result_hook = fx_tow_summary_hook,
     .run_cfg_header = "# flexode-tow: the complete effective configuration.\n"
                       "# Rerun with: flexode-tow --config run.cfg\n",
 };

@@ -14,6 +14,14 @@ const fx_param_def fx_tow_keys[] = {
     {"tug.thrust", FX_T_VEC3, "20,0,0", 0, 0, 0, NULL, "N", "tug thrust, world frame"},
     {"tug.burn_start", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "s", "thrust on from"},
     {"tug.burn_end", FX_T_DOUBLE, "inf", FX_P_POS | FX_P_INF, 0, 0, NULL, "s", "thrust off at"},
+    /* thrust shaping (docs/shaping.md): none keeps the plain on/off burn */
+    {"tug.shaper", FX_T_STRING, "none", 0, 0, 0, "none|ramp|zv|zvd|ei|profile", "", "thrust profile of the burn's start and end"},
+    {"tug.shaper_freq", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "rad/s", "zv/zvd/ei design frequency; 0: the axial mode sqrt(ct (m1 + m2')/(m1 m2')), m2' debris + panels"},
+    {"tug.shaper_freq_error", FX_T_DOUBLE, "0", 0, -0.9, 9, NULL, "", "relative error put into the design frequency: w (1 + error)"},
+    {"tug.shaper_zeta", FX_T_DOUBLE, "-1", 0, -1, 0.99, NULL, "", "design damping ratio; -1: from tether.dt, dt / (2 sqrt(ct m_red))"},
+    {"tug.shaper_vtol", FX_T_DOUBLE, "0.05", 0, 0, 0.5, NULL, "", "ei: residual vibration tolerated at the design frequency"},
+    {"tug.ramp_time", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "s", "ramp: rise (and fall) time; 0: one period 2 pi/w of the design frequency"},
+    {"tug.profile", FX_T_STRING, "", 0, 0, 0, NULL, "", "profile: magnitude points \"t,s t,s ...\" from burn_start (t in s, s in [0,1])"},
     {"debris.mass", FX_T_DOUBLE, "3000", FX_P_POS, 0, 0, NULL, "kg", "bus mass without panels"},
     {"debris.inertia", FX_T_VEC3, "2000,8000,8000", FX_P_POS, 0, 0, NULL, "kg m^2", "bus principal inertia"},
     {"debris.spin", FX_T_VEC3, "0.05,0,0", 0, 0, 0, NULL, "rad/s", "initial angular velocity, debris axes"},
@@ -57,6 +65,62 @@ const char *const *fx_tow_case_rows(int n)
     return n >= 1 && n <= 3 ? rows[n - 1] : NULL;
 }
 
+double fx_tow_axial_freq(const fx_config *cfg)
+{
+    double m1 = fx_cfg_d(cfg, "tug.mass");
+    double m2 = fx_cfg_d(cfg, "debris.mass") + fx_cfg_i(cfg, "panel.count") * fx_cfg_d(cfg, "panel.mu") * fx_cfg_d(cfg, "panel.length");
+    return sqrt(fx_cfg_d(cfg, "tether.ct") * (m1 + m2) / (m1 * m2));
+}
+
+double fx_tow_axial_zeta(const fx_config *cfg)
+{
+    double m1 = fx_cfg_d(cfg, "tug.mass");
+    double m2 = fx_cfg_d(cfg, "debris.mass") + fx_cfg_i(cfg, "panel.count") * fx_cfg_d(cfg, "panel.mu") * fx_cfg_d(cfg, "panel.length");
+    return fx_cfg_d(cfg, "tether.dt") / (2 * sqrt(fx_cfg_d(cfg, "tether.ct") * m1 * m2 / (m1 + m2)));
+}
+
+/* docs/shaping.md §3: the tug's shaper from the tug.shaper* keys. */
+int fx_tow_shaper(fx_shaper *sh, double *w_model, const fx_config *cfg, fx_err *err)
+{
+    const char *kind = fx_cfg_s(cfg, "tug.shaper"), *prof = fx_cfg_s(cfg, "tug.profile");
+    int k = fx_shaper_kind(kind);
+    double t0 = fx_cfg_d(cfg, "tug.burn_start"), t1 = fx_cfg_d(cfg, "tug.burn_end"), burn = t1 - t0;
+    double wm = fx_tow_axial_freq(cfg), z = fx_cfg_d(cfg, "tug.shaper_zeta"), f = fx_cfg_d(cfg, "tug.shaper_freq");
+    double ramp = fx_cfg_d(cfg, "tug.ramp_time");
+    *w_model = wm;
+    fx_shaper_none(sh);
+    if (k != FX_SHAPER_PROFILE && prof[0])
+        return fx_errf(err, FX_EINPUT, "tug.profile = %s: only used with tug.shaper = profile (not %s)", prof, kind);
+    if (k != FX_SHAPER_RAMP && ramp > 0)
+        return fx_errf(err, FX_EINPUT, "tug.ramp_time = %g: only used with tug.shaper = ramp (not %s)", ramp, kind);
+    if (z != -1 && z < 0)
+        return fx_errf(err, FX_EINPUT, "tug.shaper_zeta = %g: must be -1 (from tether.dt) or in [0, 0.99]", z);
+    if (z == -1) z = fx_tow_axial_zeta(cfg);
+    if (!(z < 0.99))
+        return fx_errf(err, FX_EINPUT, "tug.shaper_zeta = %g (from tether.dt = %g): must be < 0.99", z, fx_cfg_d(cfg, "tether.dt"));
+    double w = (f > 0 ? f : wm) * (1 + fx_cfg_d(cfg, "tug.shaper_freq_error"));
+    int rc = FX_OK;
+    switch (k) {
+    case FX_SHAPER_NONE: return FX_OK;
+    case FX_SHAPER_RAMP: /* 0: one period of the design frequency, where the ramp's |sinc| has its first zero */
+        rc = fx_shaper_ramp(sh, ramp > 0 ? ramp : 2 * M_PI / w, err);
+        if (!rc && !(ramp > 0)) { sh->w = w; sh->zeta = z; }
+        break;
+    case FX_SHAPER_ZV: rc = fx_shaper_zv(sh, w, z, err); break;
+    case FX_SHAPER_ZVD: rc = fx_shaper_zvd(sh, w, z, err); break;
+    case FX_SHAPER_EI: rc = fx_shaper_ei(sh, w, z, fx_cfg_d(cfg, "tug.shaper_vtol"), err); break;
+    case FX_SHAPER_PROFILE:
+        if (!prof[0]) return fx_errf(err, FX_EINPUT, "tug.profile = \"\": tug.shaper = profile needs points t,s");
+        return fx_shaper_profile_parse(sh, "tug.profile", prof, err);
+    default: return fx_errf(err, FX_EINPUT, "tug.shaper = %s: unknown kind", kind);
+    }
+    if (rc) return rc;
+    if (sh->duration > burn)
+        return fx_errf(err, FX_EINPUT, "tug.shaper = %s: its rise time %g s exceeds the burn (tug.burn_end - tug.burn_start = %g s)",
+                       kind, sh->duration, burn);
+    return FX_OK;
+}
+
 int fx_tow_add_thrust(fx_tow *tow, const fx_config *cfg, fx_err *err)
 {
     fx_thruster th = {.body = tow->tug, .frame = FX_FRAME_WORLD};
@@ -64,6 +128,9 @@ int fx_tow_add_thrust(fx_tow *tow, const fx_config *cfg, fx_err *err)
     fx_cfg_v3(cfg, "tug.thrust", th.force);
     th.t_on = fx_cfg_d(cfg, "tug.burn_start");
     th.t_off = fx_cfg_d(cfg, "tug.burn_end");
+    int rc = fx_tow_shaper(&tow->shaper, &tow->shaper_w_model, cfg, err);
+    if (rc) return rc;
+    if (tow->shaper.kind != FX_SHAPER_NONE) th.shaper = &tow->shaper;
     if (!(tow->thrust = fx_world_add_thruster(tow->w, &th))) return fx_errf(err, FX_ENOMEM, "out of memory");
     return FX_OK;
 }
@@ -158,6 +225,18 @@ static int tow_tug(fx_scene *sc, const fx_config *cfg, fx_err *err)
     snprintf(th->frame, sizeof th->frame, "world");
     th->t_on = fx_cfg_d(cfg, "tug.burn_start");
     th->t_off = fx_cfg_d(cfg, "tug.burn_end");
+    /* the tow's shaper keys resolved (design frequency from the axial mode,
+     * damping from tether.dt) into the thruster's own: the builder designs
+     * the same shaper from them (docs/shaping.md §3) */
+    fx_shaper sh;
+    double wm;
+    if ((rc = fx_tow_shaper(&sh, &wm, cfg, err))) return rc;
+    snprintf(th->shaper, sizeof th->shaper, "%s", fx_shaper_name(sh.kind));
+    th->shaper_freq = sh.w;
+    th->shaper_zeta = sh.zeta;
+    if (sh.kind == FX_SHAPER_EI) th->shaper_vtol = sh.vtol;
+    if (sh.kind == FX_SHAPER_RAMP) th->ramp_time = fx_cfg_d(cfg, "tug.ramp_time");
+    snprintf(th->profile, sizeof th->profile, "%s", fx_cfg_s(cfg, "tug.profile"));
     return FX_OK;
 }
 
@@ -197,6 +276,7 @@ static void tow_outputs(fx_scene *sc, const fx_config *cfg)
         snprintf(o->columns[n++], FX_SCENE_STR, "tip%d=panel%d.tip", i + 1, i + 1);
     }
     for (size_t i = 0; i < sizeof tail / sizeof *tail; i++) snprintf(o->columns[n++], FX_SCENE_STR, "%s", tail[i]);
+    if (strcmp(sc->thrusters[0].shaper, "none")) snprintf(o->columns[n++], FX_SCENE_STR, "thrust=thrust.thrust");
     o->ncolumns = n;
     static const char *const res[] = {"panel_break_t=[%s]", "max_abs_tip=[%s]", "max_abs_q=max(%s)"};
     static const char *const what[] = {"break_t", "max_abs_tip", "max_abs_tip"};
@@ -236,7 +316,7 @@ int fx_tow_scene(fx_scene *sc, const fx_config *cfg, fx_err *err)
     return FX_OK;
 }
 
-int fx_tow_from_built(fx_tow *tow, const fx_scene *sc, const fx_built *b)
+int fx_tow_from_built(fx_tow *tow, const fx_scene *sc, const fx_built *b, const fx_config *cfg)
 {
     memset(tow, 0, sizeof *tow);
     tow->w = b->w;
@@ -248,7 +328,8 @@ int fx_tow_from_built(fx_tow *tow, const fx_scene *sc, const fx_built *b)
     fx_v3_copy(tow->attach_g, sc->tethers[0].a_point);
     tow->npanels = sc->npanels;
     tow->nmodes = sc->npanels ? sc->panels[0].modes : 0;
-    return FX_OK;
+    tow->shaper_w_model = fx_tow_axial_freq(cfg);
+    return fx_scene_thruster_shaper(&sc->thrusters[0], &tow->shaper, NULL);
 }
 
 /* The tow's world through the scene builder (app/scene_build.c): the same
@@ -264,7 +345,7 @@ int fx_tow_build(fx_tow *tow, const fx_config *cfg, fx_err *err)
     if (!rc) {
         rc = fx_scene_build(sc, &b, err);
         if (rc) tow->w = b.w;
-        else rc = fx_tow_from_built(tow, sc, &b);
+        else rc = fx_tow_from_built(tow, sc, &b, cfg);
     }
     free(sc);
     return rc;

@@ -19,4 +19,7 @@ typedef struct fx_tow_out {
 /* fx_scene_plots_fn: app_data is the fx_app whose user is the fx_tow. */
 int fx_tow_plots(const fx_scene_out *so, double e0, void *app_data, fx_err *err);
 
+/* fx_scene_result_hook: the shaper's block after max_abs_q. */
+void fx_tow_summary_hook(const fx_scene_out *so, cJSON *s, const char *alias, void *app_data);
+
 #endif
