@@ -75,14 +75,14 @@ static int resolve_chan(const fx_scene *sc, const char *spec, fx_chan *c, fx_err
 /* Default columns: t, each element's main channels, the energy audit and momentum. */
 static int default_columns(const fx_scene *sc, char out[][FX_SCENE_STR], int max, int *n, fx_err *err)
 {
-    static const char *const bch[] = {"x", "y", "z", "wx", "wy", "wz"};
+    static const char *const bch[] = {"x", "y", "z", "wx", "wy", "wz", "tilt_deg"};
     static const char *const tch[] = {"tension", "length", "phi_deg", "distance", "midspan"};
     char tmp[FX_SCENE_MAX_COLS * 2][FX_SCENE_STR];
     int k = 0;
 #define PUT(...) snprintf(tmp[k < 2 * max - 1 ? k++ : k], FX_SCENE_STR, __VA_ARGS__)
     PUT("t");
     for (int i = 0; i < sc->nbodies; i++)
-        for (int j = 0; j < 6; j++) PUT("%s.%s", sc->bodies[i].name, bch[j]);
+        for (int j = 0; j < 7; j++) PUT("%s.%s", sc->bodies[i].name, bch[j]);
     for (int i = 0; i < sc->npanels; i++) {
         for (int j = 0; j < sc->panels[i].modes; j++) PUT("%s.q%d", sc->panels[i].name, j + 1);
         PUT("%s.tip", sc->panels[i].name);
