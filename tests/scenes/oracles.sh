@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# tests/scenes/oracles.sh — closed forms for the shipped new scenes (issue 9):
+#  - envisat.cfg: a steady tow accelerates everything at a = F / (m_tug +
+#    m_debris), so the tug end of the tether carries F - m_tug a = F m_debris /
+#    (m_tug + m_debris) (docs/model.md §1, the tow's mean tension); the mean
+#    tension over 20-100 s must be within 1 % (m_debris = bus 7650 kg + array
+#    350 kg = 8000 kg, m_tug = 1600 kg, F = 20 N: 16.667 N);
+#  - bridle.cfg without its initial yaw: the static force balance at the
+#    junction, T_leg = m_body a / (2 cos alpha), sin alpha = 1.2 m / 10 m, and
+#    T_main = F - m_tug a, a = F / (m_tug + m_junction + m_body); the legs' and
+#    the main tether's mean tension over 100-200 s within 1 %.
+# Negative control: with 22 N of thrust the envisat oracle for 20 N fails.
+# Usage: oracles.sh FLEXODE-RUN SCENES_DIR
+set -u
+RUN="$1"; S="$2"
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+pass=0; fail=0
+within() { awk -v g="$1" -v w="$2" -v t="$3" 'BEGIN { e = (g - w) / w; if (e < 0) e = -e; exit !(e <= t) }'; }
+near() { # name got want reltol
+  if within "$2" "$3" "$4"; then
+    pass=$((pass+1)); echo "ok   $1: got $2 want $3 (rel tol $4)"
+  else fail=$((fail+1)); echo "FAIL $1: got $2 want $3 (rel tol $4)"; fi
+}
+"$RUN" "$S/envisat.cfg" --quiet --duration 100 --out "$T/env" || fail=$((fail+1))
+near "envisat: mean tension 20-100 s vs F m_d/(m_t + m_d)" "$(jq '.results.main.tension_mean' "$T/env/summary.json")" \
+     "$(awk 'BEGIN { printf "%.10g", 20 * 8000 / (1600 + 8000) }')" 0.01
+"$RUN" "$S/envisat.cfg" --quiet --duration 100 --set thrusters.push.force=22,0,0 --out "$T/env22" || fail=$((fail+1))
+if within "$(jq '.results.main.tension_mean' "$T/env22/summary.json")" \
+     "$(awk 'BEGIN { printf "%.10g", 20 * 8000 / (1600 + 8000) }')" 0.01; then
+  fail=$((fail+1)); echo "FAIL negative control: 22 N passed the 20 N oracle"
+else pass=$((pass+1)); echo "ok   negative control: 22 N fails the 20 N oracle"; fi
+
+"$RUN" "$S/bridle.cfg" --quiet --set bodies.rocket.rot=0,0,0 --out "$T/br" || fail=$((fail+1))
+a=$(awk 'BEGIN { printf "%.12g", 20 / (500 + 5 + 1400) }')
+leg=$(awk -v a="$a" 'BEGIN { printf "%.10g", 1400 * a / (2 * sqrt(1 - (1.2 / 10) ^ 2)) }')
+main=$(awk -v a="$a" 'BEGIN { printf "%.10g", 20 - 500 * a }')
+near "bridle: left leg mean tension vs static balance" "$(jq '.results.leg_left.tension_mean' "$T/br/summary.json")" "$leg" 0.01
+near "bridle: right leg mean tension vs static balance" "$(jq '.results.leg_right.tension_mean' "$T/br/summary.json")" "$leg" 0.01
+near "bridle: main tether mean tension vs F - m_tug a" "$(jq '.results.main.tension_mean' "$T/br/summary.json")" "$main" 0.01
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]
