@@ -220,12 +220,25 @@ static const char *type_name(const fx_scene_key *key)
     return "?";
 }
 
+/* Markdown table text: a '|' would end the cell. */
+static const char *md_cell(const char *s, char *buf, size_t n)
+{
+    size_t k = 0;
+    for (; s && *s && k + 3 < n; s++) {
+        if (*s == '|') buf[k++] = '\\';
+        buf[k++] = *s;
+    }
+    buf[k] = 0;
+    return buf;
+}
+
 static void print_row(FILE *f, int md, const char *key, const char *type, const char *unit, const char *def,
                       const char *help)
 {
+    char t[128], h[512];
     if (md)
-        fprintf(f, "| `%s` | %s | %s | %s%s%s | %s |\n", key, type, unit && *unit ? unit : "-", *def ? "`" : "",
-                *def ? def : "(empty)", *def ? "`" : "", help ? help : "");
+        fprintf(f, "| `%s` | %s | %s | %s%s%s | %s |\n", key, md_cell(type, t, sizeof t), unit && *unit ? unit : "-",
+                *def ? "`" : "", *def ? def : "(empty)", *def ? "`" : "", md_cell(help, h, sizeof h));
     else
         fprintf(f, "    %-12s %-18s %-8s default %-12s %s\n", key, type, unit && *unit ? unit : "-", *def ? def : "\"\"",
                 help ? help : "");

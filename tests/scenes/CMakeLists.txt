@@ -18,4 +18,8 @@ fx_test(test_scene_momentum SOURCES test_scene_momentum.c LABEL physics
 add_test(NAME scene_oracles COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oracles.sh $<TARGET_FILE:flexode-run> ${FX_SCENES})
 set_tests_properties(scene_oracles PROPERTIES LABELS physics TIMEOUT 300)
 
+add_test(NAME scene_docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.sh $<TARGET_FILE:flexode-run>
+         ${CMAKE_SOURCE_DIR}/docs/scenes.md)
+set_tests_properties(scene_docs PROPERTIES LABELS unit TIMEOUT 60)
+
 fx_scale_timeouts()
