@@ -1,8 +1,10 @@
 /* app/scene_build.c — scene -> world with the flex/ constructors. */
 #include "scene_build.h"
 
+#include <stdlib.h>
 #include <string.h>
 
+#include "contact.h"
 #include "shaper.h"
 
 int fx_scene_body_index(const fx_scene *sc, const char *name)
@@ -145,6 +147,41 @@ static int add_tether(const fx_scene *sc, fx_built *b, int i, fx_err *err)
     return fx_world_add_elem(b->w, e, err);
 }
 
+/* ---- rigid contacts: an element that owns the contact settings (the world
+ * frees it), so the near callback's data lives as long as the world ---- */
+typedef struct contact_elem {
+    fx_elem base;
+    fx_rigid_contact rc;
+} contact_elem;
+
+static int contact_apply(fx_elem *e, fx_world *w) { (void)e; (void)w; return FX_OK; }
+static double contact_energy(const fx_elem *e) { (void)e; return 0; }
+static const fx_elem_ops contact_ops = {.kind = "rigid_contact", .apply = contact_apply, .energy = contact_energy};
+
+static void near_cb(fx_world *w, void *data, dGeomID a, dGeomID b)
+{
+    fx_rigid_contact_collide(w, &((contact_elem *)data)->rc, a, b);
+}
+
+static int add_contacts(const fx_scene *sc, fx_built *b, fx_err *err)
+{
+    int any = 0;
+    for (int i = 0; i < sc->nbodies; i++) any |= sc->bodies[i].collide;
+    if (!any) return FX_OK;
+    contact_elem *c = calloc(1, sizeof *c);
+    if (!c) return fx_errf(err, FX_ENOMEM, "out of memory");
+    c->base.ops = &contact_ops;
+    snprintf(c->base.name, sizeof c->base.name, "contact");
+    const fx_scene_contact *p = &sc->contact;
+    c->rc = (fx_rigid_contact){.mu_s = p->mu_s, .mu_k = p->mu_k, .v_stick = p->v_stick, .k = p->k, .c = p->c,
+                               .max_contacts = p->max_contacts};
+    int rc = fx_world_add_elem(b->w, &c->base, err);
+    if (rc) { free(c); return rc; }
+    b->w->collide = near_cb;
+    b->w->collide_data = c;
+    return FX_OK;
+}
+
 int fx_scene_build(const fx_scene *sc, fx_built *b, fx_err *err)
 {
     memset(b, 0, sizeof *b);
@@ -159,7 +196,7 @@ int fx_scene_build(const fx_scene *sc, fx_built *b, fx_err *err)
         if ((rc = add_thruster(sc, b, i, err))) return rc;
     for (int i = 0; i < sc->ntethers; i++)
         if ((rc = add_tether(sc, b, i, err))) return rc;
-    return FX_OK;
+    return add_contacts(sc, b, err);
 }
 
 void fx_built_free(fx_built *b)

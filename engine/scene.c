@@ -100,6 +100,18 @@ static const fx_scene_key thruster_keys[] = {
 };
 #undef ST
 
+#define ST fx_scene_contact
+static const fx_scene_key contact_keys[] = {
+    KD("k", k, "1e6", FX_P_POS, "N/m", "contact stiffness (ODE soft contact, ERP/CFM)"),
+    KD("c", c, "2e4", FX_P_NONNEG, "N s/m", "contact damping"),
+    KD("mu_s", mu_s, "0.4", FX_P_NONNEG, "", "static friction"),
+    KD("mu_k", mu_k, "0.3", FX_P_NONNEG, "", "kinetic friction"),
+    KD("v_stick", v_stick, "1e-3", FX_P_POS, "m/s", "slip speed below which mu_s applies"),
+    KI("max_contacts", max_contacts, "8", 1, 16, "contact points per pair of geoms"),
+    KEND,
+};
+#undef ST
+
 #define ST fx_scene_run
 static const fx_scene_key run_keys[] = {
     KD("duration", duration, "200", FX_P_POS, "s", "simulated time"),
@@ -144,6 +156,8 @@ const fx_scene_kind fx_scene_kinds[] = {
           tethers, ntethers, FX_SCENE_MAX_TETHERS),
     NAMED("thrusters", "thruster", "forces at body points with a schedule", thruster_keys, fx_scene_thruster,
           thrusters, nthrusters, FX_SCENE_MAX_THRUSTERS),
+    SINGLE("contact", "contact", "rigid contacts between the bodies with collide = 1 (docs/model.md §4)", contact_keys,
+           fx_scene_contact, contact),
     SINGLE("run", "run", "run settings", run_keys, fx_scene_run, run),
     SINGLE("outputs", "outputs", "what is recorded (timeseries.csv columns, summary.json results)", output_keys,
            fx_scene_outputs, outputs),
@@ -498,6 +512,8 @@ int fx_scene_validate(const fx_scene *sc, fx_err *err)
         if ((rc = check_tether(sc, &sc->tethers[i], err))) return rc;
     for (int i = 0; i < sc->nthrusters; i++)
         if ((rc = check_thruster(sc, &sc->thrusters[i], err))) return rc;
+    if (sc->contact.mu_s < sc->contact.mu_k)
+        return fx_errf(err, FX_EINPUT, "contact.mu_s = %g: must be >= contact.mu_k = %g", sc->contact.mu_s, sc->contact.mu_k);
     if (!(sc->outputs.mean_t1 >= sc->outputs.mean_t0))
         return fx_errf(err, FX_EINPUT, "outputs.mean_t1 = %g: must be >= outputs.mean_t0 = %g", sc->outputs.mean_t1,
                        sc->outputs.mean_t0);

@@ -100,6 +100,16 @@ typedef struct fx_scene_thruster {
     char profile[FX_SCENE_STR]; /* profile: "t,s t,s ..." */
 } fx_scene_thruster;
 
+/* Rigid contacts between bodies with collide = 1: ODE contact joints with a
+ * spring-damper equivalent (ERP/CFM) and regularized Coulomb friction
+ * (flex/contact.h, docs/model.md §4). */
+typedef struct fx_scene_contact {
+    double k, c;           /* N/m, N s/m */
+    double mu_s, mu_k;     /* friction: static below v_stick, kinetic above */
+    double v_stick;        /* m/s */
+    int max_contacts;      /* per geom pair */
+} fx_scene_contact;
+
 typedef struct fx_scene_run {
     double duration, dt, sample_dt; /* s */
     double blowup;         /* energy watchdog bound (run.h); 0: off */
@@ -125,6 +135,7 @@ typedef struct fx_scene {
     fx_scene_panel panels[FX_SCENE_MAX_PANELS];
     fx_scene_tether tethers[FX_SCENE_MAX_TETHERS];
     fx_scene_thruster thrusters[FX_SCENE_MAX_THRUSTERS];
+    fx_scene_contact contact;
     fx_scene_run run;
     fx_scene_outputs outputs;
     fx_value render[FX_SCENE_MAX_RENDER]; /* the render.* keys (render/render.h), in table order */

@@ -15,7 +15,7 @@ set_tests_properties(scene_roundtrip PROPERTIES LABELS cli TIMEOUT 300)
 fx_test(test_scene_momentum SOURCES test_scene_momentum.c LABEL physics
         ARGS ${CMAKE_CURRENT_SOURCE_DIR}/all_kinds.cfg)
 
-add_test(NAME scene_oracles COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oracles.sh $<TARGET_FILE:flexode-run> ${FX_SCENES})
+add_test(NAME scene_oracles COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oracles.sh $<TARGET_FILE:flexode-run> ${FX_SCENES} ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(scene_oracles PROPERTIES LABELS physics TIMEOUT 300)
 
 add_test(NAME scene_docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.sh $<TARGET_FILE:flexode-run>

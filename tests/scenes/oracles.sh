@@ -9,8 +9,13 @@
 #    junction, T_leg = m_body a / (2 cos alpha), sin alpha = 1.2 m / 10 m, and
 #    T_main = F - m_tug a, a = F / (m_tug + m_junction + m_body); the legs' and
 #    the main tether's mean tension over 100-200 s within 1 %.
+#  - tests/scenes/collide.cfg: two spheres meet through a rigid contact
+#    (contact section, ODE joints): the linear spring-dashpot's restitution
+#    e = exp(-pi zeta / sqrt(1 - zeta^2)) = 0.7834 within 1 % (the contact
+#    cannot pull, which raises e a little; measured +0.5 % at h = 1e-4 s, -2.3 % at 5e-4 s), and
+#    the total momentum stays -2 kg m/s (100 x 0.1 - 60 x 0.2) to 1e-9 relative.
 # Negative control: with 22 N of thrust the envisat oracle for 20 N fails.
-# Usage: oracles.sh FLEXODE-RUN SCENES_DIR
+# Usage: oracles.sh FLEXODE-RUN SCENES_DIR [TESTS_DIR]
 set -u
 RUN="$1"; S="$2"
 T=$(mktemp -d)
@@ -38,5 +43,12 @@ main=$(awk -v a="$a" 'BEGIN { printf "%.10g", 20 - 500 * a }')
 near "bridle: left leg mean tension vs static balance" "$(jq '.results.leg_left.tension_mean' "$T/br/summary.json")" "$leg" 0.01
 near "bridle: right leg mean tension vs static balance" "$(jq '.results.leg_right.tension_mean' "$T/br/summary.json")" "$leg" 0.01
 near "bridle: main tether mean tension vs F - m_tug a" "$(jq '.results.main.tension_mean' "$T/br/summary.json")" "$main" 0.01
+D="${3:-$(dirname "$0")}"
+"$RUN" "$D/collide.cfg" --quiet --out "$T/col" || fail=$((fail+1))
+e=$(tail -1 "$T/col/timeseries.csv" | awk -F, '{ printf "%.10g", ($3 - $2) / 0.3 }')
+near "collide: restitution vs exp(-pi zeta/sqrt(1-zeta^2))" "$e" 0.7834249089 0.01
+px=$(awk -F, 'NR > 1 { v = $4 + 2; v = v < 0 ? -v : v; if (v > m) m = v } END { printf "%.3g", m }' "$T/col/timeseries.csv")
+awk -v p="$px" 'BEGIN { exit !(p < 2e-9) }' && { pass=$((pass+1)); echo "ok   collide: max |px - p0| = $px kg m/s (p0 = -2)"; } \
+  || { fail=$((fail+1)); echo "FAIL collide: max |px - p0| = $px kg m/s (p0 = -2)"; }
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
