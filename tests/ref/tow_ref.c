@@ -625,6 +625,14 @@ int main(int argc, char **argv)
                     s[i].x[2], s[i].tug[0], s[i].tug[1], s[i].tug[2]);
         fclose(f);
     }
+    double sT = 0, mt[NP] = {0};
+    int nT = 0;
+    for (int i = 0; i < ns; i++) {
+        if (s[i].t >= 20 - 1e-9 && s[i].t <= 100 + 1e-9) { sT += s[i].T; nT++; }
+        for (int k = 0; k < NP; k++) mt[k] = fmax(mt[k], fabs(s[i].tip[k]));
+    }
+    printf("info: case %d: mean tension 20-100 s %.6f N (%d samples), max |tip| %.6g / %.6g m\n", c, nT ? sT / nT : NAN, nT,
+           mt[0], mt[1]);
     int bad = 0;
     if (cmp1) bad = compare(s, ns, cmp1, cmp2, cap, c);
     free(s);
