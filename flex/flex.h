@@ -117,6 +117,9 @@ void fx_lumped_node(const fx_elem *e, int i, double pos_w[3], double vel_w[3]);
 void fx_lumped_set_node(fx_elem *e, int i, const double pos_w[3], const double vel_w[3]);
 int fx_lumped_substeps(const fx_elem *e);  /* explicit sub-steps per world step (0: implicit) */
 int fx_lumped_scheme(const fx_elem *e);    /* the FX_LUMPED_* in use (AUTO before the first step) */
+/* Largest rounding fix-up of the end impulses so far (implicit, genalpha):
+ * max over steps of |dp - ja - jb| / (|ja| + |jb|), dp the nodes' momentum change. */
+double fx_lumped_fixup_max(const fx_elem *e);
 
 /* The string-mode tether (physics.md §3): massless axial spring plus p->modes
  * transverse modes per plane normal to the chord. */

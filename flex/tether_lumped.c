@@ -66,7 +66,17 @@ typedef struct lumped {
     double *ax, *ay, *az;
     double Aa[3], Ab[3]; /* N */
     long newton;         /* genalpha: Newton iterations so far (cost diagnostics) */
+    double fixup_max;    /* largest |dp - ja - jb| / (|ja| + |jb|) so far (the rounding fix-up, tests bound it) */
 } lumped;
+
+/* Records the size of the rounding fix-up r = dp - ja - jb against the impulses. */
+static void note_fixup(lumped *L, const double dp[3])
+{
+    double r[3], s = fx_v3_norm(L->ja) + fx_v3_norm(L->jb);
+    for (int k = 0; k < 3; k++) r[k] = dp[k] - L->ja[k] - L->jb[k];
+    double f = s > 0 ? fx_v3_norm(r) / s : fx_v3_norm(r) > 0 ? INFINITY : 0.0;
+    if (!(f <= L->fixup_max)) L->fixup_max = f; /* NaN sticks */
+}
 
 /* ---- geometry and forces ---- */
 
@@ -389,6 +399,7 @@ static int implicit_step(lumped *L, double h)
         L->vx[i] += dv[3 * i]; L->vy[i] += dv[3 * i + 1]; L->vz[i] += dv[3 * i + 2];
         fx_v3_axpy(dp, L->m, dv + 3 * i);
     }
+    note_fixup(L, dp);
     for (int k = 0; k < 3; k++) { /* rounding residual, half to each end */
         double r = 0.5 * (dp[k] - L->ja[k] - L->jb[k]);
         L->ja[k] += r;
@@ -576,6 +587,7 @@ static void ga_finish(lumped *L, const galpha *g, const double *yt, const double
     ga_end_impulse(L, g, S);
     for (int k = 0; k < 3; k++) { p[k][0] = e1[0][k]; p[k][n] = e1[1][k]; }
     for (int i = 0; i < n; i++) L->act[i] = (unsigned char)seg_taut(L, i);
+    note_fixup(L, dp);
     for (int k = 0; k < 3; k++) {
         double r = 0.5 * (dp[k] - L->ja[k] - L->jb[k]);
         L->ja[k] += r;
@@ -828,6 +840,7 @@ fx_elem *fx_tether_lumped_create(const fx_tether_params *p, fx_body *a, const do
 
 int fx_lumped_nnodes(const fx_elem *e) { return ((const lumped *)e)->n + 1; }
 int fx_lumped_scheme(const fx_elem *e) { return ((const lumped *)e)->scheme; }
+double fx_lumped_fixup_max(const fx_elem *e) { return ((const lumped *)e)->fixup_max; }
 
 int fx_lumped_substeps(const fx_elem *e)
 {

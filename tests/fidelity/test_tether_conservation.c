@@ -1,7 +1,9 @@
 /* tests/fidelity/test_tether_conservation.c — the lumped tether's mass in the
  * momentum and energy audit (physics.md §3, with §2's conservation oracles):
  * total linear momentum including the nodes obeys dP/dt = F to 1e-9
- * relative; without damping or thrust the energy drifts < 1e-3 over 100 s. */
+ * relative and the implicit schemes' rounding fix-up stays below 1e-12 of the
+ * end impulses; without damping or thrust the energy trend over 100 s is
+ * bounded by a fraction of the tether's own strain energy. */
 #include "util.h"
 
 /* A spinning 3000 kg debris (tether at (1, 0, 0.3) off its centre) and a
@@ -37,19 +39,29 @@ static void momentum(int N, int scheme)
 {
     rig r = tow_rig(N, scheme, 20.0);
     double P0[3], P[3], dmax = 0;
+    int rc = 0;
     fx_world_momentum(r.w, P0);
-    while (r.w->t < 100.0 - 1e-9) {
-        fx_world_step(r.w);
+    while (r.w->t < 100.0 - 1e-9 && !rc) {
+        rc = fx_world_step(r.w);
         fx_world_momentum(r.w, P);
         double d[3] = {P[0] - P0[0] - 20.0 * r.w->t, P[1] - P0[1], P[2] - P0[2]};
         double rel = fx_v3_norm(d) / (20.0 * r.w->t);
-        if (r.w->t > 1 && rel > dmax) dmax = rel;
+        if (r.w->t > 1 && !(rel <= dmax)) dmax = rel; /* NaN sticks */
     }
     char what[96];
     static const char *const names[4] = {"auto", "explicit", "implicit", "genalpha"};
+    CHECK(rc == 0, "%s N=%d: 100 s without a numerical error (%s)", names[scheme], N, rc ? r.w->err.msg : "");
     snprintf(what, sizeof what, "%s N=%d: max |P - P0 - F t| / |F t|", names[scheme], N);
     /* physics.md §2-3: dP/dt = F to 1e-9 relative, nodes included */
     CHECK_NEAR(dmax, 0, 1e-9, what);
+    if (scheme != FX_LUMPED_EXPLICIT) {
+        /* the implicit schemes compute the end impulses from the step's own
+         * equations, then hand the rounding left against the nodes' momentum
+         * change to the ends: that fix-up must be rounding (<= 1e-12 of the
+         * impulses), not a term the end impulse dropped */
+        snprintf(what, sizeof what, "%s N=%d: max rounding fix-up / impulse", names[scheme], N);
+        CHECK_NEAR(fx_lumped_fixup_max(r.e), 0, 1e-12, what);
+    }
     rig_free(&r);
 }
 
@@ -82,26 +94,35 @@ static rig orbit_rig(int N, int scheme)
     return r;
 }
 
+/* The bounds are sized to the tether's own strain energy E_s = 1/2 ct x^2 (x
+ * = the rig's stretch, 5.4 mm: 0.23 J), not to E0 (1340 J of orbit): a 1e-3
+ * E0 bound is 1.3 J, six times E_s, and passes a chain whose window is not
+ * extrapolated half a step (measured trend 1.0 J). Measured (docs/verification.md):
+ * explicit N = 20 / 50: trend 0.028 / 0.023 J (0.12 / 0.10 E_s: the explicit
+ * chain still gains a little), generalized-alpha 1e-5 J, |E - E0| 1.6e-3 J. */
 static void energy(int N, int scheme)
 {
     rig r = orbit_rig(N, scheme);
-    int n = 5000, every = (int)(100.0 / r.w->h / n + 0.5);
+    const double W = 0.05, mr = 3000.0 * 500.0 / 3500.0, x = mr * W * W * 50.0 / 15586 + 0.002;
+    const double Es = 0.5 * 15586 * x * x;
+    int n = 5000, every = (int)(100.0 / r.w->h / n + 0.5), rc = 0;
     double *t = malloc(n * sizeof *t), *e = malloc(n * sizeof *e), E0 = fx_world_energy(r.w), emax = 0;
     for (int k = 0; k < n; k++) {
-        for (int j = 0; j < every; j++) fx_world_step(r.w);
+        for (int j = 0; j < every && !rc; j++) rc = fx_world_step(r.w);
         t[k] = r.w->t;
         e[k] = fx_world_energy(r.w);
-        if (fabs(e[k] - E0) > emax) emax = fabs(e[k] - E0);
+        if (!(fabs(e[k] - E0) <= emax)) emax = fabs(e[k] - E0); /* NaN sticks */
     }
+    const char *nm = scheme == FX_LUMPED_EXPLICIT ? "explicit" : "genalpha";
+    CHECK(rc == 0, "%s N=%d: 100 s without a numerical error (%s)", nm, N, rc ? r.w->err.msg : "");
     CHECK(r.t->slack == 0, "the orbiting tether stays taut (nslack %d)", r.t->nslack);
     char what[96];
-    const char *nm = scheme == FX_LUMPED_EXPLICIT ? "explicit" : "genalpha";
-    snprintf(what, sizeof what, "%s N=%d: energy trend over 100 s / E0", nm, N);
-    /* physics.md §3 (issue 3): drift below 1e-3 of E0 over 100 s */
-    CHECK_NEAR(slope(t, e, n) * 100.0 / E0, 0, 1e-3, what);
-    snprintf(what, sizeof what, "%s N=%d: max |E - E0| / E0", nm, N);
+    double tb = scheme == FX_LUMPED_EXPLICIT ? 0.2 : 1e-3, eb = scheme == FX_LUMPED_EXPLICIT ? 0.2 : 0.02;
+    snprintf(what, sizeof what, "%s N=%d: energy trend over 100 s / E_s", nm, N);
+    CHECK_NEAR(slope(t, e, n) * 100.0 / Es, 0, tb, what);
+    snprintf(what, sizeof what, "%s N=%d: max |E - E0| / E_s", nm, N);
     /* and no excursion beyond that bound either: nothing pumps energy in */
-    CHECK_NEAR(emax / E0, 0, 1e-3, what);
+    CHECK_NEAR(emax / Es, 0, eb, what);
     free(t); free(e);
     rig_free(&r);
 }
