@@ -1,41 +1,79 @@
 /* tests/fidelity/test_tether_genalpha.c — the generalized-alpha chain
- * (flex/tether_lumped.c) where segments go slack and snap taut: 200 s of the
- * tows of cases 1 and 2 (physics.md §1) with N = 200 segments, chosen by the
- * tow's own key (tether.integrator = genalpha). The run must end without a
- * numerical error and the tension stay finite and physical (momentum:
- * test_tether_conservation). */
+ * (flex/tether_lumped.c) where segments go slack and snap taut: the tows of
+ * cases 1 and 2 (docs/model.md §1) with N = 200 segments (tether.integrator =
+ * genalpha), 200 s, must end without a numerical error, and what they pull
+ * must be right:
+ *  - over the first 30 s (the start from l = l0, the first slack phases),
+ *    step by step against the explicit chain of the same N at the same step
+ *    (velocity Verlet sub-steps resolving the axial modes, the reference of
+ *    test_tether_tow): RMS of T_ga - T_ex within 2 % of T_ex's RMS, peaks within
+ *    0.3 % (measured: 0.87 % and 0.06 % in case 1, 0.01 % and 0.02 % in case 2; the
+ *    largest pointwise difference, 3 % of the peak in case 1, is the explicit
+ *    chain's resolved axial waves, which generalized-alpha damps by design);
+ *  - the mean tension over 20-100 s within 0.5 % of the closed form
+ *    F (m2 + 100) / (m1 + m2 + 100) = 17.222 N (case 1; the tether's 0.56 kg
+ *    moves it by 2e-5) — measured 17.20 N (-0.12 %). */
 #include "tow.h"
 #include "util.h"
 
 #define DUR 200.0 /* s, the brief's robustness window */
+#define CMP 30.0  /* s, compared with the explicit chain */
+
+static void build(fx_tow *tow, fx_config *cfg, int c, const char *integ)
+{
+    fx_err err;
+    char ih[64];
+    fx_config_init(cfg, fx_tow_keys, &err);
+    for (const char *const *r = fx_tow_case_rows(c); *r; r++) fx_config_assign(cfg, *r, "test", &err);
+    snprintf(ih, sizeof ih, "tether.integrator=%s", integ);
+    const char *const set[] = {"tether.model=lumped", "tether.segments=200", ih, "run.dt=0.002"};
+    for (int i = 0; i < 4; i++) fx_config_assign(cfg, set[i], "test", &err);
+    if (fx_tow_build(tow, cfg, &err)) { printf("tow: %s\n", err.msg); exit(1); }
+}
 
 static void tow_case(int c)
 {
-    fx_config cfg;
-    fx_tow tow;
-    fx_err err;
-    fx_config_init(&cfg, fx_tow_keys, &err);
-    for (const char *const *r = fx_tow_case_rows(c); *r; r++) fx_config_assign(&cfg, *r, "test", &err);
-    static const char *const set[] = {"tether.model=lumped", "tether.segments=200", "tether.integrator=genalpha"};
-    for (int i = 0; i < 3; i++) fx_config_assign(&cfg, set[i], "test", &err);
-    if (fx_tow_build(&tow, &cfg, &err)) { printf("tow: %s\n", err.msg); exit(1); }
-    int rc = 0, ns = (int)(DUR / tow.w->h + 0.5), nslack = 0;
-    double Tmax = 0;
+    fx_config cg, ce;
+    fx_tow g, x;
+    build(&g, &cg, c, "genalpha");
+    build(&x, &ce, c, "explicit");
+    int rc = 0, rcx = 0, ns = (int)(DUR / g.w->h + 0.5), nc = (int)(CMP / g.w->h + 0.5), nslack = 0;
+    double Tmax = 0, Tmax_c = 0, Tmax_x = 0, dmax = 0, sum = 0, s2d = 0, s2x = 0;
+    long cnt = 0;
     for (int k = 0; k < ns && !rc; k++) {
-        rc = fx_world_step(tow.w);
-        const fx_tether *t = (const fx_tether *)tow.tether;
+        rc = fx_world_step(g.w);
+        const fx_tether *t = (const fx_tether *)g.tether;
         if (!(t->tension_b <= Tmax)) Tmax = t->tension_b; /* NaN sticks */
         nslack += t->slack;
+        if (g.w->t >= 20 && g.w->t <= 100) { sum += t->tension_b; cnt++; }
+        if (k < nc && !rcx) {
+            rcx = fx_world_step(x.w);
+            double Tx = ((const fx_tether *)x.tether)->tension_b, d = fabs(t->tension_b - Tx);
+            if (!(d <= dmax)) dmax = d;
+            s2d += d * d;
+            s2x += Tx * Tx;
+            if (!(t->tension_b <= Tmax_c)) Tmax_c = t->tension_b;
+            if (!(Tx <= Tmax_x)) Tmax_x = Tx;
+        }
     }
-    CHECK(rc == 0, "case %d: 200 s without a numerical error (%s)", c, rc ? tow.w->err.msg : "");
-    CHECK(fx_lumped_scheme(tow.tether) == FX_LUMPED_GENALPHA, "case %d: tether.integrator=genalpha is used", c);
-    /* physics.md §1: the steady tow pulls 17.2 N; the start from l = l0 and
-     * the panel resonance swing it between 0 and ~2x that (docs/fidelity.md);
-     * 10x is a blow-up, not a snap */
-    CHECK(Tmax < 172.0, "case %d: peak tension %g N < 172 N", c, Tmax);
-    printf("     case %d: peak tension %.3f N, %d steps slack\n", c, Tmax, nslack);
-    fx_tow_free(&tow);
-    fx_config_free(&cfg);
+    CHECK(rc == 0 && rcx == 0, "case %d: %g s without a numerical error (%s%s)", c, DUR, rc ? g.w->err.msg : "",
+          rcx ? x.w->err.msg : "");
+    CHECK(fx_lumped_scheme(g.tether) == FX_LUMPED_GENALPHA, "case %d: tether.integrator=genalpha is used", c);
+    char what[96];
+    snprintf(what, sizeof what, "case %d: 0-30 s RMS(T_genalpha - T_explicit) / RMS(T_explicit)", c);
+    CHECK_NEAR(sqrt(s2d / s2x), 0, 0.02, what);
+    printf("     case %d: 0-30 s max |T_genalpha - T_explicit| %.4g N (%.3g of the peak: the explicit chain's axial waves)\n", c,
+           dmax, dmax / Tmax_x);
+    snprintf(what, sizeof what, "case %d: 0-30 s peak tension vs explicit (N)", c);
+    CHECK_NEAR(Tmax_c, Tmax_x, 0.003 * Tmax_x, what);
+    if (c == 1) CHECK_NEAR(sum / cnt, 20.0 * 3100 / 3600, 0.005 * 17.2222, "case 1: mean tension 20-100 s vs closed form (N)");
+    /* physics.md §1: a snap is bounded by the start's 2x steady pull; 10x is a blow-up */
+    CHECK(Tmax < 172.0, "case %d: peak tension %g N < 172 N over 200 s", c, Tmax);
+    printf("     case %d: peak tension %.3f N over 200 s, %d steps slack\n", c, Tmax, nslack);
+    fx_tow_free(&g);
+    fx_tow_free(&x);
+    fx_config_free(&cg);
+    fx_config_free(&ce);
 }
 
 int main(void)
