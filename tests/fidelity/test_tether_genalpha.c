@@ -12,7 +12,7 @@
  *    chain's resolved axial waves, which generalized-alpha damps by design);
  *  - the mean tension over 20-100 s within 0.5 % of the closed form
  *    F (m2 + 100) / (m1 + m2 + 100) = 17.222 N (case 1; the tether's 0.56 kg
- *    moves it by 2e-5) — measured 17.20 N (-0.12 %). */
+ *    moves it by 2e-5) — measured 17.244 N (+0.13 %). */
 #include "tow.h"
 #include "util.h"
 

@@ -65,7 +65,7 @@ suite_args=(-LE 'image|slurm|mutation')
 run_tests() { # $1: space-separated test names (ignored with --all); prints the first failing test, status 1 if one failed
   if [ $all -eq 1 ]; then
     local log=$work/ctest.log
-    (cd "$work/build" && ctest "${suite_args[@]}" -j"$jobs" > "$log" 2>&1)
+    (cd "$work/build" && ctest "${suite_args[@]}" --stop-on-failure -j"$jobs" > "$log" 2>&1)
     local rc=$?
     if [ $rc -ne 0 ]; then
       grep -E '^\s+[0-9]+ - ' "$log" | sed -E 's/^\s+[0-9]+ - ([^ ]+).*/\1/' | head -3 | tr '\n' ' '
