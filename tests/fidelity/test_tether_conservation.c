@@ -127,6 +127,43 @@ static void energy(int N, int scheme)
     rig_free(&r);
 }
 
+/* The modal tether's transverse momentum (docs/model.md §3): two 1000 kg
+ * bodies pulled apart by +-17.14 N (the tow's mean tension: a steady stretch,
+ * no net force), the string plucked in z (mode 1, 2 cm at mid-span). Nothing
+ * acts in z from outside, so the bodies' z momentum plus the modes'
+ * sum L_n tau_n' stays constant: the string's end forces T (e + eta') must
+ * hand the bodies exactly what the modes lose. The model's only defect is the
+ * chord's inertial forcing, bounded by m_t |a_perp| ~ 1e-5 N here; bound:
+ * 3e-3 of the string's own peak transverse momentum over 20 s (measured 5.4e-4
+ * at h = 2 ms, 3.3e-4 at 1 ms: the lag between the modes and the end forces;
+ * a wrong sign of one end slope gives 1.0). */
+static void modal_momentum(void)
+{
+    fx_tether_params p = rig_params(1, 5);
+    const double F = 17.14, m = 1000;
+    rig r = rig_make("modal", &p, m, m, p.l0 + F / p.ct, 0.002);
+    fx_thruster ta = {.body = r.a, .frame = FX_FRAME_WORLD, .force = {-F, 0, 0}, .t_off = INFINITY};
+    fx_thruster tb = {.body = r.b, .frame = FX_FRAME_WORLD, .force = {F, 0, 0}, .t_off = INFINITY};
+    fx_world_add_thruster(r.w, &ta);
+    fx_world_add_thruster(r.w, &tb);
+    double tau[3] = {0, 0, 0.02 * sqrt(p.density * p.l0 / 2)}, zero[3] = {0, 0, 0};
+    fx_modal_tether_set(r.e, 1, tau, zero);
+    double P0[3], P[3], ps[3], dmax = 0, smax = 0;
+    int rc = 0;
+    fx_world_momentum(r.w, P0);
+    while (r.w->t < 20.0 - 1e-9 && !rc) {
+        rc = fx_world_step(r.w);
+        fx_world_momentum(r.w, P);
+        r.e->ops->momentum(r.e, ps);
+        if (!(fabs(P[2] - P0[2]) <= dmax)) dmax = fabs(P[2] - P0[2]); /* NaN sticks */
+        if (fabs(ps[2]) > smax) smax = fabs(ps[2]);
+    }
+    CHECK(rc == 0 && !r.t->slack, "modal: 20 s taut, without a numerical error (%s)", rc ? r.w->err.msg : "");
+    CHECK(smax > 0.01, "modal: the plucked string carries transverse momentum (%g N s)", smax);
+    CHECK_NEAR(dmax / smax, 0, 3e-3, "modal: max |P_z - P_z0| / the string's peak P_z");
+    rig_free(&r);
+}
+
 int main(void)
 {
     dInitODE2(0);
@@ -141,6 +178,7 @@ int main(void)
      * orbit, spin, tether mode and string waves keep their energy */
     energy(50, FX_LUMPED_GENALPHA);
     energy(200, FX_LUMPED_GENALPHA);
+    modal_momentum();
     dCloseODE();
     return fx_check_report();
 }
