@@ -17,14 +17,16 @@ static void momentum_free(void)
         fx_modal_set_state(e, 1, j, -0.003 / (j + 1), 0.0);
     }
     double P0[3], P[3], dmax = 0;
+    int rc = 0;
     fx_world_momentum(w, P0);
-    for (int i = 0; i < 50000; i++) { /* 100 s */
-        fx_world_step(w);
+    for (int i = 0; i < 50000 && !rc; i++) { /* 100 s */
+        rc = fx_world_step(w);
         fx_world_momentum(w, P);
         double d[3];
         fx_v3_sub(d, P, P0);
-        if (fx_v3_norm(d) > dmax) dmax = fx_v3_norm(d);
+        if (!(fx_v3_norm(d) <= dmax)) dmax = fx_v3_norm(d); /* NaN sticks */
     }
+    CHECK(rc == 0, "free: 100 s without a numerical error (%s)", rc ? w->err.msg : "");
     /* physics.md §2 oracle: constant to 1e-9 relative */
     CHECK_NEAR(dmax / fx_v3_norm(P0), 0, 1e-9, "free: max |P - P0| / |P0| over 100 s");
     fx_world_destroy(w);
@@ -42,15 +44,16 @@ static void momentum_thrust(void)
     double P0[3], P[3], F[3], dmax = 0;
     fx_cfg_v3(&cfg, "tug.thrust", F);
     fx_world_momentum(tow.w, P0);
-    int breaks = 0;
-    while (tow.w->t < 100.0 - 1e-9) {
-        fx_world_step(tow.w);
+    int breaks = 0, rc = 0;
+    while (tow.w->t < 100.0 - 1e-9 && !rc) {
+        rc = fx_world_step(tow.w);
         fx_world_momentum(tow.w, P);
         double d[3];
         for (int k = 0; k < 3; k++) d[k] = P[k] - P0[k] - F[k] * tow.w->t;
         double rel = fx_v3_norm(d) / (fx_v3_norm(F) * tow.w->t);
-        if (tow.w->t > 1 && rel > dmax) dmax = rel;
+        if (tow.w->t > 1 && !(rel <= dmax)) dmax = rel; /* NaN sticks */
     }
+    CHECK(rc == 0, "thrust: 100 s without a numerical error (%s)", rc ? tow.w->err.msg : "");
     for (int i = 0; i < tow.npanels; i++) breaks += !isnan(fx_modal_break_time(tow.panels, i));
     CHECK(breaks == 2, "both panels break in case 2 within 100 s (got %d)", breaks);
     CHECK_NEAR(dmax, 0, 1e-9, "thrust: max |P - P0 - F t| / |F t|, t in [1, 100] s");
