@@ -9,7 +9,8 @@
 # substitution must occur exactly once, else the harness stops with status 2
 # naming the mutant: the code moved), rebuilds what changed, runs the mutant's
 # killing tests in order (the first failure kills it; --all: the whole suite
-# except the image, slurm and mutation labels, as for the old suite's score)
+# except the image, slurm and mutation labels, as for the old suite's score,
+# restricted to the tests that can execute the mutated file, see scope())
 # and restores the file. First (unless --no-baseline) the same tests must pass
 # on the unmutated copy, so that a kill means something.
 # Prints one line per mutant and the score; writes WORK/report.tsv.
@@ -61,11 +62,21 @@ for r in "${rows[@]}"; do
 done
 [ ${#sel[@]} -gt 0 ] || { echo "run.sh: no such mutant: ${ids[*]}" >&2; exit 2; }
 
+# --all: the suite's tests that can run the mutated file (a test that never
+# executes it cannot kill it): the sweeper's files only reach the test_sw_*
+# tests, the tow's and tethers' files every test but those; engine/ reaches all.
+scope() {
+  case $1 in
+    flex/contact.c|flex/membrane.c|scenarios/sweeper/*) echo "-R ^test_sw_" ;;
+    flex/*|scenarios/*) echo "-E ^test_sw_" ;;
+    *) echo "" ;;
+  esac
+}
 suite_args=(-LE 'image|slurm|mutation')
-run_tests() { # $1: space-separated test names (ignored with --all); prints the first failing test, status 1 if one failed
+run_tests() { # $1: space-separated test names (ignored with --all); $2: the mutated file; prints the first failing test, status 1 if one failed
   if [ $all -eq 1 ]; then
     local log=$work/ctest.log
-    (cd "$work/build" && ctest "${suite_args[@]}" --stop-on-failure -j"$jobs" > "$log" 2>&1)
+    (cd "$work/build" && ctest "${suite_args[@]}" $(scope "${2:-}") --stop-on-failure -j"$jobs" > "$log" 2>&1)
     local rc=$?
     if [ $rc -ne 0 ]; then
       grep -E '^\s+[0-9]+ - ' "$log" | sed -E 's/^\s+[0-9]+ - ([^ ]+).*/\1/' | head -3 | tr '\n' ' '
@@ -99,7 +110,7 @@ for r in "${sel[@]}"; do
   elif ! cmake --build "$work/build" -j"$jobs" > "$work/build_$id.log" 2>&1; then
     errors=$((errors + 1)); res=ERROR by=build; tail -5 "$work/build_$id.log"
   else
-    out=$(run_tests "$tests"); rc=$?
+    out=$(run_tests "$tests" "$file"); rc=$?
     if [ $rc -eq 1 ]; then killed=$((killed + 1)); res=killed by=$out
     elif [ $rc -eq 2 ]; then errors=$((errors + 1)); res=ERROR by=$out
     else survived=$((survived + 1)); res=SURVIVED by=-; fi

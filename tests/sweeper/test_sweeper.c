@@ -100,6 +100,29 @@ static void test_rocket(void)
     fx_world_destroy(w);
 }
 
+/* The debris's own dv (docs/model.md §5): its velocity change minus the
+ * relative-gravity impulse, sum h a_grav(x_k, v_k) over the steps, recomputed
+ * here from the debris's state with the scenario's field (the element
+ * extrapolates v by half a step: 1e-6 of the dv). Independent of the contact
+ * records that the controller stops on and the summary's dv reads. */
+typedef struct dv_probe { fx_sweeper *s; double g[3], a[3]; } dv_probe;
+
+static void probe_accel(dv_probe *p)
+{
+    const dReal *x = dBodyGetPosition(p->s->debris->id), *v = dBodyGetLinearVel(p->s->debris->id);
+    double xp[3] = {x[0], x[1], x[2]}, vp[3] = {v[0], v[1], v[2]};
+    if (p->s->orbit.model == FX_GRAV_NONE) fx_v3_set(p->a, 0, 0, 0);
+    else fx_orbit_accel(&p->s->orbit, xp, vp, p->a);
+}
+
+static int probe_cb(fx_run *r, void *data)
+{
+    dv_probe *p = data;
+    fx_v3_axpy(p->g, r->w->h, p->a); /* the field of the step just taken */
+    probe_accel(p);                  /* the next step's */
+    return fx_sw_finished(p->s);
+}
+
 static void check_default(const char *model, double dv_tol)
 {
     static fx_sweeper s;
@@ -108,7 +131,11 @@ static void check_default(const char *model, double dv_tol)
     snprintf(set, sizeof set, "model=%s", model);
     const char *sets[] = {set, NULL};
     if (build(&s, &cfg, sets)) { CHECK(0, "build"); return; }
-    fx_run r = {.w = s.w, .duration = fx_cfg_d(&cfg, "run.duration"), .quiet = 1, .stop = stop_cb, .data = &s};
+    dv_probe pr = {.s = &s};
+    probe_accel(&pr);
+    const dReal *vd = dBodyGetLinearVel(s.debris->id);
+    double v0[3] = {vd[0], vd[1], vd[2]};
+    fx_run r = {.w = s.w, .duration = fx_cfg_d(&cfg, "run.duration"), .quiet = 1, .stop = probe_cb, .data = &pr};
     CHECK(fx_run_loop(&r) == 0, "run: %s", r.err.msg);
     cJSON *js = fx_sw_summary(&s, &r, 0);
     char what[96];
@@ -118,6 +145,17 @@ static void check_default(const char *model, double dv_tol)
     snprintf(what, sizeof what, "%s: dv delivered vs target, m/s", model);
     /* issue 5: within 1 % of the target (physics.md §5: 164.32 m/s from 800 km) */
     CHECK_NEAR(dv, s.cp.dv_target, dv_tol * s.cp.dv_target, what);
+    vd = dBodyGetLinearVel(s.debris->id);
+    double dvo[3], sdir[3];
+    for (int k = 0; k < 3; k++) dvo[k] = vd[k] - v0[k] - pr.g[k];
+    fx_v3_copy(sdir, s.c.s_dir);
+    double dv_own = fx_v3_dot(dvo, sdir);
+    snprintf(what, sizeof what, "%s: the debris's own dv (velocity - gravity) vs target, m/s", model);
+    CHECK_NEAR(dv_own, s.cp.dv_target, dv_tol * s.cp.dv_target, what);
+    snprintf(what, sizeof what, "%s: the debris's own dv vs the summary's (contact record), m/s", model);
+    /* what the contact record says the debris got is what it got, when no rigid contact took part */
+    CHECK(s.rigid.ncontacts == 0, "%s: no rigid contact took part (%ld)", model, s.rigid.ncontacts);
+    CHECK_NEAR(dv_own, dv, 1e-5 * dv, what);
     CHECK(s.c.v_sep > 0, "%s: positive separation speed %g m/s", model, s.c.v_sep);
     double dvn = cJSON_GetObjectItem(js, "dv_delivered_norm")->valuedouble, off = sqrt(fmax(0, dvn * dvn - dv * dv));
     /* off-axis dv (cross-track, radial) wastes fuel and tilts the orbit: below 1 % */
