@@ -46,8 +46,23 @@ done
 # y = 0 gives arr[1] = null: an empty cell, not 0
 check "null is an empty cell" [ "$(awk -F, 'NR == 2 { print $6 }' sweep/points.csv)" = "" ]
 check "every point has its own run.cfg" [ "$(ls sweep/points/*/run.cfg | wc -l)" -eq 12 ]
-# any point can be rerun alone from its directory
-(cd sweep/points/000005 && sh cmd.sh) && check "cmd.sh reruns point 5 alone" cmp -s sweep/points/000005/run.cfg hand/5/run.cfg
+# any point can be rerun alone from its cmd.sh: move point 5's directory away
+# (so nothing of the sweep's run is left where cmd.sh writes), rerun it from the
+# copy, and the fresh directory must hold the same run.cfg and results as the
+# hand run, with exit status 0
+mv sweep/points/000005 point5.orig
+(cd point5.orig && sh cmd.sh > ../rerun5.out 2>&1)
+check "cmd.sh reruns point 5 alone: exit status 0" [ $? -eq 0 ]
+check "cmd.sh wrote a fresh point directory" [ -s sweep/points/000005/summary.json ]
+check "the rerun's run.cfg is the hand run's" cmp -s sweep/points/000005/run.cfg hand/5/run.cfg
+s5=sweep/points/000005/summary.json
+check "the rerun's f,g,arr[1],steps are the hand run's" all_same "$(jq_num $s5 .f)" "$(jq_num hand/5/summary.json .f)" \
+  "$(jq_num $s5 .g)" "$(jq_num hand/5/summary.json .g)" "$(jq_num $s5 '.steps')" "$(jq_num hand/5/summary.json .steps)"
+# negative control for the status check: the same cmd.sh with a bad value exits non-zero
+sed "s/'x=1'/'x=oops'/; s|points/000005|points/bad5|" point5.orig/cmd.sh > bad5.sh
+sh bad5.sh > /dev/null 2>&1
+check "negative control: a cmd.sh with a bad value exits 2" [ $? -eq 2 ]
+rm -rf sweep/points/000005 && mv point5.orig sweep/points/000005
 check "summary.json: 12 ok, complete" [ "$(jq -r '"\(.ok) \(.complete)"' sweep/summary.json)" = "12 true" ]
 # f > 3: (x, y) with x*y + 0.5 > 3: (1,3), (2,2), (2,3) -> 3 of 12
 check "summary.json: 3 failures of 12" [ "$(jq -r '"\(.failure.failures) \(.failure.evaluated)"' sweep/summary.json)" = "3 12" ]
