@@ -226,17 +226,21 @@ static int plot_fuel(const fx_campaign *c, const char *out, fx_err *err)
         ay[na] = c->analytic[j].fuel_left;
     }
     double reserve = fx_cfg_d(&c->in->cfg, "campaign.reserve");
+    int stop = -1;
+    for (int j = 0; j < n; j++)
+        if (!c->legs[j].attempted) stop = j;
     fx_plot *p = fx_plot_new(1200, 600, 1, 1);
-    fx_plot_panel(p, 0, "fuel through the campaign (each target: transfer, capture, recovery)",
-                  "target (campaign order; tick k = after target k)", "fuel, all modules (kg)");
+    fx_plot_panel(p, 0, stop >= 0 ? "fuel through the campaign (each target: transfer, capture, recovery); grey line: "
+                                    "the fuel cannot pay the next target"
+                                  : "fuel through the campaign (each target: transfer, capture, recovery)",
+                  "target (campaign order; x = k after target k)", "fuel, all modules (kg)");
     fx_plot_series(p, 0, x, y, k, "simulated campaign", 0, FX_PLOT_SOLID);
     fx_plot_series(p, 0, x, y, k, NULL, 0, FX_PLOT_DOTS);
     fx_plot_series(p, 0, ax, ay, na, "flexode-mission budget (fuel left after each target)", 1, FX_PLOT_DASHED);
     fx_plot_series(p, 0, ax, ay, na, NULL, 1, FX_PLOT_DOTS);
     fx_plot_hline(p, 0, 0, NULL);
     if (reserve > 0) fx_plot_hline(p, 0, reserve, "reserve");
-    for (int j = 0; j < n; j++)
-        if (!c->legs[j].attempted) fx_plot_vline(p, 0, j + 0.5, "stop: fuel cannot pay the next leg");
+    if (stop >= 0) fx_plot_vline(p, 0, stop, NULL);
     fx_plot_xrange(p, 0, -0.2, c->in->norder + 0.2);
     free(x);
     free(y);
@@ -263,28 +267,38 @@ static int plot_dv(const fx_campaign *c, const char *out, fx_err *err)
     fx_plot_bars(p, 0, 0.5, n + 0.5, tot, n, "recovery burn (sweeper)");
     fx_plot_bars(p, 0, 0.5, n + 0.5, mid, n, "de-orbit dv delivered to the debris");
     fx_plot_bars(p, 0, 0.5, n + 0.5, low, n, "transfer (plane, Hohmann, node, phasing)");
-    fx_plot_series(p, 0, ax, ay, n, "flexode-mission: transfer + de-orbit", 7, FX_PLOT_DOTS);
+    fx_plot_series(p, 0, ax, ay, n, "flexode-mission: transfer + de-orbit", 3, FX_PLOT_DOTS);
     return fx_plot_save_in(p, out, "dv.png", err);
 }
 
 static int plot_perigee(const fx_campaign *c, const char *out, fx_err *err)
 {
-    int n = c->nlegs, k = 0;
+    int n = c->nlegs, k = 0, m = 0;
     double x[FX_CAMP_MAX_TARGETS], b[FX_CAMP_MAX_TARGETS], a[FX_CAMP_MAX_TARGETS], s[FX_CAMP_MAX_TARGETS];
-    for (int j = 0; j < n; j++) {
-        const fx_camp_leg *L = &c->legs[j];
-        if (!L->attempted) continue;
+    double xs[FX_CAMP_MAX_TARGETS], xn[FX_CAMP_MAX_TARGETS], hn[FX_CAMP_MAX_TARGETS];
+    fx_plot *p = fx_plot_new(1200, 600, 1, 1);
+    for (int j = 0; j < c->in->norder; j++) {
+        const fx_camp_leg *L = j < n ? &c->legs[j] : NULL;
+        if (!L || !L->attempted) {
+            xn[m] = j + 1;
+            hn[m++] = fx_cfg_d(&c->in->tcfg[c->in->order[j]], "altitude") / 1e3;
+            continue;
+        }
         x[k] = j + 1;
+        xs[k] = j + 1.12;
         b[k] = L->debris_perigee0 / 1e3;
         a[k] = alt_km(L->debris_after.rp);
-        s[k++] = alt_km(L->sweeper_after.rp);
+        s[k] = alt_km(L->sweeper_after.rp);
+        double lx[2] = {x[k], x[k]}, ly[2] = {b[k], a[k]};
+        fx_plot_series(p, 0, lx, ly, 2, NULL, 1, FX_PLOT_SOLID);
+        k++;
     }
-    fx_plot *p = fx_plot_new(1200, 600, 1, 1);
-    fx_plot_panel(p, 0, "perigee altitude of each debris before and after, and of the sweeper after departure",
+    fx_plot_panel(p, 0, "perigee altitude of each debris before and after its capture, and of the sweeper after departure",
                   "target (campaign order)", "perigee altitude (km)");
     fx_plot_series(p, 0, x, b, k, "debris before", 0, FX_PLOT_DOTS);
     fx_plot_series(p, 0, x, a, k, "debris after", 1, FX_PLOT_DOTS);
-    fx_plot_series(p, 0, x, s, k, "sweeper after (before its recovery burn)", 2, FX_PLOT_DOTS);
+    fx_plot_series(p, 0, xs, s, k, "sweeper after departure (before its recovery burn)", 2, FX_PLOT_DOTS);
+    if (m) fx_plot_series(p, 0, xn, hn, m, "not attempted (out of fuel)", 7, FX_PLOT_DOTS);
     fx_plot_hline(p, 0, fx_cfg_d(&c->in->cfg, "campaign.reentry_altitude") / 1e3, "re-entry altitude");
     fx_plot_xrange(p, 0, 0.5, c->in->norder + 0.5);
     return fx_plot_save_in(p, out, "perigee.png", err);
