@@ -231,8 +231,16 @@ static void force_command(fx_sweeper *s, const sense *m, double F[3])
     if (c->phase != FX_PH_CAPTURE && c->phase != FX_PH_BURN) { c->a_cmd = 0; return; }
     double sdir[3];
     if (c->phase == FX_PH_BURN) {
-        double x = p->ramp > 0 ? (s->w->t - c->t_phase) / p->ramp : 1.0;
-        c->a_cmd = p->a_hold + (p->a_burn - p->a_hold) * ramp(x);
+        double tau = s->w->t - c->t_phase, g;
+        if (p->burn_shaper.kind == FX_SHAPER_NONE) {
+            double x = p->ramp > 0 ? tau / p->ramp : 1.0;
+            g = ramp(x);
+        } else { /* the ramp convolved with the shaper's impulses (docs/shaping.md §7) */
+            const fx_shaper *sh = &p->burn_shaper;
+            g = 0;
+            for (int i = 0; i < sh->n; i++) g += sh->amp[i] * (p->ramp > 0 ? ramp((tau - sh->tau[i]) / p->ramp) : tau >= sh->tau[i]);
+        }
+        c->a_cmd = p->a_hold + (p->a_burn - p->a_hold) * g;
         fx_v3_copy(sdir, c->s_dir);
     } else {
         c->a_cmd = p->a_hold;

@@ -16,6 +16,7 @@
 #include "contact.h"
 #include "membrane.h"
 #include "orbit.h"
+#include "shaper.h"
 #include "world.h"
 
 #define FX_SW_MAX_MODULES 4
@@ -37,6 +38,8 @@ typedef struct fx_sw_ctrl_params {
     double a_hold;        /* m/s^2, capture push (contact force m_d a_hold) */
     double a_burn;        /* m/s^2, burn acceleration of the stack + debris */
     double ramp;          /* s, burn ramp-up */
+    fx_shaper burn_shaper; /* burn.shaper (docs/shaping.md §7): kind NONE = the plain
+                           * cosine ramp; otherwise the ramp convolved with ZV/ZVD/EI */
     double dv_target;     /* m/s, de-orbit dv to deliver */
     double settle_t, v_tol, r_tol; /* capture: hold this long with |v_rel| < v_tol, |r_lat| < r_tol */
     double lost_t;        /* s, contact lost this long after capture = slipped off */

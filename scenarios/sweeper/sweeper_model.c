@@ -74,6 +74,9 @@ const fx_param_def fx_sw_keys[] = {
     {"burn.accel", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "m/s^2", "stack acceleration in the burn (0: burn.thrust_fraction of full thrust)"},
     {"burn.thrust_fraction", FX_T_DOUBLE, "0.8", FX_P_POS, 0, 1, NULL, "", "share of the total thrust the burn may use"},
     {"burn.ramp", FX_T_DOUBLE, "10", FX_P_NONNEG, 0, 0, NULL, "s", "burn ramp-up time"},
+    {"burn.shaper", FX_T_STRING, "ramp", 0, 0, 0, "ramp|zv|zvd|ei", "", "burn start: the cosine ramp alone, or convolved with an input shaper (docs/shaping.md)"},
+    {"burn.shaper_freq", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "rad/s", "zv/zvd/ei: the design frequency (> 0 with them)"},
+    {"burn.shaper_zeta", FX_T_DOUBLE, "0", 0, 0, 0.99, NULL, "", "zv/zvd/ei: the design damping ratio"},
     {"burn.timeout", FX_T_DOUBLE, "900", FX_P_POS, 0, 0, NULL, "s", "burn phase timeout"},
     {"departure.clearance", FX_T_DOUBLE, "2", FX_P_POS, 0, 0, NULL, "m", "gap at which the departure is done"},
     {"departure.timeout", FX_T_DOUBLE, "60", FX_P_POS, 0, 0, NULL, "s", "departure phase timeout"},
@@ -334,6 +337,16 @@ static void ctrl_params(fx_sweeper *s)
     p->a_burn = fx_cfg_d(cfg, "burn.accel");
     if (p->a_burn == 0) p->a_burn = fx_cfg_d(cfg, "burn.thrust_fraction") * s->nmod * s->fmax / M;
     p->ramp = fx_cfg_d(cfg, "burn.ramp");
+    /* check_keys has made sure the design is valid */
+    fx_err e;
+    double w = fx_cfg_d(cfg, "burn.shaper_freq"), z = fx_cfg_d(cfg, "burn.shaper_zeta");
+    fx_shaper_none(&p->burn_shaper);
+    switch (fx_shaper_kind(fx_cfg_s(cfg, "burn.shaper"))) {
+    case FX_SHAPER_ZV: fx_shaper_zv(&p->burn_shaper, w, z, &e); break;
+    case FX_SHAPER_ZVD: fx_shaper_zvd(&p->burn_shaper, w, z, &e); break;
+    case FX_SHAPER_EI: fx_shaper_ei(&p->burn_shaper, w, z, 0.05, &e); break;
+    default: break;
+    }
     p->dv_target = fx_cfg_d(cfg, "burn.dv");
     if (p->dv_target == 0)
         p->dv_target = fx_deorbit_dv(s->orbit.mu, s->orbit.r0, FX_R_EARTH + fx_cfg_d(cfg, "orbit.perigee_target"));
@@ -362,6 +375,10 @@ static int check_keys(const fx_config *cfg, fx_err *err)
     if (fx_cfg_d(cfg, "membrane.et") <= fx_cfg_d(cfg, "membrane.tension"))
         return fx_errf(err, FX_EINPUT, "membrane.et = %g: must exceed membrane.tension = %g (N/m)", fx_cfg_d(cfg, "membrane.et"),
                        fx_cfg_d(cfg, "membrane.tension"));
+    const char *k = fx_cfg_s(cfg, "burn.shaper");
+    if (strcmp(k, "ramp") && !(fx_cfg_d(cfg, "burn.shaper_freq") > 0))
+        return fx_errf(err, FX_EINPUT, "burn.shaper_freq = %g: must be > 0 with burn.shaper = %s (rad/s)",
+                       fx_cfg_d(cfg, "burn.shaper_freq"), k);
     return FX_OK;
 }
 
