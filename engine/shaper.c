@@ -171,6 +171,21 @@ double fx_shaper_step(const fx_shaper *s, double tau)
     }
 }
 
+static double cosine(double T, double tau)
+{
+    if (!(T > 0)) return tau >= 0 ? 1.0 : 0.0;
+    double x = tau / T;
+    return x >= 1 ? 1.0 : x <= 0 ? 0.0 : 0.5 * (1 - cos(M_PI * x));
+}
+
+double fx_shaper_cosine_ramp(const fx_shaper *s, double T, double tau)
+{
+    if (s->kind != FX_SHAPER_ZV && s->kind != FX_SHAPER_ZVD && s->kind != FX_SHAPER_EI) return cosine(T, tau);
+    double g = 0;
+    for (int i = 0; i < s->n; i++) g += s->amp[i] * cosine(T, tau - s->tau[i]);
+    return g;
+}
+
 double fx_shaper_scale(const fx_shaper *s, double t_on, double t_off, double t)
 {
     if (s->kind == FX_SHAPER_NONE || s->kind == FX_SHAPER_PROFILE) {

@@ -73,6 +73,11 @@ void fx_shaper_none(fx_shaper *s);
 
 /* The shaped unit step g(tau) (0 before tau = 0). For a profile, P(tau). */
 double fx_shaper_step(const fx_shaper *s, double tau);
+/* A smooth reference shaped: the cosine ramp c(x) = (1 - cos(pi x))/2 over
+ * T s (c = 0 before, 1 after; T = 0: a step) convolved with the impulses,
+ * sum_i A_i c((tau - tau_i)/T); FX_SHAPER_NONE gives c(tau/T) itself. Reaches
+ * 1 at tau = T + duration. (The sweeper's burn, docs/shaping.md §7.) */
+double fx_shaper_cosine_ramp(const fx_shaper *s, double T, double tau);
 /* The burn's magnitude scale s(t) (see the top of this file); t_off may be inf. */
 double fx_shaper_scale(const fx_shaper *s, double t_on, double t_off, double t);
 /* The mean of s over [t0, t1] (t1 > t0), integrated exactly (s is piecewise

@@ -236,9 +236,7 @@ static void force_command(fx_sweeper *s, const sense *m, double F[3])
             double x = p->ramp > 0 ? tau / p->ramp : 1.0;
             g = ramp(x);
         } else { /* the ramp convolved with the shaper's impulses (docs/shaping.md §7) */
-            const fx_shaper *sh = &p->burn_shaper;
-            g = 0;
-            for (int i = 0; i < sh->n; i++) g += sh->amp[i] * (p->ramp > 0 ? ramp((tau - sh->tau[i]) / p->ramp) : tau >= sh->tau[i]);
+            g = fx_shaper_cosine_ramp(&p->burn_shaper, p->ramp, tau);
         }
         c->a_cmd = p->a_hold + (p->a_burn - p->a_hold) * g;
         fx_v3_copy(sdir, c->s_dir);

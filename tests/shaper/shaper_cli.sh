@@ -5,6 +5,7 @@
 # deterministically.
 set -u
 BIN="$1"
+SWEEPER="${2:-}"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 pass=0; fail=0
@@ -59,5 +60,13 @@ awk -F, 'NR>1 && $1>0.5 && $1<1.6 && ($NF<9.999||$NF>10.001){e=1} NR>1 && $1>1.7
 "$BIN" --quiet --case 2 --duration 2 --out "$T/c"
 ! head -1 "$T/c/timeseries.csv" | grep -q thrust && ! grep -q '"shaper":' "$T/c/summary.json" \
   && ok "unshaped run: no thrust column, no shaper block" || bad "unshaped run carries shaper outputs"
+# flexode-sweeper's burn.shaper (docs/shaping.md §7): a shaper needs its frequency
+if [ -n "$SWEEPER" ]; then
+  "$SWEEPER" --quiet --set burn.shaper=zv --out "$T/sw" > /dev/null 2> "$T/stderr"; rc=$?
+  [ $rc -eq 2 ] && [ "$(wc -l < "$T/stderr")" -eq 1 ] && grep -q "burn.shaper_freq = 0: must be > 0 with burn.shaper = zv" "$T/stderr" && [ ! -e "$T/sw" ] \
+    && ok "sweeper: burn.shaper=zv without a frequency -> $(cat "$T/stderr")" || bad "sweeper burn.shaper check (rc $rc: $(cat "$T/stderr"))"
+  "$SWEEPER" --quiet --set burn.shaper=ramp --set burn.shaper_zeta=1.5 --out "$T/sw" > /dev/null 2> "$T/stderr"; rc=$?
+  [ $rc -eq 2 ] && grep -q "burn.shaper_zeta = 1.5" "$T/stderr" && ok "sweeper: burn.shaper_zeta = 1.5 rejected" || bad "sweeper zeta check (rc $rc)"
+fi
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -70,6 +70,16 @@ static void designs(void)
     CHECK(fx_shaper_profile_parse(&pf, "k", "0,0 1,1.5", &err) == FX_EINPUT, "profile value 1.5 rejected: %s", err.msg);
     CHECK(fx_shaper_profile_parse(&pf, "k", "0,0 2,0.5 4,1", &err) == FX_OK && pf.n == 3, "profile parses 3 points");
     CHECK_NEAR(fx_shaper_scale(&pf, 10, INFINITY, 13), 0.75, 1e-15, "profile interpolates 0.75 at 3 s");
+    /* the sweeper's shaped cosine ramp (docs/shaping.md §7): ZV at w = 1 (dT = pi)
+     * on a 10 s ramp, c(x) = (1 - cos pi x)/2: at tau = 3 < pi only the first
+     * half has acted, c(0.3)/2; at 5 both, (c(0.5) + c((5 - pi)/10))/2; 1 from 10 + pi on */
+    fx_shaper_zv(&s, 1, 0, &err);
+#define COSR(x) (0.5 * (1 - cos(M_PI * (x))))
+    CHECK_NEAR(fx_shaper_cosine_ramp(&s, 10, 3), 0.5 * COSR(0.3), 1e-15, "ZV cosine ramp at 3 s");
+    CHECK_NEAR(fx_shaper_cosine_ramp(&s, 10, 5), 0.5 * (COSR(0.5) + COSR((5 - M_PI) / 10)), 1e-15, "ZV cosine ramp at 5 s");
+    CHECK(fx_shaper_cosine_ramp(&s, 10, 10 + M_PI) == 1.0, "ZV cosine ramp is 1 from T + dT on");
+    fx_shaper_none(&s);
+    CHECK_NEAR(fx_shaper_cosine_ramp(&s, 10, 5), 0.5, 1e-15, "plain cosine ramp at T/2");
 }
 
 /* ---- 2-4. shaped steps on two masses joined by a spring ---- */
