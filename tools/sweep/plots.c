@@ -180,8 +180,11 @@ static int plot_curves(const sw_spec *s, const sw_table *t, const char *path, co
         fx_plot_series(pl, 0, ay.x, y, n, NULL, c, FX_PLOT_DOTS);
     }
     const char *name;
-    if (fx && sw_expr_threshold(fx, &name, &level) && strcmp(name, s->outcome) == 0 && isfinite(level))
-        fx_plot_hline(pl, 0, level, "fail_if threshold");
+    if (fx && sw_expr_threshold(fx, &name, &level) && strcmp(name, s->outcome) == 0 && isfinite(level)) {
+        /* a dashed series in a colour of its own (a labelled hline would reuse the first line's) */
+        double lx[2] = {ay.x[0], ay.x[n - 1]}, ly[2] = {level, level};
+        fx_plot_series(pl, 0, lx, ly, 2, "fail_if threshold", nc < 7 ? 7 : nc, FX_PLOT_DASHED);
+    }
     rc = fx_plot_save(pl, path, err);
 out:
     fx_plot_free(pl);
