@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS  ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 DEMO_OUT ?= out/case2
-DEMO_FLAGS ?= --frames --video
+DEMO_FLAGS ?= --video
 
 .PHONY: all deps build demo test test-asan bench update-golden clean
 all: build
@@ -20,8 +20,8 @@ build: deps
 demo: build
 	$(BUILD)/bin/flexode-tow --case 2 $(DEMO_FLAGS) --out $(DEMO_OUT)
 	@echo "demo: plots in $(DEMO_OUT)/plots/ (tow.png, deflection.png, tension.png, phi.png, distance.png, energy.png)"
-	@[ -d $(DEMO_OUT)/frames ] && echo "demo: frames in $(DEMO_OUT)/frames/" || true
-	@[ -f $(DEMO_OUT)/video.mp4 ] && echo "demo: video $(DEMO_OUT)/video.mp4" || true
+	@[ -f $(DEMO_OUT)/video.mp4 ] && echo "demo: movie $(DEMO_OUT)/video.mp4 (frames in $(DEMO_OUT)/frames/)" || true
+	@[ -f $(DEMO_OUT)/video.webp ] && echo "demo: movie $(DEMO_OUT)/video.webp (animated WebP: open it in a web browser)" || true
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)

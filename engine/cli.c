@@ -22,7 +22,8 @@ static void usage(const fx_cli *c, FILE *f)
             "  --frames             write frames/frame_%%06d.png\n"
             "  --fps N              frames per simulated second (default 25)\n"
             "  --size WxH           frame size (default 640x480)\n"
-            "  --video              assemble frames into video.mp4 (needs ffmpeg)\n"
+            "  --video              a movie: video.mp4 with ffmpeg, else video.webp (animated WebP)\n"
+            "  --vtk                ParaView files: OUT/vtk/flexode.pvd, a .vtp per part and sample\n"
             "  --quiet              no progress on stderr\n"
             "  --help-keys          list every parameter with its unit and default\n"
             "  --help, --version\n",
@@ -85,7 +86,8 @@ static int parse_one(fx_cli *c, int *i, int argc, char **argv, const fx_param_de
         return 1;
     }
     if (!strcmp(o, "--quiet")) { c->quiet = 1; return FX_OK; }
-    if (!strcmp(o, "--frames")) { c->frames = 1; return FX_OK; }
+    if (!strcmp(o, "--vtk")) { c->vtk = 1; return FX_OK; }
+    if (!strcmp(o, "--frames")) { c->frames = c->png = 1; return FX_OK; }
     if (!strcmp(o, "--video")) { c->video = 1; c->frames = 1; return FX_OK; }
     static const char *const with_value[] = {"--config", "--set", "--out", "--duration", "--dt", "--size", "--fps", NULL};
     int known = 0;

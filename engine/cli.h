@@ -26,6 +26,8 @@ typedef struct fx_cli {
     int nsets;
     const char *out;         /* output directory */
     int quiet, frames, video;
+    int vtk;                 /* --vtk: ParaView files in OUT/vtk/ at the sample rate */
+    int png;                 /* --frames given: PNG files (--video alone may make only a movie) */
     double fps;
     int width, height;
 } fx_cli;

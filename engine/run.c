@@ -1,6 +1,7 @@
 /* engine/run.c — the shared run loop. */
 #define _POSIX_C_SOURCE 200809L
 #include "run.h"
+#include "vtk.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -63,11 +64,14 @@ int fx_run_loop(fx_run *r)
     int rc = FX_OK;
     r->e0 = fx_world_energy(w);
     memset(&r->err, 0, sizeof r->err);
+    fx_vtk *vtk = NULL;
+    if (r->vtk_dir && !(vtk = fx_vtk_open(r->vtk_dir, &r->err))) return FX_EIO;
     for (;;) {
         long k = w->steps;
         if (ns && k % ns == 0) {
             if ((rc = audit(r))) break;
             if (r->sample && (rc = r->sample(r, r->data))) break;
+            if (vtk && (rc = fx_vtk_write(vtk, w, &r->err))) break;
         }
         if (nf && k % nf == 0 && r->frame && (rc = r->frame(r, r->data))) break;
         if (k >= nsteps || (r->stop && r->stop(r, r->data))) break;
@@ -79,6 +83,11 @@ int fx_run_loop(fx_run *r)
             progress(r, t0, 0);
             next_progress = fx_wall_now() + 1.0;
         }
+    }
+    fx_err verr;
+    if (fx_vtk_close(vtk, &verr) && !rc) {
+        r->err = verr;
+        rc = FX_EIO;
     }
     r->wall_s = fx_wall_now() - t0;
     if (!r->quiet) progress(r, t0, 1);

@@ -21,6 +21,7 @@ typedef struct fx_run {
     int (*frame)(struct fx_run *r, void *data);   /* called at t = 0 and every frame_dt */
     int (*stop)(struct fx_run *r, void *data);    /* optional: nonzero ends the run early (ok) */
     void *data;
+    const char *vtk_dir; /* --vtk: ParaView files in vtk_dir/vtk/ at every sample (engine/vtk.h); NULL: none */
     /* outputs */
     double e0;          /* J, energy at t = 0 */
     double energy, work;/* J, fx_world_energy and thrust work at the current sample (set before sample()) */

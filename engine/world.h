@@ -124,6 +124,11 @@ struct fx_draw {
     void (*strip)(void *ctx, const double *a_w, const double *b_w, int n);
     /* a grid of nx*ny world points, row-major (a membrane) */
     void (*mesh)(void *ctx, const double *pts_w, int nx, int ny);
+    /* (optional, for data files: engine/vtk.c) values at the points of the
+     * strip, mesh or polyline the element just drew: n tuples of ncomp, in its
+     * point order (a strip: one per station, for both rows); name and unit
+     * say what they are ("deflection", "m"). Renderers leave it NULL. */
+    void (*point_data)(void *ctx, const char *name, const char *unit, const double *v, int n, int ncomp);
 };
 
 /* Registers e (allocated with malloc by the element's constructor); the world

@@ -600,6 +600,24 @@ static void membrane_draw(const fx_elem *e, fx_draw *out)
     } else if (out->mesh) {
         out->mesh(out->ctx, m->x, m->p.nx, m->p.ny);
     }
+    if (!out->point_data || (m->p.ny > 1 ? !out->mesh : !out->polyline)) return;
+    /* displacement from the flat position (world vector) and contact
+     * pressure: the elastic normal force k d^1.5 of a touching node over its
+     * share of the membrane (dx dy; a string: dx), Pa (N/m for a string) */
+    double *d = malloc(4 * (size_t)m->n * sizeof *d), *pr = d + 3 * m->n;
+    if (!d) return;
+    double area = m->dx * (m->p.ny > 1 ? m->dy : 1.0);
+    for (int q = 0; q < m->n; q++) {
+        double flat[3];
+        fx_body_point_w(m->fr.b, m->p0 + 3 * q, flat);
+        fx_v3_sub(d + 3 * q, m->x + 3 * q, flat);
+        pr[q] = 0;
+        if (m->touch[q] && m->plane[q] >= 0 && m->depth[q] > 0)
+            pr[q] = m->cb[(int)m->plane[q]].m.p.k * pow(m->depth[q], 1.5) / area;
+    }
+    out->point_data(out->ctx, "displacement", "m", d, m->n, 3);
+    out->point_data(out->ctx, "contact_pressure", m->p.ny > 1 ? "Pa" : "N/m", pr, m->n, 1);
+    free(d);
 }
 
 static const fx_elem_ops membrane_ops = {

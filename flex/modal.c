@@ -550,10 +550,11 @@ static void modal_draw(const fx_elem *e, fx_draw *out)
     for (int i = 0; i < md->np; i++) {
         const panel *p = &md->pn[i];
         if (!p->attached) continue;
-        double a[3 * NS], b[3 * NS];
+        double a[3 * NS], b[3 * NS], wd[NS];
         for (int k = 0; k < NS; k++) {
             double sx = (double)k / (NS - 1), wdef = 0, pg[3];
             for (int j = 0; j < p->p.modes; j++) wdef += fx_cantilever_shape(p->bm.k[j], sx, NULL) * p->q[j];
+            wd[k] = wdef;
             fx_v3_copy(pg, p->p.root_g);
             fx_v3_axpy(pg, sx * p->p.length, p->p.span_b);
             fx_v3_axpy(pg, wdef, p->p.bend_b);
@@ -564,6 +565,7 @@ static void modal_draw(const fx_elem *e, fx_draw *out)
             fx_body_point_w(md->host, pb, b + 3 * k);
         }
         out->strip(out->ctx, a, b, NS);
+        if (out->point_data) out->point_data(out->ctx, "deflection", "m", wd, NS, 1);
     }
 }
 

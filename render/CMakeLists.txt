@@ -3,6 +3,7 @@
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp libwebpmux)
 find_package(Threads REQUIRED)
 
 add_library(fx_png STATIC png_io.c)
@@ -13,7 +14,7 @@ file(GLOB FX_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
 list(REMOVE_ITEM FX_RENDER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/png_io.c)
 add_library(fx_render STATIC ${FX_RENDER_SOURCES})
 target_include_directories(fx_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fx_render PUBLIC fx_png fx_engine PkgConfig::OSMESA PkgConfig::FREETYPE Threads::Threads m)
+target_link_libraries(fx_render PUBLIC fx_png fx_engine PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::WEBP Threads::Threads m)
 # The box filter is a byte loop that GCC vectorizes only at -O3 (4x faster
 # than -O2 at 640x480, aa 2; bench/render). Later flags win, so this holds in
 # every build type.

@@ -94,6 +94,7 @@ int main(int argc, char **argv)
     fx_run run = {
         .w = a.tow.w,
         .label = "flexode-tow",
+        .vtk_dir = a.cli.vtk ? a.cli.out : NULL,
         .duration = fx_cfg_d(&a.cfg, "run.duration"),
         .sample_dt = fx_cfg_d(&a.cfg, "run.sample_dt"),
         .frame_dt = a.frames ? 1.0 / a.cli.fps : 0,

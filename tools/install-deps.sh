@@ -14,6 +14,9 @@ PKGS=(
   libosmesa6-dev libglu1-mesa-dev  # offscreen OpenGL renderer
   libpng-dev                       # PNG frames
   libfreetype-dev fonts-dejavu-core # on-frame text
+  libwebp-dev                      # --video without ffmpeg: an animated WebP movie
+  python3-vtk9                     # the --vtk test reads the files back with VTK's own readers
+  help2man                         # man pages from --help at install
   slurm-wlm munge                  # flexode-sweep --slurm and its single-node cluster test
   jq                               # sweep tests read summary.json
 )

@@ -245,6 +245,7 @@ typedef struct runner {
     fid_result res;
     fx_frames *frames;  /* NULL without --frames */
     const char *label;
+    char vtk[1200];     /* --vtk: runs/<label>/ (its vtk/ holds the files); empty: none */
 } runner;
 
 static int frame(fx_run *r, void *data)
@@ -303,6 +304,7 @@ static int run_loop(runner *u, const fx_config *cfg, double frame_dt)
         .w = u->sc.tow.w, .label = "flexode-fidelity", .duration = fx_cfg_d(cfg, "run.duration"),
         .sample_dt = fx_cfg_d(cfg, "run.sample_dt"), .quiet = 1, .blowup = 10.0, .sample = sample, .data = u,
         .frame_dt = u->frames ? frame_dt : 0, .frame = u->frames ? frame : NULL,
+        .vtk_dir = u->vtk[0] ? u->vtk : NULL,
     };
     int rc = fx_run_loop(&run);
     fid_result *r = &u->res;
@@ -349,6 +351,10 @@ int fid_run_model(fx_config *cfg, int workload, const fid_model *m, const char *
     if (!rc) rc = fx_events_open(&u.ev, path, &err);
     u.res.break_t[0] = u.res.break_t[1] = NAN;
     if (!rc && cli && cli->frames) rc = open_frames(&u, cfg, dir, cli, &err);
+    if (!rc && cli && cli->vtk) {
+        snprintf(u.vtk, sizeof u.vtk, "%s/runs/%s", dir, u.label);
+        if (mkdir(u.vtk, 0777) && errno != EEXIST) rc = fx_errf(&err, FX_EIO, "%s: cannot create (%s)", u.vtk, strerror(errno));
+    }
     if (rc) snprintf(u.res.error, sizeof u.res.error, "%s", err.msg);
     else rc = run_loop(&u, cfg, cli ? 1.0 / cli->fps : 0);
     if (u.frames && fx_frames_close(u.frames, cli->video, 1, &err) && !rc) {

@@ -1,0 +1,26 @@
+# tests/lib/: the library and its outputs (label lib): the WebP movie of
+# --video, the ParaView files of --vtk, the installed package (label install).
+pkg_check_modules(WEBPDEMUX REQUIRED IMPORTED_TARGET libwebpdemux)
+add_executable(test_webp test_webp.c)
+target_link_libraries(test_webp PRIVATE fx_png PkgConfig::WEBPDEMUX)
+target_include_directories(test_webp PRIVATE ${FX_TESTS_DIR})
+# a 4 s tow at 10 fps: 41 frames, PNGs and the movie from one run
+add_test(NAME lib_video_webp
+         COMMAND bash -c "rm -rf out && FLEXODE_VIDEO=webp $<TARGET_FILE_DIR:flexode-tow>/flexode-tow --case 2 --duration 4 --fps 10 --frames --video --quiet --out out && $<TARGET_FILE:test_webp> out 41 10"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(lib_video_webp PROPERTIES LABELS lib TIMEOUT 120)
+
+# --vtk read back by VTK (Debian's python3-vtk9, for the system python):
+# a 60 s case-2 tow (both panels break) sampled at 0.1 s, and 20 s of the
+# sweeper's capture; tests/lib/vtk_check.py says what is compared with what
+find_program(FX_SYS_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+set(VTKCHK ${CMAKE_CURRENT_SOURCE_DIR}/vtk_check.py)
+add_test(NAME lib_vtk_tow
+         COMMAND bash -c "rm -rf vtk_tow && $<TARGET_FILE:flexode-tow> --case 2 --duration 60 --set run.sample_dt=0.1 --vtk --quiet --out vtk_tow && ${FX_SYS_PYTHON} ${VTKCHK} tow vtk_tow"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME lib_vtk_sweeper
+         COMMAND bash -c "rm -rf vtk_sw && $<TARGET_FILE:flexode-sweeper> --duration 20 --set run.sample_dt=0.5 --vtk --quiet --out vtk_sw && ${FX_SYS_PYTHON} ${VTKCHK} sweeper vtk_sw"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(lib_vtk_tow lib_vtk_sweeper PROPERTIES LABELS lib TIMEOUT 180)
+
+fx_scale_timeouts()
