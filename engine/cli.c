@@ -1,5 +1,11 @@
 /* engine/cli.c — shared command line and output directory. */
+#define _GNU_SOURCE /* renameat2 */
 #include "cli.h"
+
+#include <dirent.h>
+#include <fcntl.h>
+#include <ftw.h>
+#include <signal.h>
 
 #include <errno.h>
 #include <stdio.h>
@@ -31,9 +37,15 @@ static void usage(const fx_cli *c, FILE *f)
     fprintf(f, "\nExit status: 0 ok, 1 the run went numerically wrong (outputs so far kept), 2 bad input.\n");
 }
 
+/* The value of option argv[i]: present, and not an option itself ("--out
+ * --quiet" would make a directory named --quiet). A negative number such as
+ * "-5" is a value. */
 static int need_arg(int i, int argc, char **argv, fx_err *err)
 {
     if (i + 1 >= argc) return fx_errf(err, FX_EINPUT, "%s: missing value", argv[i]);
+    const char *v = argv[i + 1];
+    if (v[0] == '-' && v[1] == '-')
+        return fx_errf(err, FX_EINPUT, "%s %s: missing value (the next argument is an option)", argv[i], v);
     return FX_OK;
 }
 
@@ -142,41 +154,217 @@ int fx_cli_config(const fx_cli *cli, fx_config *cfg, fx_case_rows_fn rows, fx_er
     if (cli->config_path && (rc = fx_config_load(cfg, cli->config_path, NULL, err))) return rc;
     for (int i = 0; i < cli->nsets; i++)
         if (strncmp(cli->sets[i], "case=", 5) && (rc = fx_config_assign(cfg, cli->sets[i], "set", err))) return rc;
+    return fx_check_steps(cfg, err);
+}
+
+int fx_check_steps(const fx_config *cfg, fx_err *err)
+{
+    if (!fx_config_def(cfg, "run.duration") || !fx_config_def(cfg, "run.dt")) return FX_OK;
+    double T = fx_cfg_d(cfg, "run.duration"), h = fx_cfg_d(cfg, "run.dt");
+    if (T / h > FX_MAX_STEPS)
+        return fx_errf(err, FX_EINPUT, "run.duration = %g: %.3g steps of run.dt = %g s, more than the %.0e a run may take",
+                       T, T / h, h, (double)FX_MAX_STEPS);
     return FX_OK;
 }
 
-static int mkdir_p(const char *dir)
+/* ---- the output directory: written as a temporary sibling, moved into place ---- */
+
+static struct {
+    int active;
+    char final[1024], work[1100];
+    char made[32][1024]; /* parents fx_outdir_prepare created, outermost first */
+    int nmade;
+} od;
+
+/* Creates the missing parents of dir (not dir itself), remembering them. */
+static int make_parents(const char *dir)
 {
     char buf[1024];
     snprintf(buf, sizeof buf, "%s", dir);
     for (char *p = buf + 1; *p; p++) {
         if (*p != '/') continue;
         *p = 0;
-        if (mkdir(buf, 0777) && errno != EEXIST) return -1;
+        if (mkdir(buf, 0777) == 0) {
+            if (od.nmade < (int)(sizeof od.made / sizeof *od.made)) snprintf(od.made[od.nmade++], sizeof od.made[0], "%s", buf);
+        } else if (errno != EEXIST) {
+            return -1;
+        }
         *p = '/';
     }
-    if (mkdir(buf, 0777) && errno != EEXIST) return -1;
     return 0;
 }
 
-int fx_outdir_prepare(const char *dir, fx_err *err)
+static int rm_entry(const char *p, const struct stat *st, int flag, struct FTW *ftw)
 {
-    char plots[1100];
-    if (strlen(dir) > 1000) return fx_errf(err, FX_EINPUT, "--out %.40s...: path too long", dir);
-    if (mkdir_p(dir)) return fx_errf(err, FX_EINPUT, "--out %s: cannot create the directory (%s)", dir, strerror(errno));
+    (void)st; (void)flag; (void)ftw;
+    return remove(p);
+}
+
+static int rm_rf(const char *path)
+{
     struct stat st;
-    if (stat(dir, &st) || !S_ISDIR(st.st_mode)) return fx_errf(err, FX_EINPUT, "--out %s: not a directory", dir);
-    /* a probe file, since access() says yes to root on a read-only mount */
-    char probe[1100];
-    snprintf(probe, sizeof probe, "%s/.flexode-probe", dir);
-    FILE *f = fopen(probe, "w");
-    if (!f) return fx_errf(err, FX_EINPUT, "--out %s: not writable (%s)", dir, strerror(errno));
-    fclose(f);
-    unlink(probe);
-    snprintf(plots, sizeof plots, "%s/plots", dir);
-    if (mkdir(plots, 0777) && errno != EEXIST)
-        return fx_errf(err, FX_EINPUT, "--out %s: cannot create plots/ (%s)", dir, strerror(errno));
+    if (lstat(path, &st) != 0) return errno == ENOENT ? 0 : -1;
+    return nftw(path, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
+}
+
+static void remove_made_parents(void)
+{
+    for (int i = od.nmade - 1; i >= 0; i--) rmdir(od.made[i]);
+    od.nmade = 0;
+}
+
+static int has(const char *dir, const char *name)
+{
+    char p[1200];
+    struct stat st;
+    snprintf(p, sizeof p, "%s/%s", dir, name);
+    return lstat(p, &st) == 0;
+}
+
+/* A directory a flexode run wrote (and may replace as a whole). */
+static int is_run_dir(const char *dir)
+{
+    static const char *const marks[] = {"summary.json", "run.cfg", "mission.json", "report.md", NULL};
+    for (const char *const *m = marks; *m; m++)
+        if (has(dir, *m)) return 1;
+    return 0;
+}
+
+/* Siblings DIR.flexode-tmp.PID of runs killed by SIGKILL (PID gone): removed. */
+static void remove_stale(const char *dir)
+{
+    char parent[1024], pre[1100];
+    const char *slash = strrchr(dir, '/');
+    const char *base = slash ? slash + 1 : dir;
+    if (slash) snprintf(parent, sizeof parent, "%.*s", (int)(slash - dir > 0 ? slash - dir : 1), dir);
+    else snprintf(parent, sizeof parent, ".");
+    snprintf(pre, sizeof pre, "%s.flexode-tmp.", base);
+    DIR *dp = opendir(parent);
+    if (!dp) return;
+    struct dirent *d;
+    size_t lp = strlen(pre);
+    while ((d = readdir(dp))) {
+        if (strncmp(d->d_name, pre, lp) != 0) continue;
+        char *end;
+        long pid = strtol(d->d_name + lp, &end, 10);
+        if (*end || pid <= 0 || pid == (long)getpid()) continue;
+        if (kill((pid_t)pid, 0) == 0 || errno != ESRCH) continue; /* still running */
+        char p[2200];
+        snprintf(p, sizeof p, "%s/%s", parent, d->d_name);
+        rm_rf(p);
+    }
+    closedir(dp);
+}
+
+int fx_outdir_prepare(const char *dir_in, const char **work, fx_err *err)
+{
+    size_t len = strlen(dir_in);
+    if (len == 0) return fx_errf(err, FX_EINPUT, "--out: empty path");
+    if (len > 1000) return fx_errf(err, FX_EINPUT, "--out %.40s...: path too long (%zu bytes; at most 1000)", dir_in, len);
+    fx_signals_install(); /* from here on a signal ends the run cleanly, never half-way */
+    memset(&od, 0, sizeof od);
+    snprintf(od.final, sizeof od.final, "%s", dir_in);
+    while (len > 1 && od.final[len - 1] == '/') od.final[--len] = 0;
+    const char *dir = od.final;
+    struct stat st;
+    if (stat(dir, &st) == 0) {
+        if (!S_ISDIR(st.st_mode)) return fx_errf(err, FX_EINPUT, "--out %s: exists and is not a directory", dir);
+        /* a probe file, since access() says yes to root on a read-only mount */
+        char probe[1100];
+        snprintf(probe, sizeof probe, "%s/.flexode-probe", dir);
+        FILE *f = fopen(probe, "w");
+        if (!f) return fx_errf(err, FX_EINPUT, "--out %s: not writable (%s)", dir, strerror(errno));
+        fclose(f);
+        unlink(probe);
+    } else if (errno != ENOENT) {
+        return fx_errf(err, FX_EINPUT, "--out %s: %s", dir, strerror(errno));
+    }
+    int e = 0;
+    if (make_parents(dir)) e = errno;
+    else remove_stale(dir);
+    snprintf(od.work, sizeof od.work, "%s.flexode-tmp.%ld", dir, (long)getpid());
+    if (!e && mkdir(od.work, 0777) != 0) e = errno;
+    if (e) {
+        remove_made_parents();
+        return fx_errf(err, FX_EINPUT, "--out %s: cannot create the directory (%s)", dir, strerror(e));
+    }
+    char plots[1200];
+    snprintf(plots, sizeof plots, "%s/plots", od.work);
+    if (mkdir(plots, 0777) != 0) {
+        e = errno;
+        rmdir(od.work);
+        remove_made_parents();
+        return fx_errf(err, FX_EINPUT, "--out %s: cannot create plots/ (%s)", dir, strerror(e));
+    }
+    od.active = 1;
+    *work = od.work;
+    fx_err_alias(od.work, od.final);
     return FX_OK;
+}
+
+const char *fx_outdir_final(void) { return od.final; }
+
+void fx_outdir_abort(void)
+{
+    fx_err_alias(NULL, NULL);
+    if (!od.active) return;
+    rm_rf(od.work);
+    remove_made_parents();
+    od.active = 0;
+}
+
+/* Moves every entry of the work directory into dir (replacing same names). */
+static int merge_into(const char *dir, fx_err *err)
+{
+    DIR *dp = opendir(od.work);
+    if (!dp) return fx_errf(err, FX_EIO, "%s: cannot open (%s)", od.work, strerror(errno));
+    struct dirent *d;
+    int rc = FX_OK;
+    char from[1400], to[1400];
+    while (!rc && (d = readdir(dp))) {
+        if (!strcmp(d->d_name, ".") || !strcmp(d->d_name, "..")) continue;
+        snprintf(from, sizeof from, "%s/%s", od.work, d->d_name);
+        snprintf(to, sizeof to, "%s/%s", dir, d->d_name);
+        if (rm_rf(to) != 0 || rename(from, to) != 0)
+            rc = fx_errf(err, FX_EIO, "%s: cannot move into place (%s); the run is in %s/", to, strerror(errno), od.work);
+    }
+    closedir(dp);
+    if (!rc) rmdir(od.work);
+    return rc;
+}
+
+int fx_outdir_finish(fx_err *err)
+{
+    if (!od.active) return FX_OK;
+    const char *dir = od.final;
+    int rc = FX_OK;
+    /* absent or empty: one rename */
+    fx_err_alias(NULL, NULL); /* from here messages may name the sibling itself */
+    if (rename(od.work, dir) == 0) {
+        od.active = 0;
+        return FX_OK;
+    }
+    if (errno != ENOTEMPTY && errno != EEXIST)
+        return fx_errf(err, FX_EIO, "%s: cannot move the run into place (%s); it is in %s/", dir, strerror(errno), od.work);
+    if (is_run_dir(dir)) {
+        /* an earlier run: swap the two atomically, then remove the old one */
+        if (renameat2(AT_FDCWD, od.work, AT_FDCWD, dir, RENAME_EXCHANGE) == 0) {
+            if (rm_rf(od.work) != 0)
+                rc = fx_errf(err, FX_EIO, "%s: cannot remove the previous run (%s)", od.work, strerror(errno));
+        } else {
+            char old[1200];
+            snprintf(old, sizeof old, "%s.flexode-old.%ld", dir, (long)getpid());
+            if (rename(dir, old) != 0 || rename(od.work, dir) != 0)
+                rc = fx_errf(err, FX_EIO, "%s: cannot replace the previous run (%s); this one is in %s/", dir,
+                             strerror(errno), od.work);
+            else rm_rf(old);
+        }
+    } else {
+        /* files that are not a run's (e.g. flexode-sweep's cmd.sh, stdout.txt): kept */
+        rc = merge_into(dir, err);
+    }
+    if (!rc) od.active = 0;
+    return rc;
 }
 
 const char *fx_path(char *buf, size_t n, const char *dir, const char *name)

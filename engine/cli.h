@@ -44,9 +44,30 @@ typedef const char *const *(*fx_case_rows_fn)(int n);
  * --set in order. */
 int fx_cli_config(const fx_cli *cli, fx_config *cfg, fx_case_rows_fn rows, fx_err *err);
 
-/* Creates the output directory (and plots/), checking that it is writable.
- * FX_EINPUT naming --out on failure. Call only after all input is validated. */
-int fx_outdir_prepare(const char *dir, fx_err *err);
+/* A run never writes into --out directly. fx_outdir_prepare checks dir (absent,
+ * or a writable directory), creates its missing parents and a temporary
+ * sibling DIR.flexode-tmp.PID with plots/, sets *work to that sibling (write
+ * everything there) and installs the SIGINT/SIGTERM handlers (fx.h). FX_EINPUT
+ * naming --out on failure, with the parents it created removed again. Call
+ * only after all input is validated.
+ * fx_outdir_finish moves the run into place when it ends (finished, failed or
+ * interrupted): into an absent or empty dir by one rename; over an earlier run
+ * (a dir holding summary.json, run.cfg, mission.json or report.md) by an
+ * atomic exchange, the old run then removed, so old and new files never mix
+ * and a run killed before this point leaves the earlier one untouched; into a
+ * dir holding other files (flexode-sweep's cmd.sh, stdout.txt) entry by entry,
+ * those files kept. fx_outdir_abort removes the sibling (bad input found after
+ * prepare). */
+int fx_outdir_prepare(const char *dir, const char **work, fx_err *err);
+int fx_outdir_finish(fx_err *err);
+void fx_outdir_abort(void);
+/* The --out given to fx_outdir_prepare (trailing slashes removed). */
+const char *fx_outdir_final(void);
+
+/* A run may take at most this many steps (run.duration / run.dt). */
+#define FX_MAX_STEPS 2e9
+/* FX_EINPUT when run.duration / run.dt exceeds FX_MAX_STEPS (fx_cli_config calls it). */
+int fx_check_steps(const fx_config *cfg, fx_err *err);
 
 /* dir/name into buf. */
 const char *fx_path(char *buf, size_t n, const char *dir, const char *name);

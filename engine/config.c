@@ -2,11 +2,13 @@
 #include "config.h"
 
 #include <assert.h>
+#include <ctype.h>
 #include <errno.h>
 #include <libconfig.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 static int find(const fx_config *c, const char *key)
 {
@@ -35,6 +37,27 @@ static int parse_num(const char *s, double *out)
     return 0;
 }
 
+/* Physical bounds by unit, for the keys whose table gives none (min == max):
+ * a nonzero value must have lo <= |v| <= hi. They are far beyond anything the
+ * scenarios model (the ISS is 4.2e5 kg, GEO is 3.6e7 m up) and keep absurd
+ * finite values (1e308 kg, 1e-300 kg) from reaching ODE, whose normalisations
+ * and inertia checks fail on them. Dimensionless keys have their own bounds. */
+static const struct unit_bound { const char *unit; double lo, hi; } unit_bounds[] = {
+    {"kg", 1e-3, 1e8},       {"kg m^2", 1e-6, 1e12}, {"m", 1e-6, 1e9},     {"s", 1e-9, 1e9},
+    {"N", 1e-9, 1e8},        {"N/m", 1e-9, 1e12},    {"N s/m", 1e-9, 1e12}, {"N m^2", 1e-6, 1e12},
+    {"kg/m", 1e-9, 1e6},     {"kg/m^2", 1e-9, 1e6},  {"Pa", 1e-3, 1e13},   {"m/s", 1e-9, 1e6},
+    {"m/s^2", 1e-9, 1e5},    {"rad/s", 1e-12, 1e3},  {"1/s", 1e-9, 1e6},   {"1/s^2", 1e-12, 1e6},
+    {"m/N", 1e-9, 1e6},
+};
+
+static const struct unit_bound *unit_bound_of(const fx_param_def *d)
+{
+    if (d->min < d->max || !d->unit) return NULL;
+    for (size_t i = 0; i < sizeof unit_bounds / sizeof *unit_bounds; i++)
+        if (!strcmp(unit_bounds[i].unit, d->unit)) return &unit_bounds[i];
+    return NULL;
+}
+
 static int check_number(const fx_param_def *d, double v, const char *text, fx_err *err)
 {
     const char *u = d->unit && *d->unit ? d->unit : "";
@@ -49,6 +72,10 @@ static int check_number(const fx_param_def *d, double v, const char *text, fx_er
         return fx_errf(err, FX_EINPUT, "%s = %s: must be between %g and %g", d->key, text, d->min, d->max);
     if (d->type == FX_T_INT && v != floor(v))
         return fx_errf(err, FX_EINPUT, "%s = %s: must be an integer", d->key, text);
+    const struct unit_bound *b = unit_bound_of(d);
+    if (b && isfinite(v) && v != 0 && (fabs(v) < b->lo || fabs(v) > b->hi))
+        return fx_errf(err, FX_EINPUT, "%s = %s: out of physical range (|value| %g to %g %s, or 0)", d->key, text,
+                       b->lo, b->hi, u);
     return FX_OK;
 }
 
@@ -57,7 +84,8 @@ static int parse_value(const fx_param_def *d, const char *text, fx_value *out, f
     fx_value v;
     memset(&v, 0, sizeof v);
     if (d->type == FX_T_STRING) {
-        if (strlen(text) >= sizeof v.s) return fx_errf(err, FX_EINPUT, "%s = %s: too long", d->key, text);
+        if (strlen(text) >= sizeof v.s)
+            return fx_errf(err, FX_EINPUT, "%s = %s: too long (at most %zu characters)", d->key, text, sizeof v.s - 1);
         if (d->choices) {
             const char *p = d->choices;
             size_t len = strlen(text);
@@ -76,7 +104,9 @@ static int parse_value(const fx_param_def *d, const char *text, fx_value *out, f
     }
     int ncomp = d->type == FX_T_VEC3 ? 3 : 1;
     char buf[128];
-    if (strlen(text) >= sizeof buf) return fx_errf(err, FX_EINPUT, "%s = %.40s...: too long", d->key, text);
+    if (strlen(text) >= sizeof buf)
+        return fx_errf(err, FX_EINPUT, "%s = %.40s...: too long for %s (%zu characters)", d->key, text,
+                       ncomp == 3 ? "three numbers x,y,z" : d->type == FX_T_INT ? "an integer" : "a number", strlen(text));
     snprintf(buf, sizeof buf, "%s", text);
     char *save = NULL, *tok = strtok_r(buf, ",", &save);
     int k = 0;
@@ -132,7 +162,7 @@ int fx_config_assign(fx_config *c, const char *a, const char *origin, fx_err *er
     if (!eq || eq == a) return fx_errf(err, FX_EINPUT, "--set %s: expected key=value", a);
     char key[96];
     size_t n = (size_t)(eq - a);
-    if (n >= sizeof key) return fx_errf(err, FX_EINPUT, "--set %s: key too long", a);
+    if (n >= sizeof key) return fx_errf(err, FX_EINPUT, "--set %.60s...: key too long (%zu characters; no key has more than %zu)", a, n, sizeof key - 1);
     memcpy(key, a, n);
     key[n] = 0;
     return fx_config_set(c, key, eq + 1, origin, err);
@@ -142,10 +172,10 @@ int fx_config_assign(fx_config *c, const char *a, const char *origin, fx_err *er
 static int leaf_text(const config_setting_t *s, char *buf, size_t n)
 {
     switch (config_setting_type(s)) {
+    case CONFIG_TYPE_BOOL: return -1; /* no key is a boolean: true is not 1 */
     case CONFIG_TYPE_INT: snprintf(buf, n, "%d", config_setting_get_int(s)); return 0;
     case CONFIG_TYPE_INT64: snprintf(buf, n, "%lld", config_setting_get_int64(s)); return 0;
     case CONFIG_TYPE_FLOAT: snprintf(buf, n, "%.17g", config_setting_get_float(s)); return 0;
-    case CONFIG_TYPE_BOOL: snprintf(buf, n, "%d", config_setting_get_bool(s)); return 0;
     case CONFIG_TYPE_STRING: snprintf(buf, n, "%s", config_setting_get_string(s)); return 0;
     case CONFIG_TYPE_ARRAY:
     case CONFIG_TYPE_LIST: {
@@ -176,8 +206,26 @@ static int load_group(fx_config *c, const config_setting_t *g, const char *prefi
         }
         if (only && strcmp(key, only) != 0) continue;
         char text[256];
-        if (leaf_text(s, text, sizeof text))
-            return fx_errf(err, FX_EINPUT, "%s: %s (line %d): unsupported value", path, key, config_setting_source_line(s));
+        const fx_param_def *d = fx_config_def(c, key);
+        int line = config_setting_source_line(s), t = config_setting_type(s);
+        if (!d) return fx_errf(err, FX_EINPUT, "%s (line %d): %s: unknown key (see --help-keys)", path, line, key);
+        const char *want = d->type == FX_T_STRING ? "a string" : d->type == FX_T_VEC3 ? "a list of three numbers"
+                         : d->type == FX_T_INT ? "an integer" : "a number";
+        /* a string where a number belongs: only "inf" (how run.cfg writes it) */
+        int ok = d->type == FX_T_STRING ? t == CONFIG_TYPE_STRING
+               : d->type == FX_T_VEC3   ? t == CONFIG_TYPE_ARRAY || t == CONFIG_TYPE_LIST
+               : t == CONFIG_TYPE_INT || t == CONFIG_TYPE_INT64 || t == CONFIG_TYPE_FLOAT ||
+                     (t == CONFIG_TYPE_STRING && (d->flags & FX_P_INF) && !strcmp(config_setting_get_string(s), "inf"));
+        if (!ok || leaf_text(s, text, sizeof text)) {
+            const char *got = t == CONFIG_TYPE_BOOL ? (config_setting_get_bool(s) ? "true" : "false")
+                            : t == CONFIG_TYPE_STRING ? config_setting_get_string(s)
+                            : t == CONFIG_TYPE_GROUP ? "{...}" : t == CONFIG_TYPE_ARRAY || t == CONFIG_TYPE_LIST ? "[...]"
+                            : "a number";
+            const char *kind = t == CONFIG_TYPE_BOOL ? "a boolean" : t == CONFIG_TYPE_STRING ? "a string"
+                             : t == CONFIG_TYPE_ARRAY || t == CONFIG_TYPE_LIST ? "a list" : "a number";
+            return fx_errf(err, FX_EINPUT, "%s (line %d): %s = %s%s%s: %s where %s belongs", path, line, key,
+                           t == CONFIG_TYPE_STRING ? "\"" : "", got, t == CONFIG_TYPE_STRING ? "\"" : "", kind, want);
+        }
         if (!only && strcmp(key, "case") == 0) continue; /* applied first by the caller */
         int rc = fx_config_set(c, key, text, "config", err);
         if (rc) {
@@ -189,16 +237,57 @@ static int load_group(fx_config *c, const config_setting_t *g, const char *prefi
     return FX_OK;
 }
 
+/* libconfig says "duplicate setting name" without the name: find it on the
+ * line (the name given twice there, else the line's first name). */
+static void duplicate_name(const char *path, int line, char *out, size_t n)
+{
+    FILE *f = fopen(path, "r");
+    char buf[4096], names[32][96];
+    int nn = 0;
+    out[0] = 0;
+    for (int k = 1; f && fgets(buf, sizeof buf, f); k++) {
+        if (k != line) continue;
+        for (char *p = buf; *p && nn < 32;) {
+            if (!(isalpha((unsigned char)*p) || *p == '_') || (p > buf && (isalnum((unsigned char)p[-1]) || p[-1] == '"'))) { p++; continue; }
+            size_t len = strspn(p, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-*");
+            char *q = p + len;
+            while (*q == ' ' || *q == '\t') q++;
+            if (*q == '=' || *q == ':') {
+                size_t m = len < sizeof names[0] - 1 ? len : sizeof names[0] - 1;
+                memcpy(names[nn], p, m);
+                names[nn++][m] = 0;
+            }
+            p += len;
+        }
+        break;
+    }
+    if (f) fclose(f);
+    for (int i = 0; i < nn && !out[0]; i++)
+        for (int j = i + 1; j < nn; j++)
+            if (!strcmp(names[i], names[j])) { snprintf(out, n, "%.90s", names[i]); break; }
+    if (!out[0] && nn) snprintf(out, n, "%.90s", names[0]);
+}
+
 int fx_config_load(fx_config *c, const char *path, const char *only, fx_err *err)
 {
+    struct stat st;
+    if (stat(path, &st) != 0) return fx_errf(err, FX_EINPUT, "--config %s: cannot read the file (%s)", path, strerror(errno));
+    if (S_ISDIR(st.st_mode)) return fx_errf(err, FX_EINPUT, "--config %s: is a directory, not a file", path);
     config_t cf;
     config_init(&cf);
     int rc = FX_OK;
+    errno = 0;
     if (!config_read_file(&cf, path)) {
+        const char *why = config_error_text(&cf);
         if (config_error_type(&cf) == CONFIG_ERR_FILE_IO)
-            rc = fx_errf(err, FX_EINPUT, "--config %s: cannot read the file (%s)", path, strerror(errno ? errno : ENOENT));
-        else
-            rc = fx_errf(err, FX_EINPUT, "--config %s: line %d: %s", path, config_error_line(&cf), config_error_text(&cf));
+            rc = fx_errf(err, FX_EINPUT, "--config %s: cannot read the file (%s)", path, strerror(errno ? errno : EIO));
+        else if (why && strstr(why, "duplicate")) {
+            char name[96];
+            duplicate_name(path, config_error_line(&cf), name, sizeof name);
+            rc = fx_errf(err, FX_EINPUT, "--config %s: line %d: %s: duplicate key (each key may appear once)", path,
+                         config_error_line(&cf), name[0] ? name : "?");
+        } else
+            rc = fx_errf(err, FX_EINPUT, "--config %s: line %d: %s", path, config_error_line(&cf), why ? why : "syntax error");
     } else {
         rc = load_group(c, config_root_setting(&cf), "", path, only, err);
     }
@@ -285,7 +374,11 @@ void fx_config_print_keys(const fx_config *c, void *file)
     FILE *f = file;
     for (int i = 0; i < c->n; i++) {
         const fx_param_def *d = &c->defs[i];
-        fprintf(f, "  %-22s %-10s default %-14s %s%s%s%s\n", d->key, d->unit && *d->unit ? d->unit : "-", d->def,
-                d->help ? d->help : "", d->choices ? " [" : "", d->choices ? d->choices : "", d->choices ? "]" : "");
+        char range[64] = "";
+        const struct unit_bound *b = unit_bound_of(d);
+        if (d->min < d->max) snprintf(range, sizeof range, " [%g .. %g]", d->min, d->max);
+        else if (b) snprintf(range, sizeof range, " [|v| %g .. %g, or 0]", b->lo, b->hi);
+        fprintf(f, "  %-22s %-10s default %-14s %s%s%s%s%s\n", d->key, d->unit && *d->unit ? d->unit : "-", d->def,
+                d->help ? d->help : "", d->choices ? " [" : "", d->choices ? d->choices : "", d->choices ? "]" : "", range);
     }
 }

@@ -19,19 +19,34 @@ enum {
     FX_ENUMERIC = -1, /* the run went numerically wrong: exit 1 */
     FX_EINPUT = -2,   /* bad input (option, key, value, file): exit 2 */
     FX_EIO = -3,      /* could not write an output: exit 2 before the run, 1 during */
-    FX_ENOMEM = -4
+    FX_ENOMEM = -4,
+    FX_EINTR = -5     /* stopped by SIGINT/SIGTERM: exit 128 + the signal */
 };
 
 typedef struct fx_err {
     char msg[512];
 } fx_err;
 
-/* Fills e (if not NULL) with a printf-style message and returns code. */
+/* Fills e (if not NULL) with a printf-style message and returns code. The
+ * message is kept to one line: control characters are escaped (\n, \t, \xNN)
+ * and a message longer than the buffer loses its middle ("[... N bytes cut]"),
+ * so the reason at its end survives a 10 kB key or value. */
 int fx_errf(fx_err *e, int code, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
-/* Exit status for an error code: 0, 1 (numeric, I/O during a run) or 2 (input). */
+/* Messages name `to` where they would name `from` (the output directory's
+ * temporary sibling, engine/cli.c: messages name the --out the user gave). */
+void fx_err_alias(const char *from, const char *to);
+
+/* Exit status for an error code: 0, 1 (numeric, I/O during a run), 2 (input)
+ * or 128 + N (FX_EINTR: the signal N recorded by fx_signal_caught()). */
 int fx_exit_status(int code);
+
+/* SIGINT/SIGTERM: fx_signals_install() makes them set a flag (SA_RESTART)
+ * instead of killing the process; fx_signal_caught() is the signal number
+ * caught so far, 0 if none. The run loop stops at the next step. */
+void fx_signals_install(void);
+int fx_signal_caught(void);
 
 /* ---- 3-vectors as double[3]; rotation matrices row-major double[9] ---- */
 static inline void fx_v3_set(double o[3], double x, double y, double z) { o[0] = x; o[1] = y; o[2] = z; }

@@ -6,11 +6,13 @@
 
 int fx_csv_open(fx_csv *c, const char *path, const char *const *cols, int ncols, fx_err *err)
 {
+    snprintf(c->path, sizeof c->path, "%s", path);
     c->f = fopen(path, "w");
     if (!c->f) return fx_errf(err, FX_EIO, "%s: cannot write (%s)", path, strerror(errno));
     c->ncols = ncols;
     for (int i = 0; i < ncols; i++) fprintf(c->f, "%s%s", i ? "," : "", cols[i]);
     fputc('\n', c->f);
+    if (ferror(c->f)) return fx_errf(err, FX_EIO, "%s: write failed (%s)", path, strerror(errno));
     return FX_OK;
 }
 
@@ -18,39 +20,65 @@ int fx_csv_row(fx_csv *c, const double *v)
 {
     for (int i = 0; i < c->ncols; i++) fprintf(c->f, i ? ",%.10g" : "%.10g", v[i]);
     fputc('\n', c->f);
-    return fflush(c->f) == 0 ? FX_OK : FX_EIO;
+    return fflush(c->f) == 0 && !ferror(c->f) ? FX_OK : FX_EIO;
 }
 
-void fx_csv_close(fx_csv *c)
+/* fclose's result, and ferror's before it: errno from whichever failed. */
+static int close_checked(FILE *f, const char *path, fx_err *err)
 {
-    if (c->f) fclose(c->f);
+    errno = 0;
+    int bad = fflush(f) != 0 || ferror(f);
+    int e = errno;
+    if (fclose(f) != 0 && !bad) { bad = 1; e = errno; }
+    if (!bad) return FX_OK;
+    return fx_errf(err, FX_EIO, "%s: write failed (%s)", path, e ? strerror(e) : "I/O error");
+}
+
+int fx_csv_close(fx_csv *c, fx_err *err)
+{
+    int rc = c->f ? close_checked(c->f, c->path, err) : FX_OK;
     c->f = NULL;
+    return rc;
 }
 
 int fx_events_open(fx_events_file *ev, const char *path, fx_err *err)
 {
     ev->written = 0;
+    ev->failed = 0;
+    snprintf(ev->path, sizeof ev->path, "%s", path);
     ev->f = fopen(path, "w");
     if (!ev->f) return fx_errf(err, FX_EIO, "%s: cannot write (%s)", path, strerror(errno));
     fprintf(ev->f, "t,kind,detail\n");
+    if (ferror(ev->f)) return fx_errf(err, FX_EIO, "%s: write failed (%s)", path, strerror(errno));
     return FX_OK;
 }
 
-void fx_events_flush(fx_events_file *ev, const fx_world *w)
+int fx_events_flush(fx_events_file *ev, const fx_world *w, fx_err *err)
 {
-    if (!ev->f) return;
+    if (!ev->f) return FX_OK;
+    if (ev->failed) return fx_errf(err, FX_EIO, "%s: write failed earlier", ev->path);
+    if (ev->written == w->nevents) return FX_OK;
     for (; ev->written < w->nevents; ev->written++) {
         const fx_event *e = &w->events[ev->written];
         fprintf(ev->f, "%.6f,%s,%s\n", e->t, e->kind, e->detail);
     }
-    fflush(ev->f);
+    errno = 0;
+    if (fflush(ev->f) != 0 || ferror(ev->f)) {
+        ev->failed = 1;
+        return fx_errf(err, FX_EIO, "%s: write failed (%s)", ev->path, errno ? strerror(errno) : "I/O error");
+    }
+    return FX_OK;
 }
 
-void fx_events_close(fx_events_file *ev, const fx_world *w)
+int fx_events_close(fx_events_file *ev, const fx_world *w, fx_err *err)
 {
-    if (w) fx_events_flush(ev, w);
-    if (ev->f) fclose(ev->f);
+    int rc = w ? fx_events_flush(ev, w, err) : FX_OK;
+    if (ev->f) {
+        int rc2 = close_checked(ev->f, ev->path, rc ? NULL : err);
+        if (!rc) rc = rc2;
+    }
     ev->f = NULL;
+    return rc;
 }
 
 void fx_json_num(cJSON *o, const char *key, double v)
@@ -91,7 +119,7 @@ int fx_summary_write(cJSON *s, const char *path, fx_err *err)
     if (!f) rc = fx_errf(err, FX_EIO, "%s: cannot write (%s)", path, strerror(errno));
     else {
         fprintf(f, "%s\n", txt);
-        if (fclose(f)) rc = fx_errf(err, FX_EIO, "%s: write failed (%s)", path, strerror(errno));
+        rc = close_checked(f, path, err);
     }
     cJSON_free(txt);
     return rc;

@@ -14,28 +14,36 @@
 typedef struct fx_csv {
     FILE *f;
     int ncols;
+    char path[1100]; /* for messages */
 } fx_csv;
 
 int fx_csv_open(fx_csv *c, const char *path, const char *const *cols, int ncols, fx_err *err);
+/* FX_EIO when the row could not be written (errno says why; c->path names the file). */
 int fx_csv_row(fx_csv *c, const double *vals);
-void fx_csv_close(fx_csv *c);
+/* Closes; FX_EIO naming the file and the system's reason when anything written
+ * since the open was lost (a full disk shows at the flush or the close). */
+int fx_csv_close(fx_csv *c, fx_err *err);
 
 /* events.csv: header t,kind,detail; fx_events_flush writes the events added
  * since the last call. */
 typedef struct fx_events_file {
     FILE *f;
     int written;
+    int failed;      /* a write failed: FX_EIO from here on */
+    char path[1100];
 } fx_events_file;
 
 int fx_events_open(fx_events_file *ev, const char *path, fx_err *err);
-void fx_events_flush(fx_events_file *ev, const fx_world *w);
-void fx_events_close(fx_events_file *ev, const fx_world *w);
+/* FX_EIO naming the file and errno when the events could not be written. */
+int fx_events_flush(fx_events_file *ev, const fx_world *w, fx_err *err);
+int fx_events_close(fx_events_file *ev, const fx_world *w, fx_err *err);
 
 /* A summary object with "scenario", "version" and "parameters" (every key in
  * force, typed); the scenario adds its results. */
 cJSON *fx_summary_new(const char *scenario, const fx_config *cfg);
 /* Adds a number, or null when v is not finite. */
 void fx_json_num(cJSON *o, const char *key, double v);
+/* FX_EIO naming the file and errno when it could not be written whole. */
 int fx_summary_write(cJSON *s, const char *path, fx_err *err);
 
 #endif

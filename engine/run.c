@@ -38,15 +38,53 @@ static void progress(fx_run *r, double t0, int final)
     fflush(stderr);
 }
 
-/* The energy audit at a sample: E and W for the watchdog and the recorders. */
+const char *fx_run_status(int rc)
+{
+    return rc == FX_OK ? "ok" : rc == FX_EINTR ? "interrupted" : "failed";
+}
+
+static int finite3(const dReal *v) { return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]); }
+
+int fx_run_check_finite(const fx_world *w, fx_err *err)
+{
+    for (int i = 0; i < w->nbodies; i++) {
+        const fx_body *b = w->bodies[i];
+        const char *ch = !finite3(dBodyGetPosition(b->id)) ? "position" : !finite3(dBodyGetLinearVel(b->id)) ? "velocity"
+                       : !finite3(dBodyGetAngularVel(b->id)) ? "angular velocity" : !isfinite(fx_body_energy(b)) ? "kinetic energy"
+                       : NULL;
+        if (ch) return fx_errf(err, FX_ENUMERIC, "step %ld (t = %.6g s): body %s: %s is not finite", w->steps, w->t, b->name, ch);
+    }
+    for (int i = 0; i < w->nelems; i++) {
+        const fx_elem *e = w->elems[i];
+        if (!isfinite(e->ops->energy(e)))
+            return fx_errf(err, FX_ENUMERIC, "step %ld (t = %.6g s): element %s: energy is not finite", w->steps, w->t, e->name);
+        if (e->ops->momentum) {
+            double p[3];
+            e->ops->momentum(e, p);
+            if (!(isfinite(p[0]) && isfinite(p[1]) && isfinite(p[2])))
+                return fx_errf(err, FX_ENUMERIC, "step %ld (t = %.6g s): element %s: momentum is not finite", w->steps, w->t, e->name);
+        }
+    }
+    for (int i = 0; i < w->nthrusters; i++)
+        if (!isfinite(w->thrusters[i]->work))
+            return fx_errf(err, FX_ENUMERIC, "step %ld (t = %.6g s): thruster %s: work is not finite", w->steps, w->t,
+                           w->thrusters[i]->name);
+    return FX_OK;
+}
+
+/* The energy audit at a sample: E and W for the watchdog and the recorders.
+ * Anything not finite stops the run, naming the body or element, before a
+ * recorder writes it. */
 static int audit(fx_run *r)
 {
     r->energy = fx_world_energy(r->w);
     r->work = fx_run_thrust_work(r->w);
-    if (!(r->blowup > 0)) return FX_OK;
     double E = r->energy, W = r->work;
-    if (!isfinite(E))
-        return fx_errf(&r->err, FX_ENUMERIC, "step %ld (t = %.6g s): energy is not finite", r->w->steps, r->w->t);
+    if (!isfinite(E) || !isfinite(W)) {
+        int rc = fx_run_check_finite(r->w, &r->err);
+        return rc ? rc : fx_errf(&r->err, FX_ENUMERIC, "step %ld (t = %.6g s): energy is not finite", r->w->steps, r->w->t);
+    }
+    if (!(r->blowup > 0)) return FX_OK;
     if (E - W - r->e0 > r->blowup * (fabs(r->e0) + fabs(W) + 1.0))
         return fx_errf(&r->err, FX_ENUMERIC,
                        "step %ld (t = %.6g s): energy blow-up, E - W = %.6g J from E0 = %.6g J (step too large?)",
@@ -57,7 +95,9 @@ static int audit(fx_run *r)
 int fx_run_loop(fx_run *r)
 {
     fx_world *w = r->w;
-    long nsteps = (long)(r->duration / w->h + 0.5);
+    double nd = r->duration / w->h + 0.5;
+    if (!(nd < 9e18)) return fx_errf(&r->err, FX_EINPUT, "run.duration = %g: too many steps of %g s", r->duration, w->h);
+    long nsteps = (long)nd;
     long ns = every(r->sample_dt, w->h), nf = every(r->frame_dt, w->h);
     double t0 = fx_wall_now(), next_progress = t0 + 1.0;
     int rc = FX_OK;
@@ -71,6 +111,11 @@ int fx_run_loop(fx_run *r)
         }
         if (nf && k % nf == 0 && r->frame && (rc = r->frame(r, r->data))) break;
         if (k >= nsteps || (r->stop && r->stop(r, r->data))) break;
+        if (fx_signal_caught()) { /* SIGINT/SIGTERM: stop here, the caller writes everything */
+            rc = fx_errf(&r->err, FX_EINTR, "interrupted by signal %d at t = %.6g s (step %ld)", fx_signal_caught(),
+                         w->t, w->steps);
+            break;
+        }
         if ((rc = fx_world_step(w))) {
             r->err = w->err;
             break;

@@ -31,9 +31,17 @@ typedef struct fx_run {
 /* Total work done by the world's thrusters so far, J. */
 double fx_run_thrust_work(const fx_world *w);
 
-/* Runs; returns 0, FX_ENUMERIC (r->err says where) or the callbacks' code. */
+/* Runs; returns 0, FX_ENUMERIC (r->err says where: a NaN or inf in a body's
+ * state or an element's energy or momentum names that body or element),
+ * FX_EINTR (SIGINT/SIGTERM caught, see fx_signals_install: the loop stopped
+ * at the next step; w->t is the time reached) or the callbacks' code. */
 int fx_run_loop(fx_run *r);
 
 double fx_wall_now(void);
+
+/* "ok", "interrupted" (FX_EINTR) or "failed": summary.json's status. */
+const char *fx_run_status(int rc);
+/* FX_ENUMERIC naming the first body, element or thruster whose state is not finite. */
+int fx_run_check_finite(const fx_world *w, fx_err *err);
 
 #endif

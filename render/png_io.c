@@ -8,19 +8,27 @@
 
 #include "png_io.h"
 
+/* libpng's error pointer: the file and the errno of the failed write. */
+typedef struct png_ctx {
+    fx_err *err;
+    const char *path;
+} png_ctx;
+
 static void png_fail(png_structp png, png_const_charp msg)
 {
-    fx_err *err = png_get_error_ptr(png);
-    fx_errf(err, FX_EIO, "libpng: %s", msg);
+    int e = errno; /* a short fwrite (full disk) leaves the reason here */
+    png_ctx *c = png_get_error_ptr(png);
+    if (e) fx_errf(c->err, FX_EIO, "%s: write failed (%s; libpng: %s)", c->path, strerror(e), msg);
+    else fx_errf(c->err, FX_EIO, "%s: libpng: %s", c->path, msg);
     png_longjmp(png, 1);
 }
 
 static void png_warn(png_structp png, png_const_charp msg) { (void)png; (void)msg; }
 
 /* The libpng part; setjmp lives here, with nothing after it that needs volatile. */
-static int encode(FILE *fp, const unsigned char *rgba, int w, int h, int level, int filter, fx_err *err)
+static int encode(FILE *fp, png_ctx *ctx, const unsigned char *rgba, int w, int h, int level, int filter, fx_err *err)
 {
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, err, png_fail, png_warn);
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, ctx, png_fail, png_warn);
     png_infop info = png ? png_create_info_struct(png) : NULL;
     if (!info) {
         png_destroy_write_struct(&png, NULL);
@@ -50,8 +58,11 @@ int fx_png_write(const char *path, const unsigned char *rgba, int w, int h, int 
         return fx_errf(err, FX_EIO, "%s: path too long", path);
     FILE *fp = fopen(tmp, "wb");
     if (!fp) return fx_errf(err, FX_EIO, "%s: cannot write (%s)", tmp, strerror(errno));
-    int rc = encode(fp, rgba, w, h, level, filter, err);
-    if (fclose(fp) != 0 && rc == FX_OK) rc = fx_errf(err, FX_EIO, "%s: write failed (%s)", tmp, strerror(errno));
+    png_ctx ctx = {err, path};
+    errno = 0;
+    int rc = encode(fp, &ctx, rgba, w, h, level, filter, err);
+    if (rc == FX_OK && (fflush(fp) != 0 || ferror(fp))) rc = fx_errf(err, FX_EIO, "%s: write failed (%s)", path, strerror(errno ? errno : EIO));
+    if (fclose(fp) != 0 && rc == FX_OK) rc = fx_errf(err, FX_EIO, "%s: write failed (%s)", path, strerror(errno));
     if (rc == FX_OK && rename(tmp, path) != 0) rc = fx_errf(err, FX_EIO, "%s: cannot rename into place (%s)", path, strerror(errno));
     if (rc != FX_OK) remove(tmp);
     return rc;

@@ -1,6 +1,7 @@
 /* scenarios/series.c — sampled columns, streamed and kept. */
 #include "series.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,8 +16,17 @@ int fx_series_open(fx_series *s, const char *path, const char *const *names, int
     return fx_csv_open(&s->csv, path, names, ncols, err);
 }
 
+void fx_series_allow_nan(fx_series *s, int col)
+{
+    if (col >= 0 && col < s->ncols) s->nan_ok[col] = 1;
+}
+
 int fx_series_add(fx_series *s, const double *row, fx_err *err)
 {
+    for (int c = 0; c < s->ncols; c++)
+        if (!isfinite(row[c]) && !(isnan(row[c]) && s->nan_ok[c]))
+            return fx_errf(err, FX_ENUMERIC, "t = %.6g s: timeseries.csv column %s is %s", row[0], s->names[c],
+                           isnan(row[c]) ? "NaN" : row[c] > 0 ? "inf" : "-inf");
     if (s->nrows == s->cap) {
         int nc = s->cap ? 2 * s->cap : 1024;
         double *p = realloc(s->data, (size_t)nc * s->ncols * sizeof *p);
@@ -26,7 +36,9 @@ int fx_series_add(fx_series *s, const double *row, fx_err *err)
     }
     memcpy(s->data + (size_t)s->nrows * s->ncols, row, (size_t)s->ncols * sizeof *row);
     s->nrows++;
-    if (fx_csv_row(&s->csv, row)) return fx_errf(err, FX_EIO, "timeseries.csv: write failed");
+    errno = 0;
+    if (fx_csv_row(&s->csv, row))
+        return fx_errf(err, FX_EIO, "%s: write failed (%s)", s->csv.path, errno ? strerror(errno) : "I/O error");
     return FX_OK;
 }
 
@@ -45,11 +57,12 @@ double *fx_series_get(const fx_series *s, int col)
     return v;
 }
 
-void fx_series_close(fx_series *s)
+int fx_series_close(fx_series *s, fx_err *err)
 {
-    fx_csv_close(&s->csv);
+    int rc = fx_csv_close(&s->csv, err);
     free(s->data);
     s->data = NULL;
+    return rc;
 }
 
 void fx_series_plot(fx_plot *p, int idx, const fx_series *s, const char *name, const char *label, int color,

@@ -14,15 +14,21 @@ typedef struct fx_series {
     double *data;  /* row-major, nrows x ncols */
     int nrows, cap;
     fx_csv csv;
+    unsigned char nan_ok[FX_SERIES_MAX_COLS]; /* NaN is a value here (a broken-off panel's q) */
 } fx_series;
 
 /* Names must outlive the series (string literals or a caller's buffer). */
 int fx_series_open(fx_series *s, const char *csv_path, const char *const *names, int ncols, fx_err *err);
+/* Keeps and writes a row. FX_ENUMERIC naming the column when a value is NaN
+ * (unless fx_series_allow_nan) or infinite: nothing not finite is written.
+ * FX_EIO naming the file and the system's reason when the write fails. */
 int fx_series_add(fx_series *s, const double *row, fx_err *err);
+void fx_series_allow_nan(fx_series *s, int col);
 /* Column c copied into a new array (caller frees); -1 if no such name. */
 int fx_series_col(const fx_series *s, const char *name);
 double *fx_series_get(const fx_series *s, int col);
-void fx_series_close(fx_series *s);
+/* Closes the CSV (FX_EIO naming it when a write was lost) and frees the rows. */
+int fx_series_close(fx_series *s, fx_err *err);
 
 /* Plots column `name` against t (column 0) on panel idx; nothing if absent. */
 void fx_series_plot(fx_plot *p, int idx, const fx_series *s, const char *name, const char *label, int color,

@@ -74,7 +74,7 @@ static int setup(app *a, int argc, char **argv, fx_err *err)
     if ((rc = fx_tow_build(&a->tow, &a->cfg, err))) return rc;
     if (a->cli.frames && (rc = fx_frames_check(&a->cfg, &a->cli, a->tow.w, err))) return rc;
     /* everything is valid: only now touch the output directory */
-    if ((rc = fx_outdir_prepare(a->cli.out, err))) return rc;
+    if ((rc = fx_outdir_prepare(a->cli.out, &a->cli.out, err))) return rc;
     if (a->cli.frames && !(a->frames = fx_frames_open(a->cli.out, &a->cli, &a->cfg, err))) return FX_EINPUT;
     return fx_tow_out_open(&a->out, &a->tow, &a->cfg, a->cli.out, err);
 }
@@ -88,6 +88,7 @@ int main(int argc, char **argv)
     if (rc == 1) { dCloseODE(); return 0; } /* --help, --version */
     if (rc) {
         fprintf(stderr, "flexode-tow: %s\n", err.msg);
+        fx_outdir_abort();
         dCloseODE();
         return fx_exit_status(rc);
     }
@@ -104,13 +105,21 @@ int main(int argc, char **argv)
         .data = &a,
     };
     int run_rc = fx_run_loop(&run);
+    /* the frame writer drains first: its error is the run's if the run was ok */
+    if (a.frames && (rc = fx_frames_close(a.frames, a.cli.video, a.cli.quiet, &err)) && !run_rc) {
+        run_rc = rc;
+        run.err = err;
+    }
     if (run_rc) fprintf(stderr, "flexode-tow: %s\n", run.err.msg);
     rc = fx_tow_out_close(&a.out, &run, run_rc, &err);
-    if (rc) fprintf(stderr, "flexode-tow: %s\n", err.msg);
-    if (a.frames && fx_frames_close(a.frames, a.cli.video, a.cli.quiet, &err)) fprintf(stderr, "flexode-tow: %s\n", err.msg);
-    if (!a.cli.quiet && !run_rc) fprintf(stderr, "flexode-tow: wrote %s/ (plots in %s/plots/)\n", a.cli.out, a.cli.out);
+    if (rc && rc != run_rc) fprintf(stderr, "flexode-tow: %s\n", err.msg);
+    if (fx_outdir_finish(&err)) {
+        fprintf(stderr, "flexode-tow: %s\n", err.msg);
+        if (!rc) rc = FX_EIO;
+    }
+    if (!a.cli.quiet && !rc) fprintf(stderr, "flexode-tow: wrote %s/ (plots in %s/plots/)\n", fx_outdir_final(), fx_outdir_final());
     fx_tow_free(&a.tow);
     fx_config_free(&a.cfg);
     dCloseODE();
-    return run_rc ? 1 : rc ? 1 : 0;
+    return rc == FX_EINTR ? fx_exit_status(rc) : rc ? 1 : 0;
 }

@@ -38,6 +38,7 @@ int fx_tow_out_open(fx_tow_out *o, const fx_tow *tow, const fx_config *cfg, cons
     names[n++] = "midspan";
     for (int i = 0; i < NTAIL; i++) names[n++] = tail_cols[i];
     if ((rc = fx_series_open(&o->ts, fx_path(path, sizeof path, dir, "timeseries.csv"), names, n, err))) return rc;
+    for (int c = NFIXED; c < NFIXED + k; c++) fx_series_allow_nan(&o->ts, c); /* a broken panel's q and tip */
     return fx_events_open(&o->ev, fx_path(path, sizeof path, dir, "events.csv"), err);
 }
 
@@ -75,8 +76,8 @@ int fx_tow_out_sample(fx_tow_out *o, fx_run *r)
     if (th->tension_b > o->tension_max) o->tension_max = th->tension_b;
     fx_err err;
     int rc = fx_series_add(&o->ts, row, &err);
+    if (!rc) rc = fx_events_flush(&o->ev, r->w, &err);
     if (rc) r->err = err;
-    fx_events_flush(&o->ev, r->w);
     return rc;
 }
 
@@ -187,7 +188,7 @@ static cJSON *summary(const fx_tow_out *o, const fx_run *r, int run_rc)
 {
     const fx_tow *tow = o->tow;
     cJSON *s = fx_summary_new("tow", o->cfg);
-    cJSON_AddStringToObject(s, "status", run_rc ? "failed" : "ok");
+    cJSON_AddStringToObject(s, "status", fx_run_status(run_rc));
     if (run_rc) cJSON_AddStringToObject(s, "error", r->err.msg);
     cJSON *br = cJSON_AddArrayToObject(s, "panel_break_t");
     cJSON *mx = cJSON_AddArrayToObject(s, "max_abs_tip");
@@ -211,15 +212,23 @@ static cJSON *summary(const fx_tow_out *o, const fx_run *r, int run_rc)
     return s;
 }
 
-int fx_tow_out_close(fx_tow_out *o, const fx_run *r, int run_rc, fx_err *err)
+int fx_tow_out_close(fx_tow_out *o, fx_run *r, int run_rc, fx_err *err)
 {
-    fx_events_close(&o->ev, r->w);
-    fx_csv_close(&o->ts.csv);
+    /* every other output first, so the summary's status covers them all */
+    fx_err e;
+    int rc = fx_events_close(&o->ev, r->w, &e);
+    if (!rc) rc = fx_csv_close(&o->ts.csv, &e);
+    if (!rc) rc = plots(o, r->e0, &e);
+    if (rc && !run_rc) {
+        run_rc = rc;
+        r->err = e;
+    }
     char path[1200];
     cJSON *s = summary(o, r, run_rc);
-    int rc = fx_summary_write(s, fx_path(path, sizeof path, o->dir, "summary.json"), err);
+    int src = fx_summary_write(s, fx_path(path, sizeof path, o->dir, "summary.json"), err);
     cJSON_Delete(s);
-    if (!rc) rc = plots(o, r->e0, err);
-    fx_series_close(&o->ts);
-    return rc;
+    fx_series_close(&o->ts, NULL);
+    if (src) return src;
+    if (rc) *err = e;
+    return run_rc;
 }

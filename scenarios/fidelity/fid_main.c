@@ -60,13 +60,13 @@ static int configure(fx_cli *cli, fid_keys *keys, fx_config *cfg, int argc, char
     return fx_cli_config(cli, cfg, fx_tow_case_rows, err);
 }
 
-static int prepare_out(const char *dir, fx_err *err)
+static int prepare_out(const char **dir, fx_err *err)
 {
     char path[1200];
-    int rc = fx_outdir_prepare(dir, err);
+    int rc = fx_outdir_prepare(*dir, dir, err);
     if (rc) return rc;
-    snprintf(path, sizeof path, "%s/runs", dir);
-    if (mkdir(path, 0777) && errno != EEXIST) return fx_errf(err, FX_EINPUT, "--out %s: cannot create runs/ (%s)", dir, strerror(errno));
+    snprintf(path, sizeof path, "%s/runs", *dir);
+    if (mkdir(path, 0777) && errno != EEXIST) return fx_errf(err, FX_EINPUT, "--out %s: cannot create runs/ (%s)", *dir, strerror(errno));
     return FX_OK;
 }
 
@@ -135,9 +135,11 @@ int main(int argc, char **argv)
     if (rc == 1) { fx_config_free(&cfg); dCloseODE(); return 0; }
     if (!rc) rc = study(&st, &cfg, cli.out, &err);
     st.cli = &cli;
-    if (!rc) rc = prepare_out(cli.out, &err);
+    if (!rc) rc = prepare_out(&cli.out, &err);
+    st.dir = cli.out;
     if (rc) {
         fprintf(stderr, "flexode-fidelity: %s\n", err.msg);
+        fx_outdir_abort();
         fx_config_free(&cfg);
         dCloseODE();
         return fx_exit_status(rc);
@@ -149,8 +151,13 @@ int main(int argc, char **argv)
     if (failed && !cli.quiet) fprintf(stderr, "flexode-fidelity: %d model run(s) failed (see report.md)\n", failed);
     rc = fid_report(&st, &err);
     if (rc) fprintf(stderr, "flexode-fidelity: %s\n", err.msg);
-    else if (!cli.quiet) fprintf(stderr, "flexode-fidelity: wrote %s/report.md in %.1f s\n", cli.out, st.wall_total);
+    if (fx_outdir_finish(&err)) {
+        fprintf(stderr, "flexode-fidelity: %s\n", err.msg);
+        if (!rc) rc = FX_EIO;
+    }
+    if (!rc && !cli.quiet) fprintf(stderr, "flexode-fidelity: wrote %s/report.md in %.1f s\n", fx_outdir_final(), st.wall_total);
     fx_config_free(&cfg);
     dCloseODE();
-    return rc ? fx_exit_status(rc) : failed ? 1 : 0;
+    if (fx_signal_caught()) return fx_exit_status(FX_EINTR);
+    return rc ? (rc == FX_EINPUT ? 1 : fx_exit_status(rc)) : failed ? 1 : 0;
 }

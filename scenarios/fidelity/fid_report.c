@@ -3,6 +3,7 @@
  * probe point's spectrum, tension RMS difference from the finest lumped
  * chain), cost; report.md, CSV tables, plots, summary.json, run.cfg. Only the
  * cost columns (wall time) differ between two runs of the same input. */
+#include <errno.h>
 #include "fid.h"
 
 #include <stdio.h>
@@ -343,6 +344,7 @@ static void write_tables(const fid_study *st, const analysis *a, FILE *md)
         fprintf(md, "| %s | %s | %d | %.3f | %.0f | %.0f |\n", st->m[i].label, scheme_name(r, &st->m[i]), r->substeps, r->wall_s, sps, rtf);
         if (k) fprintf(k, "%s,%s,%d,%.6g,%.0f,%.6g,%.6g\n", st->m[i].label, scheme_name(r, &st->m[i]), r->substeps, r->wall_s, r->steps, sps, rtf);
     }
+    /* a lost table shows in report.md's own check (same disk) */
     if (v) fclose(v);
     if (c) fclose(c);
     if (k) fclose(k);
@@ -353,7 +355,7 @@ static int write_md(const fid_study *st, const analysis *a, const char *sentence
     char path[1200];
     snprintf(path, sizeof path, "%s/report.md", st->dir);
     FILE *md = fopen(path, "w");
-    if (!md) return fx_errf(err, FX_EIO, "%s: cannot write", path);
+    if (!md) return fx_errf(err, FX_EIO, "%s: cannot write (%s)", path, strerror(errno));
     const fx_config *c = st->cfg;
     if (st->workload == FID_FREE)
         fprintf(md, "# Tether fidelity: the free tether (issue 3 workload)\n\n%.0f s, h = %g s, ct = %g N/m, rho = %g kg/m, bow %g m.\n",
@@ -367,8 +369,10 @@ static int write_md(const fid_study *st, const analysis *a, const char *sentence
     fprintf(md, "\n## Figures\n\n![tension](plots/tension.png)\n![mid-span](plots/midspan.png)\n![spectra](plots/spectra.png)\n"
                 "![convergence](plots/convergence.png)\n![cost](plots/cost.png)\n");
     fprintf(md, "\nReproduce: `flexode-fidelity --config run.cfg`. Time series: runs/<model>.csv; events: runs/<model>_events.csv.\n");
-    fclose(md);
-    return FX_OK;
+    int bad = fflush(md) != 0 || ferror(md);
+    int e = errno;
+    if (fclose(md) != 0 && !bad) { bad = 1; e = errno; }
+    return bad ? fx_errf(err, FX_EIO, "%s: write failed (%s)", path, strerror(e)) : FX_OK;
 }
 
 static int write_summary(const fid_study *st, const analysis *a, const char *sentence, fx_err *err)

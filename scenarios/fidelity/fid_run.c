@@ -281,8 +281,9 @@ static int sample(fx_run *r, void *data)
     row[FC_LENGTH] = t->length;
     row[FC_NSLACK] = t->nslack;
     if (t->tension_b > u->res.tension_max) u->res.tension_max = t->tension_b;
-    fx_events_flush(&u->ev, r->w);
-    return fx_csv_row(&u->csv, row) ? fx_errf(&r->err, FX_EIO, "runs CSV: write failed") : FX_OK;
+    if (fx_events_flush(&u->ev, r->w, &r->err)) return FX_EIO;
+    errno = 0;
+    return fx_csv_row(&u->csv, row) ? fx_errf(&r->err, FX_EIO, "%s: write failed (%s)", u->csv.path, errno ? strerror(errno) : "I/O error") : FX_OK;
 }
 
 static void write_res(const char *path, const fid_result *r)
@@ -357,8 +358,9 @@ int fid_run_model(fx_config *cfg, int workload, const fid_model *m, const char *
     }
     u.res.pluck_f[0] = u.res.pluck_f[1] = u.res.pluck_f[2] = NAN;
     if (strcmp(m->model, "spring")) fid_pluck(cfg, m, u.res.pluck_f);
-    if (u.ev.f) fx_events_close(&u.ev, u.sc.tow.w);
-    if (u.csv.f) fx_csv_close(&u.csv);
+    if (u.ev.f && fx_events_close(&u.ev, u.sc.tow.w, &err) && !rc) { snprintf(u.res.error, sizeof u.res.error, "%s", err.msg); rc = FX_EIO; }
+    if (u.csv.f && fx_csv_close(&u.csv, &err) && !rc) { snprintf(u.res.error, sizeof u.res.error, "%s", err.msg); rc = FX_EIO; }
+    if (rc) u.res.ok = 0;
     snprintf(path, sizeof path, "%s/runs/%s.res", dir, m->label);
     write_res(path, &u.res);
     if (u.sc.tow.w) fid_scene_free(&u.sc);

@@ -248,11 +248,14 @@ int main(int argc, char **argv)
         rc = load(cfg, &p, &err);
     }
     if (!rc) rc = fx_mission_run(&p, legs, &err);
-    if (!rc) rc = fx_outdir_prepare(out, &err);
+    int prepared = 0;
+    if (!rc && !(rc = fx_outdir_prepare(out, &out, &err))) prepared = 1;
     if (!rc) rc = write_out(out, &p, legs, &err);
+    if (!rc) rc = fx_outdir_finish(&err);
     if (rc) {
         fprintf(stderr, "flexode-mission: %s\n", err.msg);
-        return fx_exit_status(rc) == 1 ? 2 : fx_exit_status(rc);
+        if (prepared) fx_outdir_abort();
+        return prepared ? 1 : fx_exit_status(rc) == 1 ? 2 : fx_exit_status(rc);
     }
     if (!quiet) table(stdout, &p, legs);
     return 0;

@@ -75,7 +75,7 @@ static int setup(app *a, int argc, char **argv, fx_err *err)
     if ((rc = fx_cli_config(&a->cli, &a->cfg, NULL, err))) return rc;
     if ((rc = fx_sw_build(&a->sw, &a->cfg, err))) return rc;
     if (a->cli.frames && (rc = fx_frames_check(&a->cfg, &a->cli, a->sw.w, err))) return rc;
-    if ((rc = fx_outdir_prepare(a->cli.out, err))) return rc;
+    if ((rc = fx_outdir_prepare(a->cli.out, &a->cli.out, err))) return rc;
     if (a->cli.frames && !(a->frames = fx_frames_open(a->cli.out, &a->cli, &a->cfg, err))) return FX_EINPUT;
     return fx_sw_out_open(&a->out, &a->sw, a->cli.out, err);
 }
@@ -84,7 +84,7 @@ static void report(const app *a)
 {
     const fx_sweeper *s = &a->sw;
     fprintf(stderr, "flexode-sweeper: %s; dv %.3f m/s of %.3f, perigee %.1f -> %.1f km; wrote %s/\n", s->c.verdict,
-            s->c.dv_sensed, s->cp.dv_target, s->perigee0 / 1e3, fx_sw_perigee(s) / 1e3, a->cli.out);
+            s->c.dv_sensed, s->cp.dv_target, s->perigee0 / 1e3, fx_sw_perigee(s) / 1e3, fx_outdir_final());
 }
 
 int main(int argc, char **argv)
@@ -96,6 +96,7 @@ int main(int argc, char **argv)
     if (rc == 1) { dCloseODE(); return 0; }
     if (rc) {
         fprintf(stderr, "flexode-sweeper: %s\n", err.msg);
+        fx_outdir_abort();
         if (a.sw.w) fx_sw_free(&a.sw);
         fx_config_free(&a.cfg);
         dCloseODE();
@@ -115,13 +116,21 @@ int main(int argc, char **argv)
         .data = &a,
     };
     int run_rc = fx_run_loop(&run);
+    /* the frame writer drains first: its error is the run's if the run was ok */
+    if (a.frames && (rc = fx_frames_close(a.frames, a.cli.video, a.cli.quiet, &err)) && !run_rc) {
+        run_rc = rc;
+        run.err = err;
+    }
     if (run_rc) fprintf(stderr, "flexode-sweeper: %s\n", run.err.msg);
     rc = fx_sw_out_close(&a.out, &run, run_rc, &err);
-    if (rc) fprintf(stderr, "flexode-sweeper: %s\n", err.msg);
-    if (a.frames && fx_frames_close(a.frames, a.cli.video, a.cli.quiet, &err)) fprintf(stderr, "flexode-sweeper: %s\n", err.msg);
-    if (!a.cli.quiet && !run_rc) report(&a);
+    if (rc && rc != run_rc) fprintf(stderr, "flexode-sweeper: %s\n", err.msg);
+    if (fx_outdir_finish(&err)) {
+        fprintf(stderr, "flexode-sweeper: %s\n", err.msg);
+        if (!rc) rc = FX_EIO;
+    }
+    if (!a.cli.quiet && !rc) report(&a);
     fx_sw_free(&a.sw);
     fx_config_free(&a.cfg);
     dCloseODE();
-    return run_rc ? 1 : rc ? 1 : 0;
+    return rc == FX_EINTR ? fx_exit_status(rc) : rc ? 1 : 0;
 }

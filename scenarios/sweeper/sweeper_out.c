@@ -71,8 +71,8 @@ int fx_sw_out_sample(fx_sw_out *o, fx_run *r)
     for (int k = 0; k < 3; k++) row[n++] = p[k];
     fx_err err;
     int rc = fx_series_add(&o->ts, row, &err);
+    if (!rc) rc = fx_events_flush(&o->ev, r->w, &err);
     if (rc) r->err = err;
-    fx_events_flush(&o->ev, r->w);
     return rc;
 }
 
@@ -103,7 +103,7 @@ static void add_phases(cJSON *o, const fx_sweeper *s)
 cJSON *fx_sw_summary(const fx_sweeper *s, const fx_run *r, int run_rc)
 {
     cJSON *o = fx_summary_new("sweeper", s->cfg);
-    cJSON_AddStringToObject(o, "status", run_rc ? "failed" : "ok");
+    cJSON_AddStringToObject(o, "status", fx_run_status(run_rc));
     if (run_rc) cJSON_AddStringToObject(o, "error", r->err.msg);
     cJSON_AddStringToObject(o, "verdict", s->c.verdict);
     cJSON_AddBoolToObject(o, "capture_held", s->c.captured && s->c.phase == FX_PH_DONE);
@@ -185,15 +185,23 @@ static int plots(const fx_sw_out *o, fx_err *err)
     return plot_one(o, "perigee.png", "debris osculating perigee altitude", "km", pg, NULL, 1, err);
 }
 
-int fx_sw_out_close(fx_sw_out *o, const fx_run *r, int run_rc, fx_err *err)
+int fx_sw_out_close(fx_sw_out *o, fx_run *r, int run_rc, fx_err *err)
 {
-    fx_events_close(&o->ev, r->w);
-    fx_csv_close(&o->ts.csv);
+    /* every other output first, so the summary's status covers them all */
+    fx_err e;
+    int rc = fx_events_close(&o->ev, r->w, &e);
+    if (!rc) rc = fx_csv_close(&o->ts.csv, &e);
+    if (!rc) rc = plots(o, &e);
+    if (rc && !run_rc) {
+        run_rc = rc;
+        r->err = e;
+    }
     char path[1200];
     cJSON *js = fx_sw_summary(o->s, r, run_rc);
-    int rc = fx_summary_write(js, fx_path(path, sizeof path, o->dir, "summary.json"), err);
+    int src = fx_summary_write(js, fx_path(path, sizeof path, o->dir, "summary.json"), err);
     cJSON_Delete(js);
-    if (!rc) rc = plots(o, err);
-    fx_series_close(&o->ts);
-    return rc;
+    fx_series_close(&o->ts, NULL);
+    if (src) return src;
+    if (rc) *err = e;
+    return run_rc;
 }

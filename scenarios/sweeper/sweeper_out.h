@@ -18,8 +18,9 @@ typedef struct fx_sw_out {
 
 int fx_sw_out_open(fx_sw_out *o, const fx_sweeper *s, const char *dir, fx_err *err);
 int fx_sw_out_sample(fx_sw_out *o, fx_run *r);
-/* summary.json with the results (and the run's status) and the plots. */
-int fx_sw_out_close(fx_sw_out *o, const fx_run *r, int run_rc, fx_err *err);
+/* The CSVs closed and the plots drawn, then summary.json with the results and
+ * the status: the run's, or the first output that failed (as fx_tow_out_close). */
+int fx_sw_out_close(fx_sw_out *o, fx_run *r, int run_rc, fx_err *err);
 /* The results as a JSON object (also used by the tests). */
 cJSON *fx_sw_summary(const fx_sweeper *s, const fx_run *r, int run_rc);
 
