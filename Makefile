@@ -7,7 +7,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 DEMO_OUT ?= out/case2
 DEMO_FLAGS ?= --frames --video
 
-.PHONY: all deps build demo test test-asan bench update-golden clean
+.PHONY: all deps build demo test test-asan test-fuzz test-tsan bench update-golden clean
 all: build
 
 deps:
@@ -33,6 +33,21 @@ test-asan: deps
 	@cd build-asan && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
 	  ctest --output-on-failure -j$(JOBS) -LE "slurm"
 
+# libFuzzer harnesses (tests/fuzz) under ASan + UBSan, FUZZ_SECONDS each (needs clang).
+FUZZ_SECONDS ?= 25
+FUZZ_TARGETS = fuzz_config fuzz_spec fuzz_expr fuzz_png
+test-fuzz: deps
+	@CC=clang cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFX_FUZZ=ON -DFX_FUZZ_SECONDS=$(FUZZ_SECONDS) > build-fuzz.cmake.log 2>&1 || { cat build-fuzz.cmake.log; exit 1; }
+	@cmake --build build-fuzz -j$(JOBS) --target $(FUZZ_TARGETS)
+	@cd build-fuzz && ctest --output-on-failure -L fuzz
+
+# ThreadSanitizer over the frame writer thread: the image tests (and the
+# fault tests that write frames) in build-tsan/.
+test-tsan: deps
+	@cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFX_TSAN=ON > build-tsan.cmake.log 2>&1 || { cat build-tsan.cmake.log; exit 1; }
+	@cmake --build build-tsan -j$(JOBS)
+	@cd build-tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ctest --output-on-failure -j$(JOBS) -L "image|tsan"
+
 bench: build
 	@bash bench/run.sh $(BUILD)
 
@@ -40,4 +55,4 @@ update-golden: build
 	@bash tools/update-golden.sh $(BUILD)
 
 clean:
-	rm -rf $(BUILD) build-asan $(BUILD).cmake.log build-asan.cmake.log
+	rm -rf $(BUILD) build-asan build-fuzz build-tsan $(BUILD).cmake.log build-asan.cmake.log build-fuzz.cmake.log build-tsan.cmake.log

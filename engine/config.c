@@ -127,6 +127,7 @@ static int parse_value(const fx_param_def *d, const char *text, fx_value *out, f
 int fx_config_init(fx_config *c, const fx_param_def *defs, fx_err *err)
 {
     c->defs = defs;
+    c->foreign = NULL;
     for (c->n = 0; defs[c->n].key; c->n++) {}
     c->vals = calloc((size_t)c->n, sizeof *c->vals);
     if (!c->vals) return fx_errf(err, FX_ENOMEM, "out of memory");
@@ -199,6 +200,7 @@ static int load_group(fx_config *c, const config_setting_t *g, const char *prefi
         config_setting_t *s = config_setting_get_elem(g, (unsigned)k);
         char key[200];
         snprintf(key, sizeof key, "%s%s%s", prefix, *prefix ? "." : "", config_setting_name(s));
+        if (c->foreign && !*prefix && !strcmp(key, c->foreign)) continue;
         if (config_setting_is_group(s)) {
             int rc = load_group(c, s, key, path, only, err);
             if (rc) return rc;
@@ -217,10 +219,12 @@ static int load_group(fx_config *c, const config_setting_t *g, const char *prefi
                : t == CONFIG_TYPE_INT || t == CONFIG_TYPE_INT64 || t == CONFIG_TYPE_FLOAT ||
                      (t == CONFIG_TYPE_STRING && (d->flags & FX_P_INF) && !strcmp(config_setting_get_string(s), "inf"));
         if (!ok || leaf_text(s, text, sizeof text)) {
+            char num[64] = "a number";
+            if (t == CONFIG_TYPE_INT || t == CONFIG_TYPE_INT64 || t == CONFIG_TYPE_FLOAT) leaf_text(s, num, sizeof num);
             const char *got = t == CONFIG_TYPE_BOOL ? (config_setting_get_bool(s) ? "true" : "false")
                             : t == CONFIG_TYPE_STRING ? config_setting_get_string(s)
                             : t == CONFIG_TYPE_GROUP ? "{...}" : t == CONFIG_TYPE_ARRAY || t == CONFIG_TYPE_LIST ? "[...]"
-                            : "a number";
+                            : num;
             const char *kind = t == CONFIG_TYPE_BOOL ? "a boolean" : t == CONFIG_TYPE_STRING ? "a string"
                              : t == CONFIG_TYPE_ARRAY || t == CONFIG_TYPE_LIST ? "a list" : "a number";
             return fx_errf(err, FX_EINPUT, "%s (line %d): %s = %s%s%s: %s where %s belongs", path, line, key,

@@ -40,6 +40,7 @@ typedef struct fx_config {
     const fx_param_def *defs;
     int n;
     fx_value *vals;
+    const char *foreign; /* a top-level name in --config files the caller reads itself (NULL: none) */
 } fx_config;
 
 /* Sets every key to its default. */

@@ -76,6 +76,10 @@ int fx_png_read(const char *path, unsigned char **rgba, int *w, int *h, fx_err *
     *rgba = NULL;
     if (!png_image_begin_read_from_file(&im, path))
         return fx_errf(err, FX_EINPUT, "%s: not a readable PNG (%s)", path, im.message);
+    if ((unsigned long long)im.width * im.height > (1ull << 26)) { /* 64 Mpx: far beyond any frame (8192x8192) */
+        png_image_free(&im);
+        return fx_errf(err, FX_EINPUT, "%s: %ux%u pixels: too large (at most 67108864)", path, im.width, im.height);
+    }
     im.format = PNG_FORMAT_RGBA;
     unsigned char *buf = malloc(PNG_IMAGE_SIZE(im));
     if (!buf) {

@@ -34,7 +34,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_plot.c)
   fx_test(test_plot SOURCES test_plot.c LABEL unit)
 endif()
 
-foreach(dir tow image fidelity sweeper sweep)
+foreach(dir tow image fidelity sweeper sweep fuzz bad_input)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

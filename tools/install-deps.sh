@@ -16,6 +16,7 @@ PKGS=(
   libfreetype-dev fonts-dejavu-core # on-frame text
   slurm-wlm munge                  # flexode-sweep --slurm and its single-node cluster test
   jq                               # sweep tests read summary.json
+  clang libclang-rt-14-dev         # make test-fuzz: libFuzzer harnesses (tests/fuzz), ASan/UBSan runtimes
 )
 OPTIONAL=(ffmpeg)                  # video assembly; runs work without it
 

@@ -122,8 +122,9 @@ int main(int argc, char **argv)
         run.err = err;
     }
     if (run_rc) fprintf(stderr, "flexode-sweeper: %s\n", run.err.msg);
+    err.msg[0] = 0;
     rc = fx_sw_out_close(&a.out, &run, run_rc, &err);
-    if (rc && rc != run_rc) fprintf(stderr, "flexode-sweeper: %s\n", err.msg);
+    if (rc && err.msg[0] && (!run_rc || strcmp(err.msg, run.err.msg))) fprintf(stderr, "flexode-sweeper: %s\n", err.msg);
     if (fx_outdir_finish(&err)) {
         fprintf(stderr, "flexode-sweeper: %s\n", err.msg);
         if (!rc) rc = FX_EIO;

@@ -141,6 +141,10 @@ static int parse_args(int argc, char **argv, args *g)
         if (!strcmp(argv[i], "--version")) { printf("flexode-imgdiff %s\n", FX_VERSION); exit(0); }
         if (!strcmp(argv[i], "--out") || !strcmp(argv[i], "--tol")) {
             if (i + 1 >= argc) { fprintf(stderr, "flexode-imgdiff: %s: needs a value\n", argv[i]); return 2; }
+            if (argv[i + 1][0] == '-' && argv[i + 1][1] == '-') {
+                fprintf(stderr, "flexode-imgdiff: %s %s: missing value (the next argument is an option)\n", argv[i], argv[i + 1]);
+                return 2;
+            }
             if (argv[i][2] == 'o') g->out = argv[++i];
             else if (parse_tol(argv[++i], &g->t)) {
                 fprintf(stderr, "flexode-imgdiff: --tol %s: expected max=0..255,thresh=0..255,frac=0..1,ssim=0..1\n", argv[i]);
@@ -151,7 +155,10 @@ static int parse_args(int argc, char **argv, args *g)
         else if (!g->b) g->b = argv[i];
         else { fprintf(stderr, "flexode-imgdiff: %s: only two images are compared\n", argv[i]); return 2; }
     }
-    if (!g->b) { fputs(usage, stderr); return 2; }
+    if (!g->b) {
+        fprintf(stderr, "flexode-imgdiff: %s: expected two images, A.png B.png (see --help)\n", g->a ? g->a : "(none)");
+        return 2;
+    }
     return 0;
 }
 

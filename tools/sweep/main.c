@@ -7,6 +7,7 @@
 #include <cjson/cJSON.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -56,6 +57,11 @@ static int parse_int(const char *opt, const char *v, int lo, int *out, fx_err *e
 static int parse_valued(cli *c, int argc, char **argv, int *i, int *rc, fx_err *err)
 {
     const char *o = argv[*i], *v = *i + 1 < argc ? argv[*i + 1] : NULL;
+    if (v && v[0] == '-' && v[1] == '-' && (!strcmp(o, "--out") || !strcmp(o, "--scenario") || !strcmp(o, "--partition") ||
+                                            !strcmp(o, "--time") || !strcmp(o, "--jobs") || !strcmp(o, "--chunk") || !strcmp(o, "--task"))) {
+        *rc = fx_errf(err, FX_EINPUT, "%s %s: missing value (the next argument is an option)", o, v);
+        return 1;
+    }
     const char **str = !strcmp(o, "--out") ? &c->out : !strcmp(o, "--scenario") ? &c->scenario
                      : !strcmp(o, "--partition") ? &c->partition : !strcmp(o, "--time") ? &c->time : NULL;
     if (str) {
@@ -160,6 +166,34 @@ static int check_spec(const sw_spec *s, const sw_plan *p, int quiet, fx_err *err
     return rc;
 }
 
+/* --out before anything runs or is created: a directory we can write in, or
+ * absent under an ancestor we can write in. FX_EINPUT (exit 2) otherwise. */
+static int check_out(const char *out, fx_err *err)
+{
+    char p[SW_PATH_MAX], probe[SW_PATH_MAX + 32];
+    struct stat st;
+    if (snprintf(p, sizeof p, "%s", out) >= (int)sizeof p) return fx_errf(err, FX_EINPUT, "--out %.40s...: path too long", out);
+    int exists = stat(p, &st) == 0;
+    if (exists && !S_ISDIR(st.st_mode)) return fx_errf(err, FX_EINPUT, "--out %s: exists and is not a directory", out);
+    while (!exists) { /* the nearest existing ancestor */
+        char *slash = strrchr(p, '/');
+        if (!slash) { snprintf(p, sizeof p, "."); }
+        else if (slash == p) p[1] = '\0';
+        else *slash = '\0';
+        if (stat(p, &st) == 0) {
+            if (!S_ISDIR(st.st_mode)) return fx_errf(err, FX_EINPUT, "--out %s: %s is not a directory", out, p);
+            break;
+        }
+        if (errno != ENOENT) return fx_errf(err, FX_EINPUT, "--out %s: %s: %s", out, p, strerror(errno));
+    }
+    snprintf(probe, sizeof probe, "%s/.flexode-probe.%ld", p, (long)getpid());
+    int fd = open(probe, O_WRONLY | O_CREAT | O_EXCL, 0666); /* access() says yes to root on a read-only mount */
+    if (fd < 0) return fx_errf(err, FX_EINPUT, "--out %s: %s is not writable (%s)", out, p, strerror(errno));
+    close(fd);
+    unlink(probe);
+    return FX_OK;
+}
+
 /* DIR exists, absolute in abs; the plan frozen (or the same as before); the spec copied. */
 static int prepare_dir(const cli *c, const sw_plan *p, char *abs, size_t n, fx_err *err)
 {
@@ -222,6 +256,7 @@ static int cmd_sweep(const cli *c, fx_err *err)
     char dir[SW_PATH_MAX];
     int rc = sw_spec_load(&s, c->first, c->scenario, 1, err);
     if (rc) return rc;
+    if ((rc = check_out(c->out, err))) goto out_spec;
     if ((rc = sw_plan_build(&p, &s, err))) goto out_spec;
     if (!c->no_check && (rc = check_spec(&s, &p, c->quiet, err))) goto out_plan;
     if ((rc = prepare_dir(c, &p, dir, sizeof dir, err))) goto out_plan;

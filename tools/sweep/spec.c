@@ -63,6 +63,21 @@ static int get_num(const config_setting_t *st, double *v)
     }
 }
 
+/* A setting's value as the spec wrote it, for messages: 1.5, "abc", true, [...]. */
+static const char *setting_text(const config_setting_t *st, char *buf, size_t n)
+{
+    switch (config_setting_type(st)) {
+    case CONFIG_TYPE_INT: snprintf(buf, n, "%d", config_setting_get_int(st)); break;
+    case CONFIG_TYPE_INT64: snprintf(buf, n, "%lld", config_setting_get_int64(st)); break;
+    case CONFIG_TYPE_FLOAT: snprintf(buf, n, "%.17g", config_setting_get_float(st)); break;
+    case CONFIG_TYPE_BOOL: snprintf(buf, n, "%s", config_setting_get_bool(st) ? "true" : "false"); break;
+    case CONFIG_TYPE_STRING: snprintf(buf, n, "\"%s\"", config_setting_get_string(st)); break;
+    case CONFIG_TYPE_GROUP: snprintf(buf, n, "{...}"); break;
+    default: snprintf(buf, n, "[...]"); break;
+    }
+    return buf;
+}
+
 /* A required (req) or optional number member of group g; stays NaN when absent. */
 static int member_num(const sw_spec *s, const config_setting_t *g, const char *name, int req,
                       double *v, fx_err *err)
@@ -75,7 +90,8 @@ static int member_num(const sw_spec *s, const config_setting_t *g, const char *n
         where(w, sizeof w, g);
         return fx_errf(err, FX_EINPUT, "%s: %s.%s: missing (a number)", s->path, w, name);
     }
-    if (get_num(m, v) != 0 || !isfinite(*v)) return bad(err, s, m, "%s: must be a finite number", "?");
+    char txt[200];
+    if (get_num(m, v) != 0 || !isfinite(*v)) return bad(err, s, m, "%s: must be a finite number", setting_text(m, txt, sizeof txt));
     return FX_OK;
 }
 
@@ -400,7 +416,10 @@ static int load_top(sw_spec *s, const config_t *cf, fx_err *err)
     int rc = check_keys(s, root, TOP_KEYS, err);
     if (!rc) rc = member_num(s, root, "duration", 0, &s->duration, err);
     if (!rc && config_lookup(cf, "duration") && !(s->duration > 0))
-        rc = bad(err, s, config_lookup(cf, "duration"), "%s: must be > 0 (s)", "?");
+    {
+        char txt[200];
+        rc = bad(err, s, config_lookup(cf, "duration"), "%s: must be > 0 (s)", setting_text(config_lookup(cf, "duration"), txt, sizeof txt));
+    }
     if (!rc) rc = str_list(s, config_lookup(cf, "args"), &s->args, &s->nargs, err);
     if (!rc) rc = str_list(s, config_lookup(cf, "set"), &s->set, &s->nset, err);
     for (int i = 0; !rc && i < s->nset; i++)
