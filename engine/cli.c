@@ -34,7 +34,9 @@ static void usage(const fx_cli *c, FILE *f)
             "  --help, --version\n",
             c->out);
     if (c->usage_extra) fprintf(f, "\n%s", c->usage_extra);
-    fprintf(f, "\nExit status: 0 ok, 1 the run went numerically wrong (outputs so far kept), 2 bad input.\n");
+    fprintf(f, "\nExit status: 0 ok (every output complete), 1 the run went numerically wrong or an output could not\n"
+               "be written (what was written is kept, summary.json says why), 2 bad input (nothing written),\n"
+               "128+N stopped by signal N (SIGINT, SIGTERM: outputs complete up to then, status interrupted).\n");
 }
 
 /* The value of option argv[i]: present, and not an option itself ("--out

@@ -33,7 +33,7 @@ foreach(h fuzz_config fuzz_spec fuzz_expr fuzz_png)
     set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/${h})
     add_test(NAME ${h}_run COMMAND sh -c
       "mkdir -p '${corpus}' && cp -r ${${h}_SEEDS}/. '${corpus}/' && \
-       exec '$<TARGET_FILE:${h}>' -max_total_time=${FX_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 \
+       LSAN_OPTIONS=suppressions=${SRC}/tests/lsan.supp exec '$<TARGET_FILE:${h}>' -max_total_time=${FX_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 \
          -print_final_stats=1 -artifact_prefix='${CMAKE_CURRENT_BINARY_DIR}/${h}-' '${corpus}' '${FUZZ_DIR}/regress/${h}'")
     set_tests_properties(${h}_run PROPERTIES LABELS fuzz TIMEOUT 300)
   endif()
