@@ -264,6 +264,18 @@ int fx_outdir_prepare(const char *dir_in, const char **work, fx_err *err)
     if (len == 0) return fx_errf(err, FX_EINPUT, "--out: empty path");
     if (len > 1000) return fx_errf(err, FX_EINPUT, "--out %.40s...: path too long (%zu bytes; at most 1000)", dir_in, len);
     fx_signals_install(); /* from here on a signal ends the run cleanly, never half-way */
+    if (od.active) {
+        /* a directory inside the run's (a campaign's capture): made in place,
+         * moved with the run's when that one is finished */
+        struct stat st0;
+        char plots[1200];
+        if (stat(dir_in, &st0) == 0 && !S_ISDIR(st0.st_mode)) return fx_errf(err, FX_EIO, "%s: exists and is not a directory", dir_in);
+        snprintf(plots, sizeof plots, "%s/plots", dir_in);
+        if ((mkdir(dir_in, 0777) != 0 && errno != EEXIST) || (mkdir(plots, 0777) != 0 && errno != EEXIST))
+            return fx_errf(err, FX_EIO, "%s: cannot create (%s)", dir_in, strerror(errno));
+        *work = dir_in;
+        return FX_OK;
+    }
     memset(&od, 0, sizeof od);
     snprintf(od.final, sizeof od.final, "%s", dir_in);
     while (len > 1 && od.final[len - 1] == '/') od.final[--len] = 0;

@@ -57,7 +57,8 @@ int fx_cli_config(const fx_cli *cli, fx_config *cfg, fx_case_rows_fn rows, fx_er
  * and a run killed before this point leaves the earlier one untouched; into a
  * dir holding other files (flexode-sweep's cmd.sh, stdout.txt) entry by entry,
  * those files kept. fx_outdir_abort removes the sibling (bad input found after
- * prepare). */
+ * prepare). While a run directory is being written, fx_outdir_prepare of a
+ * directory inside it (a campaign's capture) just creates it and plots/. */
 int fx_outdir_prepare(const char *dir, const char **work, fx_err *err);
 int fx_outdir_finish(fx_err *err);
 void fx_outdir_abort(void);
