@@ -9,6 +9,7 @@
 #include "orbit.h"
 #include "plot.h"
 #include "record.h"
+#include "run.h"
 #include "series.h"
 
 static double alt_km(double r)
@@ -148,7 +149,7 @@ cJSON *fx_camp_json(const fx_campaign *c, int run_rc)
 {
     const fx_camp_input *in = c->in;
     cJSON *o = fx_summary_new("campaign", &in->cfg);
-    cJSON_AddStringToObject(o, "status", run_rc ? "failed" : "ok");
+    cJSON_AddStringToObject(o, "status", fx_run_status(run_rc));
     cJSON *sw = cJSON_AddArrayToObject(o, "sweeper_set");
     for (int i = 0; i < in->nsweeper_sets; i++) cJSON_AddItemToArray(sw, cJSON_CreateString(in->sweeper_sets[i]));
     cJSON *ts = cJSON_AddArrayToObject(o, "targets");
