@@ -1,5 +1,5 @@
 # engine/: world, bodies, thrusters, step loop, configuration, recorders, plots.
-set(FX_ENGINE_SOURCES fx.c world.c config.c cli.c record.c run.c)
+set(FX_ENGINE_SOURCES fx.c world.c config.c cli.c record.c run.c numfmt.c)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot.c)
   list(APPEND FX_ENGINE_SOURCES plot.c)
 endif()

@@ -4,21 +4,37 @@
 #include <errno.h>
 #include <string.h>
 
+#include "numfmt.h"
+
 int fx_csv_open(fx_csv *c, const char *path, const char *const *cols, int ncols, fx_err *err)
 {
     c->f = fopen(path, "w");
     if (!c->f) return fx_errf(err, FX_EIO, "%s: cannot write (%s)", path, strerror(errno));
+    /* one big buffer, written when full and at the close (fx_csv_close: the
+     * callers close on every path, failed and interrupted runs included) */
+    setvbuf(c->f, NULL, _IOFBF, 1 << 18);
     c->ncols = ncols;
     for (int i = 0; i < ncols; i++) fprintf(c->f, "%s%s", i ? "," : "", cols[i]);
     fputc('\n', c->f);
     return FX_OK;
 }
 
+/* The one write path of a row: the shortest round-trip text of each value
+ * (engine/numfmt.h) into a line, one fwrite into the stream's buffer. */
 int fx_csv_row(fx_csv *c, const double *v)
 {
-    for (int i = 0; i < c->ncols; i++) fprintf(c->f, i ? ",%.10g" : "%.10g", v[i]);
-    fputc('\n', c->f);
-    return fflush(c->f) == 0 ? FX_OK : FX_EIO;
+    char line[4096], *p = line, *end = line + sizeof line - FX_NUMFMT_MAX - 2;
+    for (int i = 0; i < c->ncols; i++) {
+        if (p > end) { /* a very wide table: hand over what is there */
+            fwrite(line, 1, (size_t)(p - line), c->f);
+            p = line;
+        }
+        if (i) *p++ = ',';
+        p += fx_fmt_double(p, v[i]);
+    }
+    *p++ = '\n';
+    fwrite(line, 1, (size_t)(p - line), c->f);
+    return ferror(c->f) ? FX_EIO : FX_OK;
 }
 
 void fx_csv_close(fx_csv *c)

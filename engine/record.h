@@ -1,6 +1,10 @@
 /* engine/record.h — recorders: timeseries.csv, events.csv, summary.json.
- * Rows are flushed as they are written, so a run that stops early keeps what
- * it recorded. Numbers are printed with %.10g: the same run gives the same bytes. */
+ * CSV rows go through one large stdio buffer, written when it fills and at
+ * fx_csv_close, which every caller reaches on every path (a failed run, and
+ * one stopped by a signal, close their files too), so a run that stops early
+ * keeps every row it recorded. Numbers are the shortest decimals that parse
+ * back to the doubles computed (engine/numfmt.h): the same run gives the
+ * same bytes. */
 #ifndef FX_RECORD_H
 #define FX_RECORD_H
 

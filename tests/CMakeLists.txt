@@ -33,6 +33,7 @@ endfunction()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_plot.c)
   fx_test(test_plot SOURCES test_plot.c LABEL unit)
 endif()
+fx_test(test_numfmt SOURCES test_numfmt.c LABEL unit)
 
 foreach(dir tow image fidelity sweeper sweep)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -1,0 +1,179 @@
+/* engine/numfmt.c — shortest round-trip decimal of a double (numfmt.h).
+ *
+ * The fast path is exact integer arithmetic: a normal double is v = m 2^E
+ * (m < 2^53). With X = floor(log10 v) and s = 16 - X, the scaled value
+ * v 10^s = m 5^s 2^(E+s) lies in [1e16, 1e17); for 0 <= s <= 27, m 5^s fits
+ * 116 bits, so its integer part F, its fraction (against 1/2) and the
+ * rounding interval of v (half an ulp each side, a quarter below a power of
+ * two) are exact 128-bit numbers. A candidate decimal C (17 digits) parses
+ * back to v iff it lies strictly inside that interval, or on its edge when m
+ * is even (strtod rounds ties to even). */
+#include "numfmt.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef unsigned __int128 u128;
+
+static const uint64_t P10[18] = {1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull, 10000000ull,
+                                 100000000ull, 1000000000ull, 10000000000ull, 100000000000ull, 1000000000000ull,
+                                 10000000000000ull, 100000000000000ull, 1000000000000000ull, 10000000000000000ull,
+                                 100000000000000000ull};
+
+static const uint64_t P5[28] = {1ull, 5ull, 25ull, 125ull, 625ull, 3125ull, 15625ull, 78125ull, 390625ull,
+                                1953125ull, 9765625ull, 48828125ull, 244140625ull, 1220703125ull, 6103515625ull,
+                                30517578125ull, 152587890625ull, 762939453125ull, 3814697265625ull,
+                                19073486328125ull, 95367431640625ull, 476837158203125ull, 2384185791015625ull,
+                                11920928955078125ull, 59604644775390625ull, 298023223876953125ull,
+                                1490116119384765625ull, 7450580596923828125ull};
+
+/* The decimal d[0].d[1]..d[n-1] x 10^X (no trailing zeros), as %.17g lays it out. */
+static int layout(char *o, const char *d, int n, int X)
+{
+    char *p = o;
+    if (X >= -4 && X < 17) {
+        if (X >= 0) {
+            for (int i = 0; i <= X; i++) *p++ = i < n ? d[i] : '0';
+            if (n > X + 1) {
+                *p++ = '.';
+                for (int i = X + 1; i < n; i++) *p++ = d[i];
+            }
+        } else {
+            *p++ = '0';
+            *p++ = '.';
+            for (int i = 0; i < -X - 1; i++) *p++ = '0';
+            for (int i = 0; i < n; i++) *p++ = d[i];
+        }
+    } else {
+        *p++ = d[0];
+        if (n > 1) {
+            *p++ = '.';
+            for (int i = 1; i < n; i++) *p++ = d[i];
+        }
+        *p++ = 'e';
+        *p++ = X < 0 ? '-' : '+';
+        int a = X < 0 ? -X : X;
+        if (a >= 100) {
+            *p++ = (char)('0' + a / 100);
+            a %= 100;
+        }
+        *p++ = (char)('0' + a / 10);
+        *p++ = (char)('0' + a % 10);
+    }
+    *p = 0;
+    return (int)(p - o);
+}
+
+/* The same rule through glibc (correctly rounded %.*e, strtod): subnormals and
+ * |v| outside [1e-11, 1e17). v > 0, finite. */
+long fx_numfmt_slow_calls;
+
+static int slow(char *o, double v)
+{
+    fx_numfmt_slow_calls++;
+    char s[40], t[40];
+    snprintf(s, sizeof s, "%.16e", v);
+    for (int q = 16; q >= 1; q--) {
+        snprintf(t, sizeof t, "%.*e", q - 1, v);
+        if (strtod(t, NULL) != v) break;
+        memcpy(s, t, sizeof t);
+    }
+    char d[20];
+    int n = 0;
+    const char *c = s;
+    d[n++] = *c++;
+    if (*c == '.')
+        for (c++; *c != 'e'; c++) d[n++] = *c;
+    int X = atoi(c + 1);
+    while (n > 1 && d[n - 1] == '0') n--;
+    return layout(o, d, n, X);
+}
+
+/* Is C (17-digit scale) inside the interval (A - lo, A + up), all times 2^K? */
+static inline int inside(u128 C, int K, u128 A, u128 lo, u128 up, int incl)
+{
+    u128 Cs = C << K;
+    if (Cs >= A) {
+        u128 d = Cs - A;
+        return d < up || (incl && d == up);
+    }
+    u128 d = A - Cs;
+    return d < lo || (incl && d == lo);
+}
+
+int fx_fmt_double(char *buf, double v)
+{
+    uint64_t bits;
+    memcpy(&bits, &v, sizeof bits);
+    int be = (int)(bits >> 52 & 0x7ff), neg = (int)(bits >> 63);
+    uint64_t fr = bits & ((1ull << 52) - 1);
+    if (be == 0x7ff) {
+        const char *s = fr ? (neg ? "-nan" : "nan") : (neg ? "-inf" : "inf");
+        size_t n = strlen(s);
+        memcpy(buf, s, n + 1);
+        return (int)n;
+    }
+    char *o = buf;
+    if (neg) *o++ = '-';
+    if (be == 0) {
+        if (fr == 0) {
+            *o++ = '0';
+            *o = 0;
+            return (int)(o - buf);
+        }
+        return (int)(o - buf) + slow(o, fabs(v));
+    }
+    uint64_t m = fr | 1ull << 52;
+    int E = be - 1075; /* v = m 2^E, v in [2^(E+52), 2^(E+53)) */
+    int X = (int)floor((E + 52) * 0.30102999566398120);
+    u128 Xn, F;
+    int k, bumped = 0;
+    for (;;) {
+        int s = 16 - X;
+        if (s == 28 && !bumped) { /* the estimate may be one low: try X + 1 first */
+            X++;
+            bumped = 1;
+            continue;
+        }
+        if (s < 0 || s > 27) return (int)(o - buf) + slow(o, fabs(v));
+        Xn = (u128)m * P5[s];
+        k = -(E + s);
+        F = k > 0 ? Xn >> k : Xn << -k;
+        if (F >= P10[17]) X++;
+        else if (F < P10[16]) X--;
+        else break;
+    }
+    /* exact: v 10^s = A / 2^K, ulp = U / 2^K */
+    int s = 16 - X, K = k > 0 ? k + 2 : 2;
+    u128 A = k > 0 ? Xn << 2 : F << 2, U = k > 0 ? (u128)P5[s] << 2 : ((u128)P5[s] << -k) << 2;
+    u128 rem = k > 0 ? Xn & (((u128)1 << k) - 1) : 0, half = k > 0 ? (u128)1 << (k - 1) : 1;
+    u128 up = U >> 1, lo = (m == 1ull << 52 && be > 1) ? U >> 2 : U >> 1;
+    int incl = !(m & 1);
+    uint64_t f = (uint64_t)F;
+    uint64_t best = f + (rem > half || (rem == half && (f & 1)));
+    for (int j = 1; j <= 16; j++) {
+        uint64_t pj = P10[j], q = f / pj, r = f % pj, h = pj >> 1;
+        q += r > h || (r == h && (rem != 0 || (q & 1)));
+        uint64_t C = q * pj;
+        if (!inside(C, K, A, lo, up, incl)) break;
+        best = C;
+    }
+    char d[20];
+    int n;
+    if (best >= P10[17]) { /* rounded up to 10^17: the decimal 1 x 10^(X+1) */
+        d[0] = '1';
+        n = 1;
+        X++;
+    } else {
+        for (int i = 16; i >= 0; i--) {
+            d[i] = (char)('0' + best % 10);
+            best /= 10;
+        }
+        n = 17;
+        while (n > 1 && d[n - 1] == '0') n--;
+    }
+    return (int)(o - buf) + layout(o, d, n, X);
+}
