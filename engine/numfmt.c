@@ -30,29 +30,47 @@ static const uint64_t P5[28] = {1ull, 5ull, 25ull, 125ull, 625ull, 3125ull, 1562
                                 11920928955078125ull, 59604644775390625ull, 298023223876953125ull,
                                 1490116119384765625ull, 7450580596923828125ull};
 
-/* The decimal d[0].d[1]..d[n-1] x 10^X (no trailing zeros), as %.17g lays it out. */
+static const char DIG2[201] = "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+                              "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+                              "8081828384858687888990919293949596979899";
+
+/* v < 10^8 as 8 digits */
+static inline void put8(char *d, uint32_t v)
+{
+    uint32_t h = v / 10000, l = v % 10000;
+    memcpy(d, DIG2 + 2 * (h / 100), 2);
+    memcpy(d + 2, DIG2 + 2 * (h % 100), 2);
+    memcpy(d + 4, DIG2 + 2 * (l / 100), 2);
+    memcpy(d + 6, DIG2 + 2 * (l % 100), 2);
+}
+
+/* The decimal d[0].d[1]..d[n-1] x 10^X (no trailing zeros), as %.17g lays it
+ * out. d holds 34 bytes, '0' from d[n] on, and o room for FX_NUMFMT_MAX: the
+ * copies are of fixed sizes (inlined moves), the pointer then advances by
+ * what counts. */
 static int layout(char *o, const char *d, int n, int X)
 {
     char *p = o;
     if (X >= -4 && X < 17) {
         if (X >= 0) {
-            for (int i = 0; i <= X; i++) *p++ = i < n ? d[i] : '0';
+            memcpy(p, d, 17);
+            p += X + 1;
             if (n > X + 1) {
-                *p++ = '.';
-                for (int i = X + 1; i < n; i++) *p++ = d[i];
+                *p = '.';
+                memcpy(p + 1, d + X + 1, 16);
+                p += n - X;
             }
         } else {
-            *p++ = '0';
-            *p++ = '.';
-            for (int i = 0; i < -X - 1; i++) *p++ = '0';
-            for (int i = 0; i < n; i++) *p++ = d[i];
+            memcpy(p, "0.000000", 8);
+            p += 1 - X;
+            memcpy(p, d, 17);
+            p += n;
         }
     } else {
-        *p++ = d[0];
-        if (n > 1) {
-            *p++ = '.';
-            for (int i = 1; i < n; i++) *p++ = d[i];
-        }
+        p[0] = d[0];
+        p[1] = '.';
+        memcpy(p + 2, d + 1, 16);
+        p += n > 1 ? n + 1 : 1;
         *p++ = 'e';
         *p++ = X < 0 ? '-' : '+';
         int a = X < 0 ? -X : X;
@@ -60,28 +78,24 @@ static int layout(char *o, const char *d, int n, int X)
             *p++ = (char)('0' + a / 100);
             a %= 100;
         }
-        *p++ = (char)('0' + a / 10);
-        *p++ = (char)('0' + a % 10);
+        memcpy(p, DIG2 + 2 * a, 2);
+        p += 2;
     }
     *p = 0;
     return (int)(p - o);
 }
 
-/* The same rule through glibc (correctly rounded %.*e, strtod): subnormals and
- * |v| outside [1e-11, 1e17). v > 0, finite. */
+/* Subnormals and |v| outside (1e-11, 1e17): glibc's correctly rounded 17
+ * digits (%.16e), trailing zeros dropped, no search. v > 0, finite. */
 long fx_numfmt_slow_calls;
 
 static int slow(char *o, double v)
 {
     fx_numfmt_slow_calls++;
-    char s[40], t[40];
+    char s[40];
     snprintf(s, sizeof s, "%.16e", v);
-    for (int q = 16; q >= 1; q--) {
-        snprintf(t, sizeof t, "%.*e", q - 1, v);
-        if (strtod(t, NULL) != v) break;
-        memcpy(s, t, sizeof t);
-    }
-    char d[20];
+    char d[34];
+    memset(d, '0', sizeof d);
     int n = 0;
     const char *c = s;
     d[n++] = *c++;
@@ -128,7 +142,8 @@ int fx_fmt_double(char *buf, double v)
     }
     uint64_t m = fr | 1ull << 52;
     int E = be - 1075; /* v = m 2^E, v in [2^(E+52), 2^(E+53)) */
-    int X = (int)floor((E + 52) * 0.30102999566398120);
+    /* floor(log10 2^(E+52)): 78913 / 2^18 = log10(2) - 2.5e-7, exact for |E + 52| < 1650 */
+    int e2 = E + 52, X = e2 >= 0 ? (e2 * 78913) >> 18 : -((-e2 * 78913 + (1 << 18) - 1) >> 18);
     u128 Xn, F;
     int k, bumped = 0;
     for (;;) {
@@ -161,17 +176,21 @@ int fx_fmt_double(char *buf, double v)
         if (!inside(C, K, A, lo, up, incl)) break;
         best = C;
     }
-    char d[20];
+    char d[34];
+    memset(d + 17, '0', 17);
     int n;
     if (best >= P10[17]) { /* rounded up to 10^17: the decimal 1 x 10^(X+1) */
+        memset(d, '0', 17);
         d[0] = '1';
         n = 1;
         X++;
-    } else {
-        for (int i = 16; i >= 0; i--) {
-            d[i] = (char)('0' + best % 10);
-            best /= 10;
-        }
+    } else { /* 17 digits: 1 + 8 + 8, two at a time */
+        uint32_t a = (uint32_t)(best / 10000000000000000ull);
+        uint64_t b = best % 10000000000000000ull;
+        uint32_t hi = (uint32_t)(b / 100000000u), lo = (uint32_t)(b % 100000000u);
+        d[0] = (char)('0' + a);
+        put8(d + 1, hi);
+        put8(d + 9, lo);
         n = 17;
         while (n > 1 && d[n - 1] == '0') n--;
     }

@@ -3,9 +3,10 @@
  * Oracles: (1) round trip: strtod of the output is bitwise the double given
  * (NaN: a NaN of the same sign); (2) the digits: the output is byte for byte
  * what the rule of numfmt.h gives when glibc makes the digits (printf's %.*e
- * is correctly rounded, strtod correctly parses; the search p = 17, 16, ...
- * stops at the first p whose rounding does not parse back), laid out as
- * %.17g lays out a decimal; non-finite values as glibc's %.10g prints them.
+ * is correctly rounded, strtod correctly parses; in the shortest range the
+ * search p = 17, 16, ... stops at the first p whose rounding does not parse
+ * back, outside it 17 digits), laid out as %.17g lays out a decimal;
+ * non-finite values as glibc's %.10g prints them.
  * Random doubles: a third uniform bit patterns (every exponent, so mostly the
  * glibc fallback), a third log-uniform in [1e-12, 1e18) (the exact 128-bit
  * path), a sixth subnormals, a sixth short decimals and edges (k / 100,
@@ -53,7 +54,9 @@ static void reference(char *out, double v)
     }
     char s[64], t[64];
     snprintf(s, sizeof s, "%.16e", v);
-    for (int q = 16; q >= 1; q--) {
+    double a = fabs(v);
+    int shortest = a > 1e-11 && a < 1e17 && a >= 0x1p-1022; /* numfmt.h's range: 1e-11 is below 10^-11 */
+    for (int q = 16; shortest && q >= 1; q--) {
         snprintf(t, sizeof t, "%.*e", q - 1, v);
         if (strtod(t, NULL) != v) break;
         strcpy(s, t);
@@ -114,12 +117,12 @@ static double uniform01(void) { return (next() >> 11) * 0x1p-53; }
 
 int main(void)
 {
-    /* named values: the format's look (the oracle: the shortest decimals, as Python's repr gives them) */
+    /* named values: the format's look (the oracle: in the shortest range, Python's repr; outside, %.17g's digits) */
     static const struct { double v; const char *s; } named[] = {
         {0.0, "0"}, {-0.0, "-0"}, {0.1, "0.1"}, {0.02, "0.02"}, {1.0 / 3, "0.3333333333333333"},
         {100000, "100000"}, {1e16, "10000000000000000"}, {1e17, "1e+17"}, {1e-5, "1e-05"},
-        {1e-4, "0.0001"}, {17.22, "17.22"}, {-2.5e-9, "-2.5e-09"}, {5e-324, "5e-324"},
-        {1.7976931348623157e308, "1.7976931348623157e+308"}, {0.3, "0.3"}, {1e23, "1e+23"}, {0.1 + 0.2, "0.30000000000000004"},
+        {1e-4, "0.0001"}, {17.22, "17.22"}, {-2.5e-9, "-2.5e-09"}, {5e-324, "4.9406564584124654e-324"}, {1e-12, "9.9999999999999998e-13"},
+        {1.7976931348623157e308, "1.7976931348623157e+308"}, {0.3, "0.3"}, {1e23, "9.9999999999999992e+22"}, {1e16 + 2, "10000000000000002"}, {123456.789, "123456.789"}, {0.1 + 0.2, "0.30000000000000004"},
     };
     for (size_t i = 0; i < sizeof named / sizeof *named; i++) {
         char got[FX_NUMFMT_MAX];

@@ -1,20 +1,32 @@
-/* bench/tow/bench_tow.c — flexode-tow's cost against its floor (issue 2).
+/* bench/tow/bench_tow.c — flexode-tow's cost against its floor (issues 2, 10).
  *
  * floor: a bare ODE loop stepping the same two bodies (tug; debris with the
  *   panels' mass and rigid inertia) joined by the same spring, at the same step,
  *   force by hand with dBodyAddForceAtRelPos, nothing else.
- * flexode: fx_tow_build (case 2) stepped by fx_world_step, without recording;
- *   and the same through fx_run_loop sampling every run.sample_dt into memory
- *   (what flexode-tow does, minus the file writes).
- * Prints steps per second, real-time factor and the ratio to the floor, each
- * the best of three runs (shared machines are noisy). */
+ * flexode, no recording: fx_tow_build (case 2) stepped by fx_run_loop without
+ *   samples.
+ * flexode, all in: the same with what flexode-tow records every run.sample_dt
+ *   (0.02 s): the energy audit, timeseries.csv, events.csv (fx_tow_out, into a
+ *   temporary directory, files closed inside the timing; the plots drawn at
+ *   the end are not in it).
+ * The three run interleaved, ROUNDS times, in one process; each figure is its
+ * best round, and the ratios are of those (the machine is shared: the ratios
+ * within a run are what to compare). The cost per sample is (all in - no
+ * recording) / samples.
+ * Usage: bench-tow [seconds simulated, 200] [--once: one floor and one
+ * no-recording run at 2 ms, for callgrind (bench/run.sh)] */
+#define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "run.h"
 #include "tow.h"
+#include "tow_out.h"
+
+#define ROUNDS 5
 
 __attribute__((noinline)) static double floor_run(double h, double T, double ct)
 {
@@ -46,18 +58,13 @@ __attribute__((noinline)) static double floor_run(double h, double T, double ct)
     }
     double el = fx_wall_now() - t0;
     dWorldDestroy(w);
-    return n / el;
+    return el;
 }
 
-static int count_sample(fx_run *r, void *data)
-{
-    double p[3];
-    fx_world_momentum(r->w, p);
-    *(double *)data += fx_world_energy(r->w) + p[0];
-    return 0;
-}
+static int out_sample(fx_run *r, void *data) { return fx_tow_out_sample((fx_tow_out *)data, r); }
 
-static double flexode_run(double h, double T, int sampled)
+/* Wall seconds of the run loop; all_in: with flexode-tow's recorders into dir. */
+__attribute__((noinline)) static double flexode_run(double h, double T, int all_in, const char *dir, long *nsamples)
 {
     fx_config cfg;
     fx_err err;
@@ -69,44 +76,61 @@ static double flexode_run(double h, double T, int sampled)
     fx_config_set(&cfg, "run.dt", hs, "bench", &err);
     fx_tow tow;
     if (fx_tow_build(&tow, &cfg, &err)) { fprintf(stderr, "%s\n", err.msg); exit(1); }
-    double sink = 0;
+    static fx_tow_out out;
+    if (all_in && fx_tow_out_open(&out, &tow, &cfg, dir, &err)) { fprintf(stderr, "%s\n", err.msg); exit(1); }
     fx_run run = {.w = tow.w, .label = "bench", .duration = T, .quiet = 1,
-                  .sample_dt = sampled ? fx_cfg_d(&cfg, "run.sample_dt") : 0,
-                  .blowup = sampled ? 10 : 0, .sample = sampled ? count_sample : NULL, .data = &sink};
-    fx_run_loop(&run);
-    double sps = tow.w->steps / run.wall_s;
+                  .sample_dt = all_in ? fx_cfg_d(&cfg, "run.sample_dt") : 0,
+                  .blowup = all_in ? 10 : 0, .sample = all_in ? out_sample : NULL, .data = &out};
+    double t0 = fx_wall_now();
+    if (fx_run_loop(&run)) { fprintf(stderr, "%s\n", run.err.msg); exit(1); }
+    if (all_in) {
+        fx_events_close(&out.ev, tow.w);
+        fx_series_close(&out.ts);
+        *nsamples = out.ts.nrows;
+    }
+    double el = fx_wall_now() - t0;
     fx_tow_free(&tow);
     fx_config_free(&cfg);
-    return sink == 12345.678 ? 0 : sps; /* keep the sink alive */
-}
-
-static double best3(double (*f)(double, double, int), double h, double T, int s)
-{
-    double b = 0;
-    for (int i = 0; i < 3; i++) { double v = f(h, T, s); if (v > b) b = v; }
-    return b;
-}
-
-static double floor3(double h, double T)
-{
-    double b = 0;
-    for (int i = 0; i < 3; i++) { double v = floor_run(h, T, 1558); if (v > b) b = v; }
-    return b;
+    return el;
 }
 
 int main(int argc, char **argv)
 {
     double T = argc > 1 ? atof(argv[1]) : 200;
+    int once = argc > 2 && !strcmp(argv[2], "--once");
     dInitODE2(0);
-    printf("# flexode-tow case 2, %.0f s simulated; best of 3 runs each\n", T);
-    printf("| step h (s) | floor: bare ODE (steps/s) | flexode, no recording (steps/s) | ratio to floor | flexode + sampling (steps/s) | ratio | real-time factor |\n");
-    printf("| --- | --- | --- | --- | --- | --- | --- |\n");
+    if (once) {
+        double a = floor_run(0.002, T, 1558), b = flexode_run(0.002, T, 0, NULL, NULL);
+        printf("once: %ld steps each (floor %.3f s, flexode %.3f s)\n", (long)(T / 0.002 + 0.5), a, b);
+        dCloseODE();
+        return 0;
+    }
+    char dir[] = "/tmp/bench-tow-XXXXXX";
+    if (!mkdtemp(dir)) { perror("mkdtemp"); return 1; }
+    printf("# flexode-tow case 2, %.0f s simulated; %d interleaved rounds, best of each (wall clock)\n", T, ROUNDS);
+    printf("| step h (s) | floor: bare ODE (steps/s) | flexode, no recording (steps/s) | ratio | flexode all in (steps/s) | ratio | cost per sample (us) | real-time factor, all in |\n");
+    printf("| --- | --- | --- | --- | --- | --- | --- | --- |\n");
     const double hs[] = {0.001, 0.002};
     for (int i = 0; i < 2; i++) {
-        double h = hs[i];
-        double fl = floor3(h, T), fx = best3(flexode_run, h, T, 0), fs = best3(flexode_run, h, T, 1);
-        printf("| %.3f | %.0f | %.0f | %.2f | %.0f | %.2f | %.0f |\n", h, fl, fx, fl / fx, fs, fl / fs, fs * h);
+        double h = hs[i], fl = INFINITY, fx = INFINITY, fa = INFINITY;
+        long ns = 0;
+        for (int r = 0; r < ROUNDS; r++) {
+            double a = floor_run(h, T, 1558), b = flexode_run(h, T, 0, NULL, NULL), c = flexode_run(h, T, 1, dir, &ns);
+            if (a < fl) fl = a;
+            if (b < fx) fx = b;
+            if (c < fa) fa = c;
+        }
+        double steps = T / h;
+        printf("| %.3f | %.0f | %.0f | %.2f | %.0f | %.2f | %.2f | %.0f |\n", h, steps / fl, steps / fx, fx / fl,
+               steps / fa, fa / fl, 1e6 * (fa - fx) / ns, T / fa);
     }
+    const char *files[] = {"run.cfg", "timeseries.csv", "events.csv"};
+    for (int i = 0; i < 3; i++) {
+        char p[64];
+        snprintf(p, sizeof p, "%s/%s", dir, files[i]);
+        unlink(p);
+    }
+    rmdir(dir);
     dCloseODE();
     return 0;
 }
