@@ -84,8 +84,8 @@ __attribute__((noinline)) static double flexode_run(double h, double T, int all_
     double t0 = fx_wall_now();
     if (fx_run_loop(&run)) { fprintf(stderr, "%s\n", run.err.msg); exit(1); }
     if (all_in) {
-        fx_events_close(&out.ev, tow.w);
-        fx_series_close(&out.ts);
+        fx_events_close(&out.ev, tow.w, &err);
+        fx_series_close(&out.ts, &err);
         *nsamples = out.ts.nrows;
     }
     double el = fx_wall_now() - t0;
