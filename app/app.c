@@ -119,7 +119,9 @@ static int setup(fx_app *a, int argc, char **argv, fx_err *err)
     if (d->built && (rc = d->built(a, err))) return rc;
     a->render = fx_scene_render_config(&a->sc);
     if (a->cli.frames && (rc = fx_frames_check(&a->render, &a->cli, a->b.w, err))) return rc;
-    if ((rc = fx_outdir_prepare(a->cli.out, err))) return rc;
+    /* everything is valid: only now touch the output directory (a run writes
+     * into a sibling that fx_outdir_finish moves into place, engine/cli.h) */
+    if ((rc = fx_outdir_prepare(a->cli.out, &a->cli.out, err))) return rc;
     if (a->cli.frames && !(a->frames = fx_frames_open(a->cli.out, &a->cli, &a->render, err))) return FX_EINPUT;
     if ((rc = write_run_cfg(a, err))) return rc;
     a->out.params = d->keys ? &a->cfg : NULL;
@@ -145,12 +147,14 @@ int fx_app_main(const fx_app_def *def, fx_app *a, int argc, char **argv)
     if (rc == 1) { cleanup(a); return 0; } /* --help, --version, --help-keys */
     if (rc) {
         fprintf(stderr, "%s: %s\n", def->prog, err.msg);
+        fx_outdir_abort();
         cleanup(a);
         return fx_exit_status(rc);
     }
     fx_run run = {
         .w = a->b.w,
         .label = def->prog,
+        .vtk_dir = a->cli.vtk ? a->cli.out : NULL,
         .duration = a->sc.run.duration,
         .sample_dt = a->sc.run.sample_dt,
         .frame_dt = a->frames ? 1.0 / a->cli.fps : 0,
@@ -161,11 +165,21 @@ int fx_app_main(const fx_app_def *def, fx_app *a, int argc, char **argv)
         .data = a,
     };
     int run_rc = fx_run_loop(&run);
+    /* the frame writer drains first: its error is the run's if the run was ok */
+    if (a->frames && (rc = fx_frames_close(a->frames, a->cli.video, a->cli.quiet, &err)) && !run_rc) {
+        run_rc = rc;
+        run.err = err;
+    }
     if (run_rc) fprintf(stderr, "%s: %s\n", def->prog, run.err.msg);
+    err.msg[0] = 0;
     rc = fx_scene_out_close(&a->out, &run, run_rc, &err);
-    if (rc) fprintf(stderr, "%s: %s\n", def->prog, err.msg);
-    if (a->frames && fx_frames_close(a->frames, a->cli.video, a->cli.quiet, &err)) fprintf(stderr, "%s: %s\n", def->prog, err.msg);
-    if (!a->cli.quiet && !run_rc) fprintf(stderr, "%s: wrote %s/ (plots in %s/plots/)\n", def->prog, a->cli.out, a->cli.out);
+    if (rc && err.msg[0] && (!run_rc || strcmp(err.msg, run.err.msg))) fprintf(stderr, "%s: %s\n", def->prog, err.msg);
+    if (fx_outdir_finish(&err)) {
+        fprintf(stderr, "%s: %s\n", def->prog, err.msg);
+        if (!rc) rc = FX_EIO;
+    }
+    if (!a->cli.quiet && !rc)
+        fprintf(stderr, "%s: wrote %s/ (plots in %s/plots/)\n", def->prog, fx_outdir_final(), fx_outdir_final());
     cleanup(a);
-    return run_rc ? 1 : rc ? 1 : 0;
+    return rc == FX_EINTR ? fx_exit_status(rc) : rc ? 1 : 0;
 }

@@ -217,6 +217,8 @@ int fx_scene_out_open(fx_scene_out *o, const fx_scene *sc, const fx_built *b, co
     o->ncols = n;
     char path[1200];
     if ((rc = fx_series_open(&o->ts, fx_path(path, sizeof path, dir, "timeseries.csv"), names, n, err))) return rc;
+    for (int i = 0; i < n; i++) /* a broken panel's q and tip are nan, by design */
+        if (o->cols[i].kind == FX_CH_PANEL) fx_series_allow_nan(&o->ts, i);
     return fx_events_open(&o->ev, fx_path(path, sizeof path, dir, "events.csv"), err);
 }
 
@@ -309,8 +311,8 @@ int fx_scene_out_sample(fx_scene_out *o, fx_run *r)
     track(o, r);
     fx_err err;
     int rc = fx_series_add(&o->ts, row, &err);
+    if (!rc) rc = fx_events_flush(&o->ev, r->w, &err);
     if (rc) r->err = err;
-    fx_events_flush(&o->ev, r->w);
     return rc;
 }
 
@@ -394,7 +396,7 @@ static cJSON *summary(const fx_scene_out *o, const fx_run *r, int run_rc)
         cJSON_AddStringToObject(s, "version", FX_VERSION);
         cJSON_AddItemToObject(s, "parameters", fx_scene_json(sc));
     }
-    cJSON_AddStringToObject(s, "status", run_rc ? "failed" : "ok");
+    cJSON_AddStringToObject(s, "status", fx_run_status(run_rc));
     if (run_rc) cJSON_AddStringToObject(s, "error", r->err.msg);
     if (sc->outputs.nresults) add_aliased(o, s);
     else {
@@ -546,15 +548,23 @@ static int default_plots(const fx_scene_out *o, double e0, fx_err *err)
     return plot_energy(o, e0, err);
 }
 
-int fx_scene_out_close(fx_scene_out *o, const fx_run *r, int run_rc, fx_err *err)
+int fx_scene_out_close(fx_scene_out *o, fx_run *r, int run_rc, fx_err *err)
 {
-    fx_events_close(&o->ev, r->w);
-    fx_csv_close(&o->ts.csv);
+    /* every other output first, so the summary's status covers them all */
+    fx_err e;
+    int rc = fx_events_close(&o->ev, r->w, &e);
+    if (!rc) rc = fx_csv_close(&o->ts.csv, &e);
+    if (!rc) rc = o->plots ? o->plots(o, r->e0, o->plots_data, &e) : default_plots(o, r->e0, &e);
+    if (rc && !run_rc) {
+        run_rc = rc;
+        r->err = e;
+    }
     char path[1200];
     cJSON *s = summary(o, r, run_rc);
-    int rc = fx_summary_write(s, fx_path(path, sizeof path, o->dir, "summary.json"), err);
+    int src = fx_summary_write(s, fx_path(path, sizeof path, o->dir, "summary.json"), err);
     cJSON_Delete(s);
-    if (!rc) rc = o->plots ? o->plots(o, r->e0, o->plots_data, err) : default_plots(o, r->e0, err);
-    fx_series_close(&o->ts);
-    return rc;
+    fx_series_close(&o->ts, NULL);
+    if (src) return src;
+    if (rc) *err = e;
+    return run_rc;
 }

@@ -62,8 +62,11 @@ int fx_scene_out_check(const fx_scene *sc, fx_err *err);
 /* Opens timeseries.csv and events.csv (run.cfg is the caller's). */
 int fx_scene_out_open(fx_scene_out *o, const fx_scene *sc, const fx_built *b, const char *dir, fx_err *err);
 int fx_scene_out_sample(fx_scene_out *o, fx_run *r);
-/* summary.json (with the run's status) and the plots; frees the recorders. */
-int fx_scene_out_close(fx_scene_out *o, const fx_run *r, int run_rc, fx_err *err);
+/* Closes the CSVs, draws the plots, then writes summary.json, whose status is
+ * the run's (run_rc, message in r->err) or, when the run was ok, the first
+ * output that failed (then r->err becomes its message). Returns the final
+ * code; err holds a message not yet in r->err, or is untouched. */
+int fx_scene_out_close(fx_scene_out *o, fx_run *r, int run_rc, fx_err *err);
 
 /* Column index of channel "<element>.<channel>" in the series, or -1. */
 int fx_scene_out_col(const fx_scene_out *o, const char *channel);

@@ -127,7 +127,7 @@ int main(int argc, char **argv)
         in.frames = a.cli.frames;
     }
     if (!rc) rc = fx_camp_prepare(&c, &in, &a.cli, &err);
-    if (!rc) rc = fx_outdir_prepare(a.cli.out, &err);
+    if (!rc) rc = fx_outdir_prepare(a.cli.out, &a.cli.out, &err);
     if (rc) {
         fprintf(stderr, "flexode-campaign: %s\n", err.msg);
         fx_camp_free(&in);
@@ -139,8 +139,13 @@ int main(int argc, char **argv)
     fx_err e2 = {{0}};
     rc = fx_camp_write(&c, a.cli.out, run_rc, &e2);
     if (rc) fprintf(stderr, "flexode-campaign: %s\n", e2.msg);
-    if (!a.cli.quiet && !run_rc) report(&c, a.cli.out);
+    if (fx_outdir_finish(&e2)) {
+        fprintf(stderr, "flexode-campaign: %s\n", e2.msg);
+        if (!rc) rc = FX_EIO;
+    }
+    if (!a.cli.quiet && !run_rc && !rc) report(&c, fx_outdir_final());
     fx_camp_free(&in);
     dCloseODE();
+    if (run_rc == FX_EINTR) return fx_exit_status(run_rc);
     return run_rc || rc ? 1 : 0;
 }

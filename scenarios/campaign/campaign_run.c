@@ -116,7 +116,7 @@ static int run_capture(fx_campaign *c, fx_camp_leg *L, const fx_elements *tgt, d
     const fx_camp_input *in = c->in;
     int rc = fx_camp_capture_config(in, L->target, fuel_per_module, &a.cfg, err);
     if (!rc) rc = fx_sw_build(&a.sw, &a.cfg, err);
-    if (!rc) rc = fx_outdir_prepare(dir, err);
+    if (!rc) rc = fx_outdir_prepare(dir, &dir, err); /* inside the campaign's directory: created in place */
     if (!rc && in->frames && !(a.frames = fx_frames_open(dir, c->cli, &a.cfg, err))) rc = FX_EINPUT;
     if (!rc) rc = fx_sw_out_open(&a.out, &a.sw, dir, err);
     if (rc) {
@@ -152,6 +152,7 @@ static int run_capture(fx_campaign *c, fx_camp_leg *L, const fx_elements *tgt, d
     fx_err e2 = {{0}};
     int orc = fx_sw_out_close(&a.out, &run, run_rc, &e2);
     if (a.frames && fx_frames_close(a.frames, c->cli->video, c->cli->quiet, &e2) && !orc) orc = FX_EIO;
+    if (orc == FX_EINTR) orc = FX_OK; /* the run's own status, below */
     /* results, from the bodies themselves */
     L->fuel_cap1 = 0;
     for (int i = 0; i < s->nmod; i++) L->fuel_cap1 += s->fuel[i];
@@ -182,6 +183,7 @@ static int run_capture(fx_campaign *c, fx_camp_leg *L, const fx_elements *tgt, d
     fx_sw_free(s);
     fx_config_free(&a.cfg);
     if (orc) { *err = e2; return orc; }
+    if (run_rc == FX_EINTR) { *err = run.err; return FX_EINTR; }
     return run_rc ? FX_ENUMERIC : FX_OK;
 }
 
