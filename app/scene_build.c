@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "contact.h"
+#include "orbit.h"
 #include "shaper.h"
 
 int fx_scene_body_index(const fx_scene *sc, const char *name)
@@ -191,6 +192,13 @@ int fx_scene_build(const fx_scene *sc, fx_built *b, fx_err *err)
     for (int i = 0; i < sc->nbodies; i++) {
         if ((rc = add_body(sc, b, i, err))) return rc;
         if ((rc = add_panels(sc, b, i, err))) return rc;
+    }
+    if (!strcmp(sc->frame.kind, "lvlh")) { /* relative gravity on every body, before the tethers */
+        fx_orbit o;
+        fx_orbit_init(&o, sc->frame.altitude, fx_orbit_model(sc->frame.gravity));
+        fx_elem *g = fx_orbit_elem_create(&o, err);
+        if (!g) return FX_ENOMEM;
+        if ((rc = fx_world_add_elem(b->w, g, err))) return rc;
     }
     for (int i = 0; i < sc->nthrusters; i++)
         if ((rc = add_thruster(sc, b, i, err))) return rc;

@@ -100,6 +100,15 @@ static const fx_scene_key thruster_keys[] = {
 };
 #undef ST
 
+#define ST fx_scene_frame
+static const fx_scene_key frame_keys[] = {
+    KS("kind", kind, "inertial", "inertial|lvlh", "inertial, or the LVLH frame of a circular orbit (x radial, y along-track)"),
+    KS("gravity", gravity, "hcw", "hcw|nonlinear|none", "lvlh: relative gravity (Hill-Clohessy-Wiltshire or the full form)"),
+    KD("altitude", altitude, "800e3", FX_P_POS, "m", "lvlh: altitude of the reference circular orbit"),
+    KEND,
+};
+#undef ST
+
 #define ST fx_scene_contact
 static const fx_scene_key contact_keys[] = {
     KD("k", k, "1e6", FX_P_POS, "N/m", "contact stiffness (ODE soft contact, ERP/CFM)"),
@@ -156,6 +165,8 @@ const fx_scene_kind fx_scene_kinds[] = {
           tethers, ntethers, FX_SCENE_MAX_TETHERS),
     NAMED("thrusters", "thruster", "forces at body points with a schedule", thruster_keys, fx_scene_thruster,
           thrusters, nthrusters, FX_SCENE_MAX_THRUSTERS),
+    SINGLE("frame", "frame", "the world's frame: inertial or LVLH with relative gravity (docs/model.md §5)", frame_keys,
+           fx_scene_frame, frame),
     SINGLE("contact", "contact", "rigid contacts between the bodies with collide = 1 (docs/model.md §4)", contact_keys,
            fx_scene_contact, contact),
     SINGLE("run", "run", "run settings", run_keys, fx_scene_run, run),

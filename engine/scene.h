@@ -100,6 +100,15 @@ typedef struct fx_scene_thruster {
     char profile[FX_SCENE_STR]; /* profile: "t,s t,s ..." */
 } fx_scene_thruster;
 
+/* The world's frame: inertial, or the LVLH frame of a circular reference
+ * orbit with relative gravity on every body (scenarios/sweeper/orbit.h,
+ * docs/model.md §5): x radial, y along-track, z orbit normal. */
+typedef struct fx_scene_frame {
+    char kind[FX_SCENE_STR];    /* inertial|lvlh */
+    char gravity[FX_SCENE_STR]; /* lvlh: hcw|nonlinear|none */
+    double altitude;            /* m, reference circular orbit */
+} fx_scene_frame;
+
 /* Rigid contacts between bodies with collide = 1: ODE contact joints with a
  * spring-damper equivalent (ERP/CFM) and regularized Coulomb friction
  * (flex/contact.h, docs/model.md §4). */
@@ -135,6 +144,7 @@ typedef struct fx_scene {
     fx_scene_panel panels[FX_SCENE_MAX_PANELS];
     fx_scene_tether tethers[FX_SCENE_MAX_TETHERS];
     fx_scene_thruster thrusters[FX_SCENE_MAX_THRUSTERS];
+    fx_scene_frame frame;
     fx_scene_contact contact;
     fx_scene_run run;
     fx_scene_outputs outputs;

@@ -114,7 +114,7 @@ static int load_section(fx_scene *sc, const config_setting_t *g, const char *fil
     if (!strcmp(sec, "render")) return load_group_keys(sc, NULL, NULL, sec, g, file, err);
     const fx_scene_kind *k = fx_scene_kind_find(sec);
     if (!k) {
-        fx_errf(err, FX_EINPUT, "%s: unknown section (bodies, appendages, tethers, thrusters, contact, run, outputs, render, scene)", sec);
+        fx_errf(err, FX_EINPUT, "%s: unknown section (bodies, appendages, tethers, thrusters, frame, contact, run, outputs, render, scene)", sec);
         return file_err(err, file, g, FX_EINPUT);
     }
     if (k->n_off == (size_t)-1) return load_group_keys(sc, k, fx_scene_elem(sc, k, 0), sec, g, file, err);

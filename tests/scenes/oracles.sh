@@ -14,6 +14,11 @@
 #    e = exp(-pi zeta / sqrt(1 - zeta^2)) = 0.7834 within 1 % (the contact
 #    cannot pull, which raises e a little; measured +0.5 % at h = 1e-4 s, -2.3 % at 5e-4 s), and
 #    the total momentum stays -2 kg m/s (100 x 0.1 - 60 x 0.2) to 1e-9 relative.
+#  - tests/scenes/hcw.cfg: a free body released 10 m above the reference point
+#    of an 800 km orbit (frame = lvlh, HCW) follows x0 (4 - 3 cos nt),
+#    6 x0 (sin nt - nt) (docs/model.md §5): both within 1e-4 relative at
+#    t = 1000 s (measured 5e-6 and 1.4e-5 at h = 10 ms); with gravity = none
+#    it stays at x0 (the control: the frame's gravity is what moves it).
 # Negative control: with 22 N of thrust the envisat oracle for 20 N fails.
 # Usage: oracles.sh FLEXODE-RUN SCENES_DIR [TESTS_DIR]
 set -u
@@ -50,5 +55,14 @@ near "collide: restitution vs exp(-pi zeta/sqrt(1-zeta^2))" "$e" 0.7834249089 0.
 px=$(awk -F, 'NR > 1 { v = $4 + 2; v = v < 0 ? -v : v; if (v > m) m = v } END { printf "%.3g", m }' "$T/col/timeseries.csv")
 awk -v p="$px" 'BEGIN { exit !(p < 2e-9) }' && { pass=$((pass+1)); echo "ok   collide: max |px - p0| = $px kg m/s (p0 = -2)"; } \
   || { fail=$((fail+1)); echo "FAIL collide: max |px - p0| = $px kg m/s (p0 = -2)"; }
+"$RUN" "$D/hcw.cfg" --quiet --out "$T/hcw" || fail=$((fail+1))
+hx=$(tail -1 "$T/hcw/timeseries.csv" | cut -d, -f2); hy=$(tail -1 "$T/hcw/timeseries.csv" | cut -d, -f3)
+nt=$(awk 'BEGIN { printf "%.15g", sqrt(3.986004418e14 / (6378137.0 + 800e3) ^ 3) * 1000 }')
+near "hcw: x(1000 s) - x0 vs 3 x0 (1 - cos nt)" "$(awk -v x="$hx" 'BEGIN { printf "%.12g", x - 10 }')" \
+     "$(awk -v a="$nt" 'BEGIN { printf "%.12g", 30 * (1 - cos(a)) }')" 1e-4
+near "hcw: y(1000 s) vs 6 x0 (sin nt - nt)" "$hy" "$(awk -v a="$nt" 'BEGIN { printf "%.12g", 60 * (sin(a) - a) }')" 1e-4
+"$RUN" "$D/hcw.cfg" --quiet --set frame.gravity=none --out "$T/hcw0" || fail=$((fail+1))
+[ "$(tail -1 "$T/hcw0/timeseries.csv" | cut -d, -f2,3)" = "10,0" ] && { pass=$((pass+1)); echo "ok   hcw control: without gravity the body stays at (10, 0)"; } \
+  || { fail=$((fail+1)); echo "FAIL hcw control: $(tail -1 "$T/hcw0/timeseries.csv")"; }
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
