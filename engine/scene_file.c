@@ -107,16 +107,17 @@ static int load_group_keys(fx_scene *sc, const fx_scene_kind *k, void *elem, con
 static int load_section(fx_scene *sc, const config_setting_t *g, const char *file, fx_err *err)
 {
     const char *sec = config_setting_name(g);
+    const fx_scene_kind *k = fx_scene_kind_find(sec);
+    if (!k && strcmp(sec, "render")) {
+        fx_errf(err, FX_EINPUT, "%s: unknown section (bodies, appendages, tethers, thrusters, frame, contact, run, "
+                "outputs, render, scene)%s", sec, strcmp(sec, "case") ? "" : "; a flexode-tow run.cfg? rerun it with flexode-tow --config");
+        return file_err(err, file, g, FX_EINPUT);
+    }
     if (!config_setting_is_group(g)) {
         fx_errf(err, FX_EINPUT, "%s: must be a group { ... }", sec);
         return file_err(err, file, g, FX_EINPUT);
     }
-    if (!strcmp(sec, "render")) return load_group_keys(sc, NULL, NULL, sec, g, file, err);
-    const fx_scene_kind *k = fx_scene_kind_find(sec);
-    if (!k) {
-        fx_errf(err, FX_EINPUT, "%s: unknown section (bodies, appendages, tethers, thrusters, frame, contact, run, outputs, render, scene)", sec);
-        return file_err(err, file, g, FX_EINPUT);
-    }
+    if (!k) return load_group_keys(sc, NULL, NULL, sec, g, file, err);
     if (k->n_off == (size_t)-1) return load_group_keys(sc, k, fx_scene_elem(sc, k, 0), sec, g, file, err);
     for (int i = 0; i < config_setting_length(g); i++) {
         const config_setting_t *e = config_setting_get_elem(g, (unsigned)i);
