@@ -161,6 +161,7 @@ expect sweep_out_option "--out|--quiet|missing value"        "$SWEEP" s_ok.cfg -
 expect sweep_spec_miss  "missing.cfg"                        "$SWEEP" missing.cfg --out o
 expect sweep_jobs0      "--jobs = 0|integer >= 1"            "$SWEEP" s_ok.cfg --out o --jobs 0
 expect sweep_unknown_op "--bogus|unknown option"             "$SWEEP" s_ok.cfg --out o --bogus
+expect sweep_out_long   "--out|File name too long"           "$SWEEP" s_ok.cfg --out "n1/n2/$LONG_NAME"
 expect sweep_no_out     "--out|missing"                      "$SWEEP" s_ok.cfg
 
 # ---- flexode-imgdiff ----

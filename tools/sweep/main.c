@@ -173,6 +173,11 @@ static int check_out(const char *out, fx_err *err)
     char p[SW_PATH_MAX], probe[SW_PATH_MAX + 32];
     struct stat st;
     if (snprintf(p, sizeof p, "%s", out) >= (int)sizeof p) return fx_errf(err, FX_EINPUT, "--out %.40s...: path too long", out);
+    for (const char *c = out; *c;) { /* a name longer than the file system takes: before any mkdir */
+        size_t len = strcspn(c, "/");
+        if (len > 255) return fx_errf(err, FX_EINPUT, "--out %.60s...: a name of %zu bytes (File name too long)", out, len);
+        c += len + (c[len] == '/');
+    }
     int exists = stat(p, &st) == 0;
     if (exists && !S_ISDIR(st.st_mode)) return fx_errf(err, FX_EINPUT, "--out %s: exists and is not a directory", out);
     while (!exists) { /* the nearest existing ancestor */
