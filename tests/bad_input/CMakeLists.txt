@@ -7,4 +7,5 @@ add_test(NAME bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh ${
 set_tests_properties(bad_input PROPERTIES LABELS cli TIMEOUT 600)
 add_test(NAME fault_cases COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh ${BI_BINS})
 set_tests_properties(fault_cases PROPERTIES LABELS "cli;tsan" TIMEOUT 900)
+fx_test(test_nonfinite SOURCES test_nonfinite.c LABEL unit)
 fx_scale_timeouts()
