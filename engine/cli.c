@@ -173,6 +173,7 @@ int fx_check_steps(const fx_config *cfg, fx_err *err)
 
 static struct {
     int active;
+    int merge_only;      /* --out is the working directory or /: never swapped, files moved in */
     char final[1024], work[1100];
     char made[32][1024]; /* parents fx_outdir_prepare created, outermost first */
     int nmade;
@@ -281,6 +282,19 @@ int fx_outdir_prepare(const char *dir_in, const char **work, fx_err *err)
     while (len > 1 && od.final[len - 1] == '/') od.final[--len] = 0;
     const char *dir = od.final;
     struct stat st;
+    /* a symbolic link: the run goes where it points (rename would replace the link) */
+    if (lstat(dir, &st) == 0 && S_ISLNK(st.st_mode)) {
+        char *r = realpath(dir_in, NULL);
+        if (r && strlen(r) < sizeof od.final) snprintf(od.final, sizeof od.final, "%s", r);
+        free(r);
+    }
+    {   /* the working directory (--out .) or /: moved into, never swapped */
+        char *r = realpath(dir, NULL), *cwd = getcwd(NULL, 0);
+        od.merge_only = r && (!strcmp(r, "/") || (cwd && !strcmp(r, cwd)));
+        if (od.merge_only) snprintf(od.final, sizeof od.final, "%s", r);
+        free(r);
+        free(cwd);
+    }
     if (stat(dir, &st) == 0) {
         if (!S_ISDIR(st.st_mode)) return fx_errf(err, FX_EINPUT, "--out %s: exists and is not a directory", dir);
         /* a probe file, since access() says yes to root on a read-only mount */
@@ -354,6 +368,11 @@ int fx_outdir_finish(fx_err *err)
     int rc = FX_OK;
     /* absent or empty: one rename */
     fx_err_alias(NULL, NULL); /* from here messages may name the sibling itself */
+    if (od.merge_only) {
+        rc = merge_into(dir, err);
+        if (!rc) od.active = 0;
+        return rc;
+    }
     if (rename(od.work, dir) == 0) {
         od.active = 0;
         return FX_OK;

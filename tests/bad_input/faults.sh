@@ -102,5 +102,13 @@ sleep 0.5
 kill -TERM $pid; wait $pid; rc=$?
 check "sweeper SIGTERM: exit 143, status interrupted" [ $rc -eq 143 ] && [ "$(status_of "$W/sw/summary.json")" = interrupted ]
 
+# --out . (the working directory) and a symbolic link: moved into, never swapped away
+mkdir -p "$W/cwd" && touch "$W/cwd/keep" && (cd "$W/cwd" && "$TOW" --quiet --duration 0.1 --out . 2>/dev/null && "$TOW" --quiet --duration 0.1 --out . 2>/dev/null)
+check "--out . twice: exit 0, a summary, the user's file kept" [ -f "$W/cwd/summary.json" ] && [ -e "$W/cwd/keep" ]
+ln -s "$W/run" "$W/link"
+"$TOW" --quiet --duration 0.1 --out "$W/link" 2>/dev/null
+check "--out a symbolic link: the link kept, the run where it points" [ -L "$W/link" ] && [ -f "$W/run/summary.json" ] && grep -q '"t_end":	0.1' "$W/run/summary.json"
+check "no temporary files at the end" no_tmp_left
+
 echo "fault checks: passed $pass, failed $fail"
 [ $fail -eq 0 ]
