@@ -274,8 +274,10 @@ int fx_outdir_prepare(const char *dir_in, const char **work, fx_err *err)
         char plots[1200];
         if (stat(dir_in, &st0) == 0 && !S_ISDIR(st0.st_mode)) return fx_errf(err, FX_EIO, "%s: exists and is not a directory", dir_in);
         snprintf(plots, sizeof plots, "%s/plots", dir_in);
-        if ((mkdir(dir_in, 0777) != 0 && errno != EEXIST) || (mkdir(plots, 0777) != 0 && errno != EEXIST))
+        int saved = od.nmade;
+        if (make_parents(dir_in) || (mkdir(dir_in, 0777) != 0 && errno != EEXIST) || (mkdir(plots, 0777) != 0 && errno != EEXIST))
             return fx_errf(err, FX_EIO, "%s: cannot create (%s)", dir_in, strerror(errno));
+        od.nmade = saved; /* inside the run's directory: removed with it */
         *work = dir_in;
         return FX_OK;
     }

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "orbit.h"
 #include "sweeper.h"
@@ -139,6 +140,9 @@ static int read_targets(fx_camp_input *in, const config_setting_t *ts, const cha
 
 static int read_file(fx_camp_input *in, const char *path, fx_err *err)
 {
+    struct stat st;
+    if (stat(path, &st) != 0) return fx_errf(err, FX_EINPUT, "%s: cannot read the campaign file (%s)", path, strerror(errno));
+    if (S_ISDIR(st.st_mode)) return fx_errf(err, FX_EINPUT, "%s: is a directory, not a campaign file", path);
     config_t c;
     config_init(&c);
     int rc = FX_OK;

@@ -74,6 +74,8 @@ static int parse(args *a, int argc, char **argv, fx_err *err)
         for (const char *const *w = with_value; *w && !known; w++) known = !strcmp(o, *w);
         if (!known) return fx_errf(err, FX_EINPUT, "%s: unknown option (see --help)", o);
         if (i + 1 >= argc) return fx_errf(err, FX_EINPUT, "%s: missing value", o);
+        if (argv[i + 1][0] == '-' && argv[i + 1][1] == '-')
+            return fx_errf(err, FX_EINPUT, "%s %s: missing value (the next argument is an option)", o, argv[i + 1]);
         const char *v = argv[++i];
         char *end;
         if (!strcmp(o, "--config")) {

@@ -164,6 +164,16 @@ expect sweep_unknown_op "--bogus|unknown option"             "$SWEEP" s_ok.cfg -
 expect sweep_out_long   "--out|File name too long"           "$SWEEP" s_ok.cfg --out "n1/n2/$LONG_NAME"
 expect sweep_no_out     "--out|missing"                      "$SWEEP" s_ok.cfg
 
+# ---- flexode-campaign (beside flexode-tow) ----
+CAMP=$(dirname "$TOW")/flexode-campaign
+LEO=$(cd "$(dirname "$0")/../.." && pwd)/scenarios/campaigns/leo_upper_stages.cfg
+if [ -x "$CAMP" ] && [ -f "$LEO" ]; then
+  expect camp_out_option "--out|--quiet|missing value"       "$CAMP" "$LEO" --out --quiet
+  expect camp_config_dir "cfgdir|is a directory"              "$CAMP" cfgdir --out o
+  expect camp_fuel_huge  "fuel|1e308|physical range"          "$CAMP" "$LEO" --set fuel=1e308 --out o
+  expect camp_duration   "run.duration|1e+308|physical range" "$CAMP" "$LEO" --duration 1e308 --out o
+fi
+
 # ---- flexode-imgdiff ----
 expect img_one_arg      "a.png|expected two images"          "$IMGDIFF" a.png
 expect img_no_arg       "expected two images"                "$IMGDIFF"
