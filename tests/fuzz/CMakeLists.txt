@@ -15,6 +15,12 @@ set(fuzz_spec_LIBS fx_sweep)
 set(fuzz_spec_SEEDS ${SRC}/scenarios/sweeps)
 set(fuzz_expr_LIBS fx_sweep)
 set(fuzz_expr_SEEDS ${FUZZ_DIR}/seeds/expr)
+# libconfig 1.5 leaks on a file that ends inside a string (tests/lsan.supp):
+# LeakSanitizer would stop and symbolize at every such input, 8x slower, so the
+# two libconfig harnesses run without leak checks (the ASan suite replays their
+# regression inputs with them).
+set(fuzz_config_FLAGS -detect_leaks=0)
+set(fuzz_spec_FLAGS -detect_leaks=0)
 set(fuzz_png_LIBS fx_png)
 set(fuzz_png_SEEDS ${FUZZ_DIR}/seeds/png)
 
@@ -33,7 +39,7 @@ foreach(h fuzz_config fuzz_spec fuzz_expr fuzz_png)
     set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/${h})
     add_test(NAME ${h}_run COMMAND sh -c
       "mkdir -p '${corpus}' && cp -r ${${h}_SEEDS}/. '${corpus}/' && \
-       LSAN_OPTIONS=suppressions=${SRC}/tests/lsan.supp exec '$<TARGET_FILE:${h}>' -max_total_time=${FX_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 \
+       LSAN_OPTIONS=suppressions=${SRC}/tests/lsan.supp exec '$<TARGET_FILE:${h}>' -max_total_time=${FX_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 ${${h}_FLAGS} \
          -print_final_stats=1 -artifact_prefix='${CMAKE_CURRENT_BINARY_DIR}/${h}-' '${corpus}' '${FUZZ_DIR}/regress/${h}'")
     set_tests_properties(${h}_run PROPERTIES LABELS fuzz TIMEOUT 300)
   endif()

@@ -2,12 +2,41 @@
  * (tools/sweep/spec.c): sw_spec_load on the input as a spec file, without
  * the executable check. A spec that loads has its failure criterion parsed
  * again (it must parse) and, when the grid is small, its plan built (it must
- * have the points the spec's axes promise). An error is one line. */
+ * have the points the spec's axes promise). An error is one line.
+ * Specs asking for more than 4096 values on an axis or draws are skipped: the
+ * spec loader holds every value in memory (up to its 1e7-point limit, over a
+ * gigabyte), so their cost is allocation, not parsing (README: the plan is not
+ * streamed yet). */
+#include <libconfig.h>
 #include "fuzz_util.h"
 #include "sweep.h"
 
+/* Any setting "n" or "draws" above 4096, anywhere. */
+static int too_big(const config_setting_t *g)
+{
+    for (int i = 0; g && i < config_setting_length(g); i++) {
+        const config_setting_t *c = config_setting_get_elem(g, (unsigned)i);
+        const char *name = config_setting_name(c);
+        int t = config_setting_type(c);
+        if (name && (!strcmp(name, "n") || !strcmp(name, "draws")) &&
+            (t == CONFIG_TYPE_INT || t == CONFIG_TYPE_INT64) && config_setting_get_int64(c) > 4096)
+            return 1;
+        if ((config_setting_is_group(c) || config_setting_is_list(c)) && too_big(c)) return 1;
+    }
+    return 0;
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t n)
 {
+    {
+        char *text = fuzz_str(data, n);
+        config_t cf;
+        config_init(&cf);
+        int big = config_read_string(&cf, text) && too_big(config_root_setting(&cf));
+        config_destroy(&cf);
+        free(text);
+        if (big) return 0;
+    }
     sw_spec s;
     fx_err err = {{0}};
     const char *path = fuzz_file(data, n, ".cfg");
@@ -23,9 +52,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t n)
         sw_expr_free(e);
     }
     long pts = 1;
-    for (int i = 0; i < s.naxes && pts <= 4096; i++) pts *= s.axes[i].n;
-    if (s.nmc && pts <= 4096) pts *= s.draws;
-    if (pts <= 4096) {
+    for (int i = 0; i < s.naxes && pts <= 256; i++) pts *= s.axes[i].n;
+    if (s.nmc && pts <= 256) pts *= s.draws;
+    if (pts <= 256) { /* plan building formats every value: bounded for speed */
         sw_plan p;
         if (sw_plan_build(&p, &s, &err) == FX_OK) {
             FUZZ_CHECK(p.npoints == pts);
