@@ -246,6 +246,23 @@ double fx_shaper_scale_mean(const fx_shaper *s, double t_on, double t_off, doubl
     return sum / (t1 - t0);
 }
 
+double fx_shaper_delay(const fx_shaper *s)
+{
+    double d = 0;
+    switch (s->kind) {
+    case FX_SHAPER_RAMP: return 0.5 * s->ramp;
+    case FX_SHAPER_ZV:
+    case FX_SHAPER_ZVD:
+    case FX_SHAPER_EI:
+        for (int i = 0; i < s->n; i++) d += s->amp[i] * s->tau[i];
+        return d;
+    case FX_SHAPER_PROFILE: /* trapezoids of 1 - P */
+        for (int k = 1; k < s->n; k++) d += (s->tau[k] - s->tau[k - 1]) * (1 - 0.5 * (s->amp[k] + s->amp[k - 1]));
+        return d;
+    default: return 0;
+    }
+}
+
 double fx_shaper_residual(const fx_shaper *s, double w, double zeta)
 {
     double wd = fx_shaper_wd(w, zeta), a = zeta * w;

@@ -84,6 +84,13 @@ double fx_shaper_scale(const fx_shaper *s, double t_on, double t_off, double t);
  * linear): a thruster holding this for a step delivers the shaped impulse. */
 double fx_shaper_scale_mean(const fx_shaper *s, double t_on, double t_off, double t0, double t1);
 
+/* What the shaping costs in motion: the integral of 1 - g(tau) over the rise,
+ * s. After the rise the shaped tow moves exactly as the unshaped one would
+ * have this much later (impulse F x delay short): ramp T/2, ZV dT/2, ZVD and
+ * EI dT (their impulse centroid sum A_i tau_i). For a profile the integral of
+ * 1 - P over [0, its last point]. */
+double fx_shaper_delay(const fx_shaper *s);
+
 /* Residual vibration of the impulse train on an oscillator of frequency w
  * (rad/s) and damping ratio zeta, relative to the unshaped step's (Singer &
  * Seering's V):  V = e^{-zeta w tau_last} sqrt(C^2 + S^2),

@@ -223,8 +223,10 @@ static void shaper_json(cJSON *s, const fx_tow_out *o)
     }
     cJSON_AddNumberToObject(j, "model_w", o->tow->shaper_w_model);
     cJSON_AddNumberToObject(j, "duration", sh->duration);
-    /* closed-form residual vibration at the model's axial frequency, undamped */
-    fx_json_num(j, "residual_at_model_w", fx_shaper_residual(sh, o->tow->shaper_w_model, 0));
+    cJSON_AddNumberToObject(j, "delay", fx_shaper_delay(sh)); /* s: the tow runs this much behind the unshaped one */
+    /* closed-form residual vibration (docs/shaping.md §1) on the model's axial mode, with tether.dt's damping */
+    double zm = fx_tow_axial_zeta(o->cfg);
+    fx_json_num(j, "residual_at_model_w", zm < 1 ? fx_shaper_residual(sh, o->tow->shaper_w_model, zm) : NAN);
     /* tension after the shaper has finished (and 20 s later, to skip nothing slow) */
     double ta = fx_cfg_d(o->cfg, "tug.burn_start") + sh->duration, tb = fx_cfg_d(o->cfg, "tug.burn_end");
     int c = fx_series_col(&o->ts, "tension");

@@ -66,6 +66,8 @@ static void designs(void)
     /* ramp 2 s on a burn [1, 9): integral = burn length (rise and fall cancel) */
     fx_shaper_ramp(&rp, 2, &err);
     CHECK_NEAR(fx_shaper_scale_mean(&rp, 1, 9, 0, 20) * 20, 8.0, 1e-13, "ramp burn integral = 8 s");
+    /* delay = integral of 1 - g: ZV dT/2 (docs/shaping.md §3) */
+    CHECK_NEAR(fx_shaper_delay(&s), 0.5 * M_PI, 1e-15, "ZV delay dT/2 (s)");
     CHECK(fx_shaper_scale_mean(&s, 0, INFINITY, 100, 100.002) == 1.0, "steady burn scale exactly 1");
     CHECK(fx_shaper_profile_parse(&pf, "k", "0,0 1,1.5", &err) == FX_EINPUT, "profile value 1.5 rejected: %s", err.msg);
     CHECK(fx_shaper_profile_parse(&pf, "k", "0,0 2,0.5 4,1", &err) == FX_OK && pf.n == 3, "profile parses 3 points");
