@@ -74,11 +74,13 @@ typedef struct fx_thruster {
     double point_g[3]; /* m, where the force acts (geometric frame) */
     double force[3];   /* N, in `frame`; the controller may rewrite it each step */
     int frame;         /* FX_FRAME_WORLD or FX_FRAME_BODY */
-    double t_on, t_off;/* s, active when t_on <= t < t_off */
+    double t_on, t_off;/* s, active when t_on <= t < t_off (shaped: from t_on until the
+                        * shaped step down at t_off has ended) */
     /* optional magnitude profile (engine/shaper.h): NULL is the plain on/off
      * burn; otherwise each step applies force * the mean of the shaped scale
      * s(t) over the step, so impulse and work are those of the shaped force.
-     * fx_world_add_thruster copies it: the world owns that copy. */
+     * fx_world_add_thruster copies it: the world owns that copy. Leave it
+     * NULL (zero-initialise the definition) for the plain burn. */
     const struct fx_shaper *shaper;
     double f_w[3];     /* N, the world force applied this step (output, for drawing) */
     double impulse[3]; /* N s, integral of f_w (output) */
