@@ -9,7 +9,9 @@
  *     undamped curves |cos(pi r/2)| and cos^2(pi r/2) within 1 %
  *     (docs/shaping.md §2) at r = 0.7, 0.85, 1.15, 1.3;
  *  5. case 2 (docs/model.md §1) with the ZV shaper keeps both panels over
- *     200 s; the unshaped case 2 breaks both (negative control). */
+ *     200 s; the unshaped case 2 breaks both (negative control);
+ *  6. the tether's own mass shifts the axial frequency by the Rayleigh
+ *     quotient (docs/shaping.md §6): lumped -1.26e-4, modal 0. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -91,7 +93,7 @@ typedef struct twomass {
 } twomass;
 
 /* debris m2 at 0, tug m1 at l0 along x pulled along +x by F from t = 0, l = l0 */
-static twomass twomass_new(double m1, double m2, double ct, double F, double h, const fx_shaper *sh)
+static twomass twomass_model(const char *model, double m1, double m2, double ct, double F, double h, const fx_shaper *sh)
 {
     twomass s;
     fx_err err;
@@ -101,9 +103,11 @@ static twomass twomass_new(double m1, double m2, double ct, double F, double h, 
     fx_body *a = fx_world_add_body(s.w, &d, &err);
     d.name = "tug"; d.mass = m1; d.pos_w[0] = 50;
     fx_body *b = fx_world_add_body(s.w, &d, &err);
-    fx_tether_params tp = {.l0 = 50, .ct = ct};
+    /* docs/model.md §1: the tether's 0.01123 kg/m; 20 segments for the lumped chain */
+    fx_tether_params tp = {.l0 = 50, .ct = ct, .density = 0.01123, .segments = 20, .modes = 5};
     double o[3] = {0, 0, 0};
-    fx_elem *e = fx_tether_create("spring", &tp, a, o, b, o, &err);
+    fx_elem *e = fx_tether_create(model, &tp, a, o, b, o, &err);
+    if (!e) { printf("tether: %s\n", err.msg); exit(1); }
     fx_world_add_elem(s.w, e, &err);
     s.th = (fx_tether *)e;
     fx_thruster t = {.body = b, .frame = FX_FRAME_WORLD, .force = {F, 0, 0}, .t_on = 0, .t_off = INFINITY};
@@ -111,6 +115,67 @@ static twomass twomass_new(double m1, double m2, double ct, double F, double h, 
     t.shaper = sh && sh->kind != FX_SHAPER_NONE ? sh : NULL;
     fx_world_add_thruster(s.w, &t);
     return s;
+}
+
+static twomass twomass_new(double m1, double m2, double ct, double F, double h, const fx_shaper *sh)
+{
+    return twomass_model("spring", m1, m2, ct, F, h, sh);
+}
+
+/* Axial frequency (rad/s) from the upward crossings of the bodies' separation
+ * through its mean, unshaped step, over [5, t1] s (the separation, not the
+ * tension at the tug: the chain's own fast modes ripple the end tension and
+ * jitter its crossings by ~5e-6 of w). */
+static double axial_freq(const char *model, double m1, double m2, double ct, double t1, double h)
+{
+    twomass s = twomass_model(model, m1, m2, ct, 20, h, NULL);
+    int n = (int)(t1 / h) + 2, k = 0;
+    double *T = malloc((size_t)n * sizeof *T), *t = malloc((size_t)n * sizeof *t), mean = 0;
+    while (s.w->t < t1 - 1e-12 && k < n) {
+        fx_world_step(s.w);
+        t[k] = s.w->t;
+        T[k] = dBodyGetPosition(s.th->b->id)[0] - dBodyGetPosition(s.th->a->id)[0];
+        mean += T[k++];
+    }
+    mean /= k;
+    double first = NAN, last = NAN;
+    int cross = 0;
+    for (int i = 1; i < k; i++)
+        if (t[i] > 5 && T[i - 1] < mean && T[i] >= mean) {
+            double tc = t[i - 1] + (t[i] - t[i - 1]) * (mean - T[i - 1]) / (T[i] - T[i - 1]);
+            if (isnan(first)) first = tc;
+            last = tc;
+            cross++;
+        }
+    free(T);
+    free(t);
+    fx_world_destroy(s.w);
+    return 2 * M_PI * (cross - 1) / (last - first);
+}
+
+/* 6. docs/shaping.md §6: the tether's own mass m_t lowers the axial frequency
+ * by the Rayleigh quotient of the two-mass mode (u1 = m2 at the tug, u2 = -m1
+ * at the debris, linear along the tether): dw/w = -(1/2) KE_t / KE_bodies with
+ * the chain's nodes (m_t/N each at i/N, i = 1..N-1) for the lumped model; the
+ * modal model's axial spring is massless: no shift. */
+static void tether_mass_shift(void)
+{
+    double m1 = 500, m2 = 3000, ct = 1558, mt = 0.01123 * 50, u1 = m2, u2 = -m1, ke = 0;
+    int N = 20;
+    for (int i = 1; i < N; i++) {
+        double u = u1 + (u2 - u1) * i / N;
+        ke += mt / N * u * u;
+    }
+    double want = -0.5 * ke / (m1 * u1 * u1 + m2 * u2 * u2); /* -1.2605e-4 */
+    double ws = axial_freq("spring", m1, m2, ct, 65, 1e-3), wl = axial_freq("lumped", m1, m2, ct, 65, 1e-3),
+           wm = axial_freq("modal", m1, m2, ct, 65, 1e-3);
+    /* the spring itself: the closed form of §1 (to the step's (w h)^2/24 = 1.5e-7) */
+    CHECK_NEAR(ws, sqrt(ct * (m1 + m2) / (m1 * m2)), 1e-6 * ws, "spring axial frequency (rad/s)");
+    /* 3 % of the shift: the step's own frequency error cancels in the ratio;
+     * the quotient bounds w from above, and h = 2, 1, 0.5, 0.25 ms measure
+     * -1.268, -1.276, -1.284, -1.282e-4 (1-2 % beyond it) */
+    CHECK_NEAR(wl / ws - 1, want, 0.03 * fabs(want), "lumped/spring - 1 (Rayleigh, 20 nodes)");
+    CHECK_NEAR(wm / ws - 1, 0, 0.03 * fabs(want), "modal/spring - 1 (massless axial)");
 }
 
 /* Half the peak-to-peak tension over [t0, t1] (the residual oscillation's amplitude). */
@@ -234,6 +299,7 @@ int main(void)
     dInitODE2(0);
     designs();
     two_mass();
+    tether_mass_shift();
     double Tm, a0 = tow_residual("none", &Tm), a1 = tow_residual("zv", &Tm);
     /* the unshaped step on the tow's bodies: amplitude Tm = F m2/(m1 + m2) (docs/shaping.md §1), 1 % */
     CHECK_NEAR(a0, Tm, 0.01 * Tm, "tow, panels off, unshaped amplitude (N)");
