@@ -106,9 +106,11 @@ static int parse(args *a, int argc, char **argv, fx_err *err)
 
 static void report(const fx_campaign *c, const char *out)
 {
+    int attempted = 0;
+    for (int j = 0; j < c->nlegs; j++) attempted += c->legs[j].attempted;
     fprintf(stderr, "flexode-campaign: %d of %d removed (%d attempted), stop: %s; fuel %.2f -> %.2f kg; "
             "flexode-mission's budget: %d; %.1f s wall; wrote %s/\n", c->removed, c->in->norder,
-            c->nlegs - (c->stop_reason[0] == 'f' ? 1 : 0), c->stop_reason, c->fuel0, c->fuel_left, c->analytic_removable,
+            attempted, c->stop_reason, c->fuel0, c->fuel_left, c->analytic_removable,
             c->wall_s, out);
 }
 

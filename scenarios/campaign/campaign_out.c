@@ -275,7 +275,8 @@ static int plot_perigee(const fx_campaign *c, const char *out, fx_err *err)
 {
     int n = c->nlegs, k = 0, m = 0;
     double x[FX_CAMP_MAX_TARGETS], b[FX_CAMP_MAX_TARGETS], a[FX_CAMP_MAX_TARGETS], s[FX_CAMP_MAX_TARGETS];
-    double xs[FX_CAMP_MAX_TARGETS], xn[FX_CAMP_MAX_TARGETS], hn[FX_CAMP_MAX_TARGETS];
+    double xs[FX_CAMP_MAX_TARGETS], xn[FX_CAMP_MAX_TARGETS], hn[FX_CAMP_MAX_TARGETS], xf[FX_CAMP_MAX_TARGETS], af[FX_CAMP_MAX_TARGETS];
+    int nf = 0;
     fx_plot *p = fx_plot_new(1200, 600, 1, 1);
     for (int j = 0; j < c->in->norder; j++) {
         const fx_camp_leg *L = j < n ? &c->legs[j] : NULL;
@@ -290,17 +291,25 @@ static int plot_perigee(const fx_campaign *c, const char *out, fx_err *err)
         a[k] = alt_km(L->debris_after.rp);
         s[k] = alt_km(L->sweeper_after.rp);
         double lx[2] = {x[k], x[k]}, ly[2] = {b[k], a[k]};
-        fx_plot_series(p, 0, lx, ly, 2, NULL, 1, FX_PLOT_SOLID);
+        fx_plot_series(p, 0, lx, ly, 2, NULL, L->capture_ok ? 1 : 3, FX_PLOT_SOLID);
+        if (!L->capture_ok) {
+            xf[nf] = x[k];
+            af[nf++] = a[k];
+        }
         k++;
     }
     fx_plot_panel(p, 0, "perigee altitude of each debris before and after its capture, and of the sweeper after departure",
                   "target (campaign order)", "perigee altitude (km)");
     fx_plot_series(p, 0, x, b, k, "debris before", 0, FX_PLOT_DOTS);
     fx_plot_series(p, 0, x, a, k, "debris after", 1, FX_PLOT_DOTS);
+    if (nf) fx_plot_series(p, 0, xf, af, nf, "debris after a failed capture", 3, FX_PLOT_DOTS);
     fx_plot_series(p, 0, xs, s, k, "sweeper after departure (before its recovery burn)", 2, FX_PLOT_DOTS);
     if (m) fx_plot_series(p, 0, xn, hn, m, "not attempted (out of fuel)", 7, FX_PLOT_DOTS);
     fx_plot_hline(p, 0, fx_cfg_d(&c->in->cfg, "campaign.reentry_altitude") / 1e3, "re-entry altitude");
     fx_plot_xrange(p, 0, 0.5, c->in->norder + 0.5);
+    double top = 0; /* head room above the highest perigee for the legend */
+    for (int j = 0; j < c->in->norder; j++) top = fmax(top, fx_cfg_d(&c->in->tcfg[c->in->order[j]], "altitude") / 1e3);
+    fx_plot_yrange(p, 0, 0, 1.35 * top);
     return fx_plot_save_in(p, out, "perigee.png", err);
 }
 
