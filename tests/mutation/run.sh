@@ -75,10 +75,24 @@ scope() {
 suite_args=(-LE 'image|slurm|mutation')
 run_tests() { # $1: space-separated test names (ignored with --all); $2: the mutated file; prints the first failing test, status 1 if one failed
   if [ $all -eq 1 ]; then
-    local log=$work/ctest.log
-    (cd "$work/build" && ctest "${suite_args[@]}" $(scope "${2:-}") --stop-on-failure -j"$jobs" > "$log" 2>&1)
-    local rc=$?
-    if [ $rc -ne 0 ]; then
+    # the quick tests one by one, quickest first (CTest's cost data of the
+    # baseline), the first failure stops; then the long ones in parallel
+    local log=$work/ctest.log cost=$work/build/Testing/Temporary/CTestCostData.txt t quick=() long=()
+    local names
+    names=$(cd "$work/build" && ctest "${suite_args[@]}" $(scope "${2:-}") -N | sed -nE 's/^ *Test +#[0-9]+: ([^ ]+).*/\1/p')
+    while read -r t c; do
+      [ -n "$t" ] || continue
+      if awk -v c="$c" 'BEGIN { exit !(c < 20) }'; then quick+=("$t"); else long+=("$t"); fi
+    done < <(for t in $names; do echo "$t $(awk -v t="$t" '$1 == t { print $3 }' "$cost" 2>/dev/null | head -1)"; done |
+             awk '{ print $1, ($2 == "" ? 1 : $2) }' | sort -k2 -g)
+    for t in "${quick[@]}"; do
+      if ! (cd "$work/build" && ctest -R "^${t}\$" > "$log" 2>&1); then echo "$t"; return 1; fi
+    done
+    [ ${#long[@]} -gt 0 ] || return 0
+    local re
+    re=$(printf '%s|' "${long[@]}"); re="^(${re%|})\$"
+    (cd "$work/build" && ctest -R "$re" --stop-on-failure -j"$jobs" > "$log" 2>&1)
+    if [ $? -ne 0 ]; then
       grep -E '^\s+[0-9]+ - ' "$log" | sed -E 's/^\s+[0-9]+ - ([^ ]+).*/\1/' | head -3 | tr '\n' ' '
       return 1
     fi
