@@ -7,7 +7,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 DEMO_OUT ?= out/case2
 DEMO_FLAGS ?= --video
 
-.PHONY: all deps build demo test test-asan test-fuzz test-tsan bench update-golden clean
+.PHONY: all deps build demo test test-asan test-fuzz test-tsan test-mutation bench update-golden clean
 all: build
 
 deps:
@@ -24,7 +24,11 @@ demo: build
 	@[ -f $(DEMO_OUT)/video.webp ] && echo "demo: movie $(DEMO_OUT)/video.webp (animated WebP: open it in a web browser)" || true
 
 test: build
-	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS) -LE mutation
+
+# Mutants of flex/, engine/ and scenarios/ must each fail a test (tests/mutation/, docs/verification.md).
+test-mutation: build
+	@cd $(BUILD) && ctest --output-on-failure -L mutation
 
 # The same suite under AddressSanitizer + UndefinedBehaviorSanitizer.
 test-asan: deps
