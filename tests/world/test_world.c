@@ -1,0 +1,79 @@
+/* tests/world/test_world.c — the world step's rigid-body bookkeeping against
+ * closed forms (docs/model.md, "The step"): one explicit step of a free body
+ * is v' = v + h F / m, w' = w + h I^-1 (r x F) (no gyroscopic term at rest), so
+ * every check below is exact to rounding; tolerances 1e-12 relative. */
+#include <string.h>
+
+#include "check.h"
+#include "world.h"
+
+static fx_body *body(fx_world *w, double m, double J, const double pos[3])
+{
+    fx_body_def d = fx_body_def_default();
+    fx_err err;
+    d.name = "b";
+    d.mass = m;
+    d.inertia[0] = d.inertia[4] = d.inertia[8] = J;
+    memcpy(d.pos_w, pos, sizeof d.pos_w);
+    return fx_world_add_body(w, &d, &err);
+}
+
+int main(void)
+{
+    dInitODE2(0);
+    const double h = 0.01, m = 2.0, J = 0.5;
+    /* a force at a point off the CoM: torque r x F (r = (0, 1, 0), F = (3, 0, 0): tau = (0, 0, -3)) */
+    {
+        fx_world *w = fx_world_create(h);
+        fx_body *b = body(w, m, J, (double[3]){0, 0, 0});
+        double f[3] = {3, 0, 0}, p[3] = {0, 1, 0};
+        fx_body_add_force_at(b, f, p);
+        CHECK(fx_world_step(w) == FX_OK, "step");
+        const dReal *om = dBodyGetAngularVel(b->id), *v = dBodyGetLinearVel(b->id);
+        CHECK_NEAR(om[2], h * (-3.0) / J, 1e-12, "force at (0,1,0): w_z = h (r x F)_z / J (rad/s)");
+        CHECK_NEAR(fabs(om[0]) + fabs(om[1]), 0, 1e-15, "no other rotation");
+        CHECK_NEAR(v[0], h * 3.0 / m, 1e-12, "v_x = h F / m (m/s)");
+        /* the velocity of a body point: v + w x r, r = R (1, 0, 0) (the body turned by w h) */
+        double pv[3], R[9], rw[3], wv[3], wo[3] = {om[0], om[1], om[2]};
+        fx_body_rot(b, R);
+        fx_m3_mul(rw, R, (double[3]){1, 0, 0});
+        fx_v3_cross(wv, wo, rw);
+        fx_body_point_vel_w(b, (double[3]){1, 0, 0}, pv);
+        CHECK_NEAR(pv[1], v[1] + wv[1], 1e-15, "point (1,0,0) velocity y = (v + w x r)_y (m/s)");
+        CHECK(fabs(wv[1]) > 0.05, "the check above sees the rotation (w x r)_y = %g m/s", wv[1]);
+        /* a CoM shift keeps the body's points where they are: the new CoM (0, 0.5, 0) moves at v + w x R d */
+        double I[9] = {J, 0, 0, 0, J, 0, 0, 0, J}, c[3] = {0, 0.5, 0}, v0[3] = {v[0], v[1], v[2]}, dw[3];
+        fx_m3_mul(dw, R, c);
+        fx_v3_cross(wv, wo, dw);
+        fx_body_set_mass(b, m, I, c);
+        v = dBodyGetLinearVel(b->id);
+        CHECK_NEAR(v[0], v0[0] + wv[0], 1e-15, "re-centred CoM velocity x = (v + w x R d)_x (m/s)");
+        CHECK(fabs(wv[0]) > 0.02, "the check above sees the shift (w x R d)_x = %g m/s", wv[0]);
+        fx_world_destroy(w);
+    }
+    /* a thruster on from t = 0: after n steps its impulse is F n h, the body's momentum too,
+     * and the clock reads n h */
+    {
+        fx_world *w = fx_world_create(h);
+        fx_body *b = body(w, m, J, (double[3]){0, 0, 0});
+        fx_thruster th = {.body = b, .frame = FX_FRAME_WORLD, .force = {0, 4, 0}, .t_on = 0, .t_off = INFINITY};
+        fx_thruster *t = fx_world_add_thruster(w, &th);
+        int rc = 0;
+        for (int k = 0; k < 10 && !rc; k++) rc = fx_world_step(w);
+        CHECK(rc == FX_OK, "10 steps");
+        CHECK_NEAR(w->t, 10 * h, 1e-15, "clock after 10 steps (s)");
+        CHECK_NEAR(t->impulse[1], 4.0 * 10 * h, 1e-12, "thruster impulse F t (N s)");
+        CHECK_NEAR(m * dBodyGetLinearVel(b->id)[1], 4.0 * 10 * h, 1e-12, "body momentum F t (N s)");
+        /* on at t_on = 0.05 s: fires in steps starting at t >= t_on, i.e. 5 of the next 10 */
+        fx_thruster th2 = {.body = b, .frame = FX_FRAME_WORLD, .force = {1, 0, 0}, .t_on = 0.15, .t_off = INFINITY};
+        fx_thruster *t2 = fx_world_add_thruster(w, &th2);
+        for (int k = 0; k < 10 && !rc; k++) rc = fx_world_step(w);
+        CHECK_NEAR(t2->impulse[0], 1.0 * 5 * h, 1e-12, "thruster on at t_on = 0.15 s: impulse after t = 0.2 s (N s)");
+        /* an event raised in advance carries the bodies' new time */
+        fx_world_event(w, "probe", "x");
+        CHECK_NEAR(w->events[w->nevents - 1].t, 20 * h, 1e-15, "event time after 20 steps (s)");
+        fx_world_destroy(w);
+    }
+    dCloseODE();
+    return fx_check_report();
+}
