@@ -148,7 +148,8 @@ static void modal_momentum(void)
     fx_world_add_thruster(r.w, &tb);
     double tau[3] = {0, 0, 0.02 * sqrt(p.density * p.l0 / 2)}, zero[3] = {0, 0, 0};
     fx_modal_tether_set(r.e, 1, tau, zero);
-    double P0[3], P[3], ps[3], dmax = 0, smax = 0;
+    double P0[3], P[3], ps[3], dmax = 0, smax = 0, E0 = fx_world_energy(r.w), emax = 0;
+    double Es = 0.5 * fx_v3_dot(tau, tau) * pow(M_PI / p.l0, 2) * F / p.density; /* 1/2 w1^2 |tau|^2 */
     int rc = 0;
     fx_world_momentum(r.w, P0);
     while (r.w->t < 20.0 - 1e-9 && !rc) {
@@ -157,10 +158,17 @@ static void modal_momentum(void)
         r.e->ops->momentum(r.e, ps);
         if (!(fabs(P[2] - P0[2]) <= dmax)) dmax = fabs(P[2] - P0[2]); /* NaN sticks */
         if (fabs(ps[2]) > smax) smax = fabs(ps[2]);
+        double de = fx_world_energy(r.w) - E0 - r.w->thrusters[0]->work - r.w->thrusters[1]->work;
+        if (!(fabs(de) <= emax)) emax = fabs(de);
     }
     CHECK(rc == 0 && !r.t->slack, "modal: 20 s taut, without a numerical error (%s)", rc ? r.w->err.msg : "");
     CHECK(smax > 0.01, "modal: the plucked string carries transverse momentum (%g N s)", smax);
     CHECK_NEAR(dmax / smax, 0, 3e-3, "modal: max |P_z - P_z0| / the string's peak P_z");
+    /* and its energy: E - E0 - W (W: the two thrusters' work) against the mode's own
+     * energy 1/2 w1^2 |tau|^2 (the string's strain energy rides in ct (l_arc - l0)^2 / 2, so
+     * a wrong arc length breaks the balance: 0.99 with the 1/2 of the arc-length term
+     * dropped; measured 0.0086) */
+    CHECK_NEAR(emax / Es, 0, 0.05, "modal: max |E - E0 - W| / the plucked mode's energy");
     rig_free(&r);
 }
 
