@@ -63,6 +63,30 @@ static void modal_mode(int n, int nm)
     rig_free(&r);
 }
 
+/* Modal, large amplitude: the string's stretch raises its tension,
+ * T = T0 + ct (l_arc - l) with l_arc - l = pi^2 tau^2 / (2 m_t l) (docs/model.md §3),
+ * so mode 1 obeys the Duffing (Kirchhoff-Carrier) equation
+ * tau'' + w0^2 (1 + kappa tau^2) tau = 0, kappa = ct pi^2 / (2 m_t l T0), whose
+ * frequency at amplitude a is w0 (1 + 3/8 e - 21/256 e^2), e = kappa a^2
+ * (Lindstedt-Poincare to second order; the next term is O(e^3) = 1e-3 x 4 %).
+ * A 5 cm mid-span amplitude under the tow's 17.14 N and case 1's ct gives
+ * e = 0.112, a 4.1 % shift: the test checks the tension-amplitude coupling the
+ * element computes, not only the small-amplitude formula it integrates; 0.1 %. */
+static void modal_kirchhoff(void)
+{
+    fx_tether_params p = rig_params(1, 1);
+    double l = p.l0 + T_FIX / p.ct, A = 0.05, mt = p.density * p.l0, zero[3] = {0, 0, 0};
+    rig r = rig_make("modal", &p, 1e12, 1e12, l, 1e-3);
+    double tau[3] = {0, 0, A * sqrt(mt / 2)};
+    fx_modal_tether_set(r.e, 1, tau, zero);
+    double w0 = M_PI / l * sqrt(T_FIX * l / mt), e = p.ct * M_PI * M_PI * A * A / (4 * l * T_FIX);
+    double want = w0 * (1 + 3.0 / 8.0 * e - 21.0 / 256.0 * e * e);
+    double got = ring(&r, -1, 0.5, 12 * 2 * M_PI / want);
+    printf("     modal, 5 cm: e = %.4f, small-amplitude omega %.5f rad/s, Duffing %.5f rad/s\n", e, w0, want);
+    CHECK_NEAR(got, want, 0.001 * want, "modal n=1 at 5 cm amplitude: Duffing omega (rad/s)");
+    rig_free(&r);
+}
+
 int main(void)
 {
     dInitODE2(0);
@@ -75,6 +99,7 @@ int main(void)
         }
     for (int n = 1; n <= 3; n++) modal_mode(n, 5);
     modal_mode(10, 10);
+    modal_kirchhoff();
     dCloseODE();
     return fx_check_report();
 }
