@@ -24,6 +24,11 @@ if(FX_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The one version number: project(VERSION) above -> flexode/version.h (the
+# header, every --version, summary.json), flexode.pc and flexodeConfigVersion.cmake.
+set(FX_GEN_INCLUDE ${CMAKE_BINARY_DIR}/include)
+configure_file(cmake/version.h.in ${FX_GEN_INCLUDE}/flexode/version.h @ONLY)
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
@@ -34,8 +39,10 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 enable_testing()
 
-add_subdirectory(engine)
+# flex/ builds the core library, libflexode (world, bodies, thrusters,
+# elements: ODE and GSL only); engine/ the application layer on top of it.
 add_subdirectory(flex)
+add_subdirectory(engine)
 foreach(dir render scenarios tools bench tests)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -1,10 +1,12 @@
-# engine/: world, bodies, thrusters, step loop, configuration, recorders, plots.
-set(FX_ENGINE_SOURCES fx.c world.c shaper.c config.c cli.c record.c run.c vtk.c)
+# engine/: the application layer on top of libflexode (flex/CMakeLists.txt
+# builds the core from engine/fx.c, world.c, shaper.c and flex/): command
+# line, configuration files, the run loop, recorders, plots, ParaView output.
+set(FX_APP_SOURCES config.c cli.c record.c run.c vtk.c)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot.c)
-  list(APPEND FX_ENGINE_SOURCES plot.c)
+  list(APPEND FX_APP_SOURCES plot.c)
 endif()
-add_library(fx_engine STATIC ${FX_ENGINE_SOURCES})
+add_library(fx_engine STATIC ${FX_APP_SOURCES})
+set_target_properties(fx_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(fx_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(fx_engine PRIVATE ${PROJECT_SOURCE_DIR}/flex) # vtk.c reads fx_tether fields
-target_link_libraries(fx_engine PUBLIC PkgConfig::ODE PkgConfig::CCD PkgConfig::LIBCONFIG
+target_link_libraries(fx_engine PUBLIC flexode_static PkgConfig::CCD PkgConfig::LIBCONFIG
                       PkgConfig::CJSON PkgConfig::CAIRO m)

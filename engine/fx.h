@@ -12,7 +12,9 @@
 #include <math.h>
 #include <stddef.h>
 
-#define FX_VERSION "0.1.0"
+#include "flexode/version.h" /* generated: the version of CMakeLists.txt project() */
+
+#define FX_VERSION FLEXODE_VERSION
 
 enum {
     FX_OK = 0,
