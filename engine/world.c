@@ -38,16 +38,48 @@ static void to_dmass(dMass *m, double mass, const double I[9])
 
 fx_world *fx_world_create(double h)
 {
+    dWorldID ode = dWorldCreate();
+    dWorldSetGravity(ode, 0, 0, 0);
+    /* No automatic disabling, no damping: space is frictionless. */
+    dWorldSetAutoDisableFlag(ode, 0);
+    fx_world *w = fx_world_create_on(ode, h);
+    if (!w) { dWorldDestroy(ode); return NULL; }
+    w->borrowed = 0;
+    return w;
+}
+
+fx_world *fx_world_create_on(dWorldID ode, double h)
+{
     fx_world *w = calloc(1, sizeof *w);
     if (!w) return NULL;
     w->h = h;
-    w->ode = dWorldCreate();
-    dWorldSetGravity(w->ode, 0, 0, 0);
-    /* No automatic disabling, no damping: space is frictionless. */
-    dWorldSetAutoDisableFlag(w->ode, 0);
+    w->ode = ode;
+    w->borrowed = 1;
     w->space = dHashSpaceCreate(0);
     w->contacts = dJointGroupCreate(0);
     return w;
+}
+
+fx_body *fx_world_attach_body(fx_world *w, dBodyID id, const char *name, fx_err *err)
+{
+    if (!id) {
+        fx_errf(err, FX_EINPUT, "%s: no ODE body", name ? name : "body");
+        return NULL;
+    }
+    if (w->nbodies == w->cap_bodies) {
+        int nc = w->cap_bodies ? 2 * w->cap_bodies : 8;
+        void *p = realloc(w->bodies, (size_t)nc * sizeof *w->bodies);
+        if (!p) { fx_errf(err, FX_ENOMEM, "out of memory"); return NULL; }
+        w->bodies = p;
+        w->cap_bodies = nc;
+    }
+    fx_body *b = calloc(1, sizeof *b);
+    if (!b) { fx_errf(err, FX_ENOMEM, "out of memory"); return NULL; }
+    snprintf(b->name, sizeof b->name, "%s", name ? name : "body");
+    b->id = id;
+    b->borrowed = 1; /* geometric frame = the ODE body frame, com_g = 0 */
+    w->bodies[w->nbodies++] = b;
+    return b;
 }
 
 void fx_world_destroy(fx_world *w)
@@ -57,7 +89,15 @@ void fx_world_destroy(fx_world *w)
         if (w->elems[i]->ops->destroy) w->elems[i]->ops->destroy(w->elems[i]);
         free(w->elems[i]);
     }
-    for (int i = 0; i < w->nbodies; i++) free(w->bodies[i]);
+    for (int i = 0; i < w->nbodies; i++) {
+        /* in a borrowed world, bodies flexode made (a panel broken off) go
+         * with it; the caller's own bodies stay */
+        if (w->borrowed && !w->bodies[i]->borrowed) {
+            if (w->bodies[i]->geom) dGeomDestroy(w->bodies[i]->geom);
+            dBodyDestroy(w->bodies[i]->id);
+        }
+        free(w->bodies[i]);
+    }
     for (int i = 0; i < w->nthrusters; i++) {
         free((void *)w->thrusters[i]->shaper);
         free(w->thrusters[i]);
@@ -65,7 +105,7 @@ void fx_world_destroy(fx_world *w)
     free(w->elems); free(w->bodies); free(w->thrusters); free(w->events);
     dJointGroupDestroy(w->contacts);
     dSpaceDestroy(w->space); /* destroys the geoms it holds */
-    dWorldDestroy(w->ode);
+    if (!w->borrowed) dWorldDestroy(w->ode);
     free(w);
 }
 
@@ -319,7 +359,7 @@ static int check_bodies(fx_world *w)
     return FX_OK;
 }
 
-int fx_world_step(fx_world *w)
+int fx_world_step_forces(fx_world *w)
 {
     int rc;
     if (w->control && (rc = w->control(w, w->control_data)) != FX_OK) return rc;
@@ -334,10 +374,12 @@ int fx_world_step(fx_world *w)
                 return rc;
             }
         }
-    if (w->collide) dSpaceCollide(w->space, w, near_cb);
-    int ok = w->quickstep ? dWorldQuickStep(w->ode, w->h) : dWorldStep(w->ode, w->h);
-    dJointGroupEmpty(w->contacts);
-    if (!ok) return fx_errf(&w->err, FX_ENUMERIC, "step %ld (t = %.6g s): ODE step failed (out of memory)", w->steps, w->t);
+    return FX_OK;
+}
+
+int fx_world_step_state(fx_world *w)
+{
+    int rc;
     account_thrusters(w);
     /* the bodies are at t + h now: advance and its events run on that clock */
     w->steps++;
@@ -352,6 +394,17 @@ int fx_world_step(fx_world *w)
         }
     }
     return check_bodies(w);
+}
+
+int fx_world_step(fx_world *w)
+{
+    int rc = fx_world_step_forces(w);
+    if (rc) return rc;
+    if (w->collide) dSpaceCollide(w->space, w, near_cb);
+    int ok = w->quickstep ? dWorldQuickStep(w->ode, w->h) : dWorldStep(w->ode, w->h);
+    dJointGroupEmpty(w->contacts);
+    if (!ok) return fx_errf(&w->err, FX_ENUMERIC, "step %ld (t = %.6g s): ODE step failed (out of memory)", w->steps, w->t);
+    return fx_world_step_state(w);
 }
 
 double fx_world_energy(const fx_world *w)

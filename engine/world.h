@@ -44,6 +44,7 @@ typedef struct fx_body {
     double com_g[3];   /* m, centre of mass in the geometric frame */
     int shape;
     double dims[3];
+    int borrowed;      /* 1: the caller's dBodyID (fx_world_attach_body): flexode never destroys it */
 } fx_body;
 
 /* A definition with identity orientation and no shape. */
@@ -172,15 +173,41 @@ struct fx_world {
     fx_collide_fn collide; void *collide_data;  /* optional near callback; NULL = no collision pass */
 
     fx_err err;        /* what went wrong in the last failed step */
+    int borrowed;      /* 1: ode is the caller's (fx_world_create_on): flexode never steps or destroys it */
 };
 
 fx_world *fx_world_create(double h);
+/* Frees everything the world owns: its elements, thrusters, the bodies it
+ * made and, unless borrowed, its ODE world. */
 void fx_world_destroy(fx_world *w);
+
+/* ---- plugin mode: flexode elements in the caller's own ODE world and loop ----
+ * The caller owns the dWorldID, its bodies and its loop, and steps ODE itself
+ * (dWorldStep or dWorldQuickStep, with the same h). Each step:
+ *     (the caller adds its own forces to its bodies)
+ *     fx_world_step_forces(w);      elements add their forces (tethers, panels' coupling)
+ *     dWorldStep(ode, h);           the caller's step (its collisions, joints)
+ *     fx_world_step_state(w);       elements advance their own state to t + h, events
+ * fx_world_step below is exactly this with flexode's own ODE step in between,
+ * so a system stepped either way gives the same numbers to the bit.
+ * The caller must add its forces before fx_world_step_forces: the modal
+ * appendage reads the force and torque already on its host. */
+/* Wraps ode (not owned: never stepped, destroyed, nor its gravity touched)
+ * with step h. fx_world_destroy leaves it and the caller's bodies alive. */
+fx_world *fx_world_create_on(dWorldID ode, double h);
+/* Lets elements use the caller's body id (not owned). Its geometric frame is
+ * the ODE body frame (origin at the centre of mass, ODE's convention), so
+ * points on it are given in body axes from its centre of mass. Note that a
+ * modal appendage on it replaces its mass (fx_modal_create). */
+fx_body *fx_world_attach_body(fx_world *w, dBodyID id, const char *name, fx_err *err);
+/* The two halves of a step; 0, or FX_ENUMERIC with w->err saying where. */
+int fx_world_step_forces(fx_world *w);
+int fx_world_step_state(fx_world *w);
 fx_body *fx_world_add_body(fx_world *w, const fx_body_def *def, fx_err *err);
 fx_body *fx_world_find_body(const fx_world *w, const char *name);
 
-/* One step of design.md: control, apply (pass 0, pass 1), collide, ODE step,
- * t += h, advance (elements integrate to, and stamp events at, the new t).
+/* One step: control, apply (pass 0, pass 1), collide, ODE step, t += h,
+ * advance (elements integrate to, and stamp events at, the new t).
  * Returns 0, or FX_ENUMERIC with w->err naming the step and the element or
  * body that went wrong. */
 int fx_world_step(fx_world *w);
