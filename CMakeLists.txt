@@ -48,3 +48,7 @@ foreach(dir render scenarios tools bench tests)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# cmake --install build --prefix P: the library, headers, package files,
+# executables, data, man pages, bash completion (cmake/install.cmake)
+include(cmake/install.cmake)
