@@ -37,10 +37,14 @@ add_test(NAME lib_plugin_tree
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(lib_plugin_tree PROPERTIES LABELS lib TIMEOUT 120)
 
-# the installed package, built outside the tree (label install)
-add_test(NAME lib_install
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-                 $<TARGET_FILE:plugin_ref> ${FX_SYS_PYTHON})
-set_tests_properties(lib_install PROPERTIES LABELS install TIMEOUT 300)
+# the installed package, built outside the tree (label install). Not in the
+# sanitizer build: its libflexode needs the sanitizer runtimes, which a user's
+# plain `cc $(pkg-config ...)` does not link.
+if(NOT FX_SANITIZE)
+  add_test(NAME lib_install
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:plugin_ref> ${FX_SYS_PYTHON})
+  set_tests_properties(lib_install PROPERTIES LABELS install TIMEOUT 300)
+endif()
 
 fx_scale_timeouts()
