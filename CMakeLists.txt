@@ -13,6 +13,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(FX_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(FX_WERROR "Treat warnings as errors" OFF)
+option(FX_FUZZ "Build the libFuzzer harnesses (clang; ASan + UBSan everywhere)" OFF)
+option(FX_TSAN "Build with ThreadSanitizer (the frame writer thread)" OFF)
 
 add_compile_options(-Wall -Wextra)
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
@@ -22,6 +24,18 @@ endif()
 if(FX_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(FX_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FX_FUZZ needs clang: CC=clang cmake -DFX_FUZZ=ON ...")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(FX_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # The one version number: project(VERSION) above -> flexode/version.h (the

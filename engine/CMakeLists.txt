@@ -1,7 +1,7 @@
 # engine/: the application layer on top of libflexode (flex/CMakeLists.txt
 # builds the core from engine/fx.c, world.c, shaper.c and flex/): command
 # line, configuration files, the run loop, recorders, plots, ParaView output.
-set(FX_APP_SOURCES config.c cli.c record.c run.c vtk.c)
+set(FX_APP_SOURCES config.c cli.c record.c run.c vtk.c numfmt.c)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot.c)
   list(APPEND FX_APP_SOURCES plot.c)
 endif()

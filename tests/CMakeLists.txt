@@ -33,6 +33,7 @@ endfunction()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_plot.c)
   fx_test(test_plot SOURCES test_plot.c LABEL unit)
 endif()
+fx_test(test_numfmt SOURCES test_numfmt.c LABEL unit)
 
 # every test folder with a CMakeLists.txt (alphabetical, so the order is stable)
 file(GLOB FX_TEST_DIRS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
