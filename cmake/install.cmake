@@ -13,17 +13,10 @@ endforeach()
 install(TARGETS flexode flexode_static EXPORT flexodeTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# the public headers: wherever they live in the tree, one flat include/flexode/
+# the public headers: include/flexode/ in the tree and installed
 set(FX_PUBLIC_HEADERS fx.h world.h shaper.h flex.h contact.h membrane.h)
-foreach(h ${FX_PUBLIC_HEADERS})
-  foreach(d include/flexode engine flex)
-    if(EXISTS ${PROJECT_SOURCE_DIR}/${d}/${h})
-      install(FILES ${PROJECT_SOURCE_DIR}/${d}/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/flexode)
-      break()
-    endif()
-  endforeach()
-endforeach()
-install(FILES ${PROJECT_SOURCE_DIR}/include/flexode/flexode.h ${FX_GEN_INCLUDE}/flexode/version.h
+list(TRANSFORM FX_PUBLIC_HEADERS PREPEND ${PROJECT_SOURCE_DIR}/include/flexode/)
+install(FILES ${FX_PUBLIC_HEADERS} ${PROJECT_SOURCE_DIR}/include/flexode/flexode.h ${FX_GEN_INCLUDE}/flexode/version.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/flexode)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/flexode.pc.in ${CMAKE_BINARY_DIR}/flexode.pc @ONLY)
 install(FILES ${CMAKE_BINARY_DIR}/flexode.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

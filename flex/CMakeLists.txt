@@ -20,7 +20,11 @@ endif()
 add_library(flexode_obj OBJECT ${FX_CORE_SOURCES})
 set_target_properties(flexode_obj PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(flexode_obj PRIVATE -fno-semantic-interposition)
-set(FX_CORE_INCLUDES ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/engine ${FX_GEN_INCLUDE})
+# public headers in include/flexode/ (installed there; #include "world.h" keeps
+# working in the tree through include/flexode on the path), the generated
+# flexode/version.h in the build tree
+set(FX_CORE_INCLUDES ${PROJECT_SOURCE_DIR}/include/flexode ${PROJECT_SOURCE_DIR}/include
+    ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/engine ${FX_GEN_INCLUDE})
 target_include_directories(flexode_obj PUBLIC ${FX_CORE_INCLUDES})
 target_link_libraries(flexode_obj PUBLIC PkgConfig::ODE PkgConfig::GSL m)
 

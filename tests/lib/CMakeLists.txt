@@ -37,6 +37,13 @@ add_test(NAME lib_plugin_tree
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(lib_plugin_tree PROPERTIES LABELS lib TIMEOUT 120)
 
+# the public headers alone, in C11 and C++11; a C++ program through them
+# (not in the sanitizer build: the program links libflexode.so by hand)
+if(NOT FX_SANITIZE)
+  add_test(NAME lib_headers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/headers_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(lib_headers PROPERTIES LABELS lib TIMEOUT 120)
+endif()
+
 # the installed package, built outside the tree (label install). Not in the
 # sanitizer build: its libflexode needs the sanitizer runtimes, which a user's
 # plain `cc $(pkg-config ...)` does not link.

@@ -14,6 +14,11 @@
 #include "contact.h"
 #include "world.h"
 
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define FX_MEMBRANE_MAX_BODIES 4
 
 typedef struct fx_membrane_params {
@@ -74,5 +79,9 @@ double fx_membrane_max_deflection(const fx_elem *e);
 void fx_membrane_normal_w(const fx_elem *e, double n_w[3]);
 /* Centre of the flat membrane in the world (frame point origin_g). */
 void fx_membrane_centre_w(const fx_elem *e, double c_w[3]);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -8,6 +8,11 @@
 
 #include "world.h"
 
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define FX_MAX_MODES 12
 #define FX_MAX_PANELS 8
 
@@ -142,5 +147,9 @@ void fx_tether_init(fx_tether *t, const fx_elem_ops *ops, const fx_tether_params
                     const double pa_g[3], fx_body *b, const double pb_g[3]);
 /* Logs slack/taut transitions of the whole tether (events "slack" / "taut"). */
 void fx_tether_update_slack(fx_tether *t, fx_world *w, int slack_now);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

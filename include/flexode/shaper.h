@@ -25,6 +25,11 @@
 
 #include "fx.h"
 
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 enum { FX_SHAPER_NONE = 0, FX_SHAPER_RAMP, FX_SHAPER_ZV, FX_SHAPER_ZVD, FX_SHAPER_EI, FX_SHAPER_PROFILE };
 
 #define FX_SHAPER_MAX 16 /* impulses, or profile points */
@@ -93,5 +98,9 @@ double fx_shaper_scale_mean(const fx_shaper *s, double t_on, double t_off, doubl
  * Undamped closed forms with r = w / w_design: ZV |cos(pi r / 2)|,
  * ZVD cos^2(pi r / 2); a ramp of T: |sinc(w T / 2)| = |sin(w T/2) / (w T/2)|. */
 double fx_shaper_residual(const fx_shaper *s, double w, double zeta);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

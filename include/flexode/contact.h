@@ -14,6 +14,11 @@
 
 #include "world.h"
 
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* physics.md §4: undamped Hertz impact lasts TAU_HERTZ (m_star / k)^(2/5) v0^(-1/5).
  * This is the dimensionless duration of x'' = -x^1.5, x(0)=0, x'(0)=1. */
 #define FX_TAU_HERTZ 3.218065
@@ -100,5 +105,9 @@ typedef struct fx_rigid_contact {
  * speed, friction direction 1 along the slip, ERP = hk/(hk + c) and
  * CFM = 1/(hk + c) (the ODE manual's spring-damper equivalence). */
 int fx_rigid_contact_collide(fx_world *w, fx_rigid_contact *rc, dGeomID a, dGeomID b);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -16,6 +16,11 @@
 
 #include "fx.h"
 
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct fx_world fx_world;
 typedef struct fx_elem fx_elem;
 typedef struct fx_draw fx_draw;
@@ -218,5 +223,9 @@ void fx_world_momentum(const fx_world *w, double p_w[3]);
 
 /* Lets a renderer walk the elements' geometry. */
 void fx_world_draw(const fx_world *w, fx_draw *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -14,6 +14,11 @@
 
 #include "flexode/version.h" /* generated: the version of CMakeLists.txt project() */
 
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define FX_VERSION FLEXODE_VERSION
 
 enum {
@@ -80,5 +85,9 @@ static inline void fx_m3_tmul(double o[3], const double R[9], const double a[3])
     double z = R[2] * a[0] + R[5] * a[1] + R[8] * a[2];
     o[0] = x; o[1] = y; o[2] = z;
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif
