@@ -1,5 +1,5 @@
 /* engine/shaper.c — input shapers, ramp and piecewise-linear thrust profiles
- * (engine/shaper.h; equations in docs/shaping.md). */
+ * (include/flexode/shaper.h; equations in docs/shaping.md). */
 #include "shaper.h"
 
 #include <complex.h>

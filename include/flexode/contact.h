@@ -1,4 +1,4 @@
-/* flex/contact.h — compliant contact (physics.md §4) and the friction laws
+/* include/flexode/contact.h — compliant contact (physics.md §4) and the friction laws
  * shared by the membrane's node contacts and by rigid ODE contacts.
  *
  * Owns: the Hunt–Crossley family normal force F = k d^1.5 (1 + chi d'), never

@@ -1,4 +1,4 @@
-/* flex/flex.h — flexible elements that ODE lacks, each an fx_elem (engine/world.h):
+/* include/flexode/flex.h — flexible elements that ODE lacks, each an fx_elem (world.h):
  * the modal appendage (cantilever panels on a host body), tethers (massless
  * spring, lumped-mass chain, string modes). flex/ depends on engine/ only;
  * it adds forces to ODE bodies in apply() and integrates its own state in

@@ -1,4 +1,4 @@
-/* engine/fx.h — what every flexode module shares: error codes, the error
+/* include/flexode/fx.h — what every flexode module shares: error codes, the error
  * buffer, and small 3-vector helpers. Owns nothing; depends on nothing but libc.
  *
  * Errors: a function that can fail returns int (0 ok, negative FX_E*) and fills

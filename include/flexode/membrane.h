@@ -1,4 +1,4 @@
-/* flex/membrane.h — a pretensioned lumped-mass membrane (or string) spanning a
+/* include/flexode/membrane.h — a pretensioned lumped-mass membrane (or string) spanning a
  * rigid frame body, with compliant contact against rigid bodies
  * (physics.md §4–5, the sweeper of seed 001).
  *

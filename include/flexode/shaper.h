@@ -1,4 +1,4 @@
-/* engine/shaper.h — thrust-magnitude profiles: input shapers (Singer &
+/* include/flexode/shaper.h — thrust-magnitude profiles: input shapers (Singer &
  * Seering 1990), a ramp, and a general piecewise-linear profile
  * (docs/shaping.md gives the equations and the sources).
  *

@@ -1,4 +1,4 @@
-/* engine/world.h — the world: ODE world and space, rigid bodies, thrusters,
+/* include/flexode/world.h — the world: ODE world and space, rigid bodies, thrusters,
  * registered elements, events, and the fixed-step loop (design.md "The step").
  *
  * The world owns its ODE objects, bodies, thrusters and elements (it destroys
@@ -81,7 +81,7 @@ typedef struct fx_thruster {
     double force[3];   /* N, in `frame`; the controller may rewrite it each step */
     int frame;         /* FX_FRAME_WORLD or FX_FRAME_BODY */
     double t_on, t_off;/* s, active when t_on <= t < t_off */
-    /* optional magnitude profile (engine/shaper.h): NULL is the plain on/off
+    /* optional magnitude profile (shaper.h): NULL is the plain on/off
      * burn; otherwise each step applies force * the mean of the shaped scale
      * s(t) over the step, so impulse and work are those of the shaped force.
      * fx_world_add_thruster copies it: the world owns that copy. */

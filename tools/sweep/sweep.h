@@ -9,7 +9,7 @@
  *   (the "done" marker); sw_collect reads markers + summary.json files and
  *   writes DIR/points.csv, DIR/summary.json and DIR/plots/.
  * The sweep never touches a world; it only starts scenario processes.
- * Errors follow engine/fx.h: int return, fx_err with key, value and reason. */
+ * Errors follow include/flexode/fx.h: int return, fx_err with key, value and reason. */
 #ifndef FX_SWEEP_H
 #define FX_SWEEP_H
 
