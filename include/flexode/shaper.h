@@ -1,4 +1,4 @@
-/* engine/shaper.h — thrust-magnitude profiles: input shapers (Singer &
+/* include/flexode/shaper.h — thrust-magnitude profiles: input shapers (Singer &
  * Seering 1990), a ramp, and a general piecewise-linear profile
  * (docs/shaping.md gives the equations and the sources).
  *
@@ -24,6 +24,11 @@
 #define FX_SHAPER_H
 
 #include "fx.h"
+
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 enum { FX_SHAPER_NONE = 0, FX_SHAPER_RAMP, FX_SHAPER_ZV, FX_SHAPER_ZVD, FX_SHAPER_EI, FX_SHAPER_PROFILE };
 
@@ -100,5 +105,9 @@ double fx_shaper_delay(const fx_shaper *s);
  * Undamped closed forms with r = w / w_design: ZV |cos(pi r / 2)|,
  * ZVD cos^2(pi r / 2); a ramp of T: |sinc(w T / 2)| = |sin(w T/2) / (w T/2)|. */
 double fx_shaper_residual(const fx_shaper *s, double w, double zeta);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

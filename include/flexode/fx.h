@@ -1,4 +1,4 @@
-/* engine/fx.h — what every flexode module shares: error codes, the error
+/* include/flexode/fx.h — what every flexode module shares: error codes, the error
  * buffer, and small 3-vector helpers. Owns nothing; depends on nothing but libc.
  *
  * Errors: a function that can fail returns int (0 ok, negative FX_E*) and fills
@@ -12,7 +12,14 @@
 #include <math.h>
 #include <stddef.h>
 
-#define FX_VERSION "0.1.0"
+#include "flexode/version.h" /* generated: the version of CMakeLists.txt project() */
+
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define FX_VERSION FLEXODE_VERSION
 
 enum {
     FX_OK = 0,
@@ -78,5 +85,9 @@ static inline void fx_m3_tmul(double o[3], const double R[9], const double a[3])
     double z = R[2] * a[0] + R[5] * a[1] + R[8] * a[2];
     o[0] = x; o[1] = y; o[2] = z;
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif
