@@ -74,6 +74,8 @@ static int parse(args *a, int argc, char **argv, fx_err *err)
         for (const char *const *w = with_value; *w && !known; w++) known = !strcmp(o, *w);
         if (!known) return fx_errf(err, FX_EINPUT, "%s: unknown option (see --help)", o);
         if (i + 1 >= argc) return fx_errf(err, FX_EINPUT, "%s: missing value", o);
+        if (argv[i + 1][0] == '-' && argv[i + 1][1] == '-')
+            return fx_errf(err, FX_EINPUT, "%s %s: missing value (the next argument is an option)", o, argv[i + 1]);
         const char *v = argv[++i];
         char *end;
         if (!strcmp(o, "--config")) {
@@ -106,9 +108,11 @@ static int parse(args *a, int argc, char **argv, fx_err *err)
 
 static void report(const fx_campaign *c, const char *out)
 {
+    int attempted = 0;
+    for (int j = 0; j < c->nlegs; j++) attempted += c->legs[j].attempted;
     fprintf(stderr, "flexode-campaign: %d of %d removed (%d attempted), stop: %s; fuel %.2f -> %.2f kg; "
             "flexode-mission's budget: %d; %.1f s wall; wrote %s/\n", c->removed, c->in->norder,
-            c->nlegs - (c->stop_reason[0] == 'f' ? 1 : 0), c->stop_reason, c->fuel0, c->fuel_left, c->analytic_removable,
+            attempted, c->stop_reason, c->fuel0, c->fuel_left, c->analytic_removable,
             c->wall_s, out);
 }
 
