@@ -1,7 +1,8 @@
 # engine/: the application layer on top of libflexode (flex/CMakeLists.txt
 # builds the core from engine/fx.c, world.c, shaper.c and flex/): command
 # line, configuration files, the run loop, recorders, plots, ParaView output, scenes
-# (scene.c builds a world from a description, scene_file.c reads and writes it).
+# (scene.c: the scene's key tables and checks, scene_file.c reads and writes it;
+# app/scene_build.c builds the world from it).
 set(FX_APP_SOURCES config.c cli.c record.c run.c vtk.c numfmt.c scene.c scene_file.c)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot.c)
   list(APPEND FX_APP_SOURCES plot.c)
