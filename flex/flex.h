@@ -75,6 +75,7 @@ typedef struct fx_tether_params {
     int modes;       /* modal: transverse string modes per plane */
     double zeta;     /* modal: damping ratio of the string modes */
     int scheme;      /* lumped: FX_LUMPED_AUTO (0), _EXPLICIT, _IMPLICIT or _GENALPHA */
+    double wh;       /* lumped, explicit: w_max h_s of the sub-steps (0: the default, flex/tether_lumped.c) */
 } fx_tether_params;
 
 /* Lumped-chain integrators (flex/tether_lumped.c opens with the design note). */

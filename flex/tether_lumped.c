@@ -144,7 +144,7 @@ static void end_state(const fx_body *b, const double p_g[3], double h, double p[
 
 static int substeps_for(const lumped *L, double h)
 {
-    double wmax = 2.0 * sqrt(L->k / L->m), hs = SAFETY / wmax;
+    double wmax = 2.0 * sqrt(L->k / L->m), hs = (L->t.p.wh > 0 ? L->t.p.wh : SAFETY) / wmax;
     if (L->c > 0) { /* explicit damping: 4 c hs / m <= 1 */
         double hc = L->m / (4.0 * L->c);
         if (hc < hs) hs = hc;
@@ -191,7 +191,7 @@ static void explicit_window(lumped *L, double h)
 /* Symmetric 3x3 as 6 numbers: xx, yy, zz, xy, xz, yz. */
 typedef struct sym3 { double xx, yy, zz, xy, xz, yz; } sym3;
 
-static void sym_mv(const sym3 *A, const double v[3], double o[3])
+static inline void sym_mv(const sym3 *A, const double v[3], double o[3])
 {
     double x = A->xx * v[0] + A->xy * v[1] + A->xz * v[2];
     double y = A->xy * v[0] + A->yy * v[1] + A->yz * v[2];
@@ -199,7 +199,7 @@ static void sym_mv(const sym3 *A, const double v[3], double o[3])
     o[0] = x; o[1] = y; o[2] = z;
 }
 
-static int sym_inv(const sym3 *A, sym3 *R)
+static inline int sym_inv(const sym3 *A, sym3 *R)
 {
     double c0 = A->yy * A->zz - A->yz * A->yz, c1 = A->xz * A->yz - A->xy * A->zz, c2 = A->xy * A->yz - A->yy * A->xz;
     double det = A->xx * c0 + A->xy * c1 + A->xz * c2;
@@ -213,16 +213,18 @@ static int sym_inv(const sym3 *A, sym3 *R)
 }
 
 /* X = A B (A, B symmetric; X general, row-major) */
-static void sym_mm(const sym3 *A, const sym3 *B, double X[9])
+static inline void sym_mm(const sym3 *A, const sym3 *B, double X[9])
 {
-    double a[9] = {A->xx, A->xy, A->xz, A->xy, A->yy, A->yz, A->xz, A->yz, A->zz};
-    double b[9] = {B->xx, B->xy, B->xz, B->xy, B->yy, B->yz, B->xz, B->yz, B->zz};
-    for (int r = 0; r < 3; r++)
-        for (int c = 0; c < 3; c++) X[3 * r + c] = a[3 * r] * b[c] + a[3 * r + 1] * b[3 + c] + a[3 * r + 2] * b[6 + c];
+    /* row r of A times column c of B, written out (the same sums, in the same order, as the loop it replaces) */
+    const double a0 = A->xx, a1 = A->xy, a2 = A->xz, a4 = A->yy, a5 = A->yz, a8 = A->zz;
+    const double b0 = B->xx, b1 = B->xy, b2 = B->xz, b4 = B->yy, b5 = B->yz, b8 = B->zz;
+    X[0] = a0 * b0 + a1 * b1 + a2 * b2; X[1] = a0 * b1 + a1 * b4 + a2 * b5; X[2] = a0 * b2 + a1 * b5 + a2 * b8;
+    X[3] = a1 * b0 + a4 * b1 + a5 * b2; X[4] = a1 * b1 + a4 * b4 + a5 * b5; X[5] = a1 * b2 + a4 * b5 + a5 * b8;
+    X[6] = a2 * b0 + a5 * b1 + a8 * b2; X[7] = a2 * b1 + a5 * b4 + a8 * b5; X[8] = a2 * b2 + a5 * b5 + a8 * b8;
 }
 
 /* S += w B X where B X is symmetric by construction (B D^-1 B) */
-static void sym_add_bx(sym3 *S, double w, const sym3 *B, const double X[9])
+static inline void sym_add_bx(sym3 *S, double w, const sym3 *B, const double X[9])
 {
     S->xx += w * (B->xx * X[0] + B->xy * X[3] + B->xz * X[6]);
     S->yy += w * (B->xy * X[1] + B->yy * X[4] + B->yz * X[7]);
@@ -232,7 +234,7 @@ static void sym_add_bx(sym3 *S, double w, const sym3 *B, const double X[9])
     S->yz += w * (B->xy * X[2] + B->yy * X[5] + B->yz * X[8]);
 }
 
-static void node_v(const lumped *L, int i, double v[3])
+static inline void node_v(const lumped *L, int i, double v[3])
 {
     if (i < 1 || i >= L->n) fx_v3_set(v, 0, 0, 0); /* the ends: prescribed */
     else fx_v3_set(v, L->vx[i], L->vy[i], L->vz[i]);
@@ -248,7 +250,7 @@ typedef struct rule { double h, a, b, w; } rule;
 
 /* |p_{i+1} - p_i + h (v_{i+1} - v_i + w (dv_{i+1} - dv_i))|^2 > ls^2 (dv
  * NULL: the current velocities): is segment i taut at the step's end? */
-static int taut_after(const lumped *L, int i, const rule *q, const double *dv)
+static inline int taut_after(const lumped *L, int i, const rule *q, const double *dv)
 {
     double d[3] = {L->px[i + 1] - L->px[i], L->py[i + 1] - L->py[i], L->pz[i + 1] - L->pz[i]}, v[3], h = q->h;
     for (int side = 0; side < 2; side++) {
@@ -266,7 +268,7 @@ static int taut_after(const lumped *L, int i, const rule *q, const double *dv)
  * spring decided at the step's start injects energy each time a slack
  * segment ends the step stretched (it was treated explicitly), so the active
  * set is that of the step's end (implicit_step iterates on it). */
-static void seg_linearize(lumped *L, int i, int active, double h, sym3 *Kr, sym3 *Kd)
+static inline void seg_linearize(lumped *L, int i, int active, double h, sym3 *Kr, sym3 *Kd)
 {
     double d[3] = {L->px[i + 1] - L->px[i], L->py[i + 1] - L->py[i], L->pz[i + 1] - L->pz[i]};
     double l2 = fx_v3_dot(d, d);
@@ -469,14 +471,14 @@ static void ga_residual(const lumped *L, const galpha *g, const double *yt, doub
             r[3 * i + k] = g->ck * (f[k][i] - f[k][i - 1]) - L->m * (p[k][i] - yt[3 * i + k]) - wa * a[k][i];
 }
 
-static int seg_taut(const lumped *L, int i)
+static inline int seg_taut(const lumped *L, int i)
 {
     double dx = L->px[i + 1] - L->px[i], dy = L->py[i + 1] - L->py[i], dz = L->pz[i + 1] - L->pz[i];
     return dx * dx + dy * dy + dz * dz > L->ls * L->ls;
 }
 
 /* Is segment i taut with its nodes moved by dx (ends fixed)? */
-static int seg_taut_after(const lumped *L, int i, const double *dx)
+static inline int seg_taut_after(const lumped *L, int i, const double *dx)
 {
     int j = i + 1;
     double d[3] = {L->px[j] - L->px[i], L->py[j] - L->py[i], L->pz[j] - L->pz[i]};

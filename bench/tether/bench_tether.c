@@ -25,6 +25,7 @@
 #include "flex.h"
 #include "series.h"
 #include "run.h"
+#include "tow.h"
 
 #define L0 50.0
 #define CT 15586.0
@@ -60,13 +61,15 @@ static fx_body *body(fx_world *w, const char *name, double m, double x)
 }
 
 /* Ours: fx_world with the lumped element, `dur` s. */
+static double g_wh; /* explicit sub-steps' w_max h_s for run_ours (0: the element's default) */
+
 static result run_ours(int N, int scheme, double h, double dur)
 {
     result r = {0};
     fx_err err;
     fx_world *w = fx_world_create(h);
     fx_body *a = body(w, "a", 3000, 0), *b = body(w, "b", 500, L0);
-    fx_tether_params p = {.l0 = L0, .ct = CT, .density = RHO, .segments = N, .modes = 1, .scheme = scheme};
+    fx_tether_params p = {.l0 = L0, .ct = CT, .density = RHO, .segments = N, .modes = 1, .scheme = scheme, .wh = g_wh};
     double o[3] = {0, 0, 0};
     fx_elem *e = fx_tether_create("lumped", &p, a, o, b, o, &err);
     fx_world_add_elem(w, e, &err);
@@ -164,6 +167,224 @@ static result run_ode(int N, double h, double dur, double tmax)
     return r;
 }
 
+/* ---- the floor: a plain-C structure-of-arrays velocity-Verlet chain ----
+ *
+ * The same tether and ends as the workload (nodes 0 and N the 3000 kg and
+ * 500 kg bodies as point masses, 20 N on node N), what a C programmer would
+ * write for it and nothing else: one pass for the segment forces (tension
+ * only), one for kick and drift, every node at the same step. Velocity
+ * Verlet with the kicks merged (leapfrog), linearly stable for w_max h < 2.
+ * The node loop runs over interior and end nodes alike (end masses in the
+ * inverse-mass array), so it has no branches. */
+
+typedef struct soa_chain {
+    int n;
+    double *x, *y, *z, *vx, *vy, *vz, *gx, *gy, *gz, *im; /* nodes 0..n; g: segment force / l, 0..n-1 */
+} soa_chain;
+
+static soa_chain soa_make(int N)
+{
+    soa_chain c = {.n = N};
+    size_t nn = (size_t)N + 2;
+    double *a = calloc(10 * nn, sizeof *a);
+    c.x = a; c.y = a + nn; c.z = a + 2 * nn; c.vx = a + 3 * nn; c.vy = a + 4 * nn; c.vz = a + 5 * nn;
+    c.gx = a + 6 * nn; c.gy = a + 7 * nn; c.gz = a + 8 * nn; c.im = a + 9 * nn;
+    for (int i = 0; i <= N; i++) {
+        c.x[i] = L0 * i / N;
+        c.z[i] = i == 0 || i == N ? 0 : BOW * sin(M_PI * i / N);
+        c.im[i] = 1.0 / (i == 0 ? 3000 : i == N ? 500 : RHO * L0 / N);
+    }
+    return c;
+}
+
+/* Segment forces f_i (on node i, minus on node i+1), then returns the tension of the last. */
+static inline double soa_forces(soa_chain *c, double k, double ls)
+{
+    const int n = c->n;
+    const double *restrict x = c->x, *restrict y = c->y, *restrict z = c->z;
+    double *restrict gx = c->gx, *restrict gy = c->gy, *restrict gz = c->gz;
+    for (int i = 0; i < n; i++) {
+        double dx = x[i + 1] - x[i], dy = y[i + 1] - y[i], dz = z[i + 1] - z[i];
+        double g = k - k * ls / sqrt(dx * dx + dy * dy + dz * dz);
+        g = g > 0 ? g : 0;
+        gx[i] = g * dx; gy[i] = g * dy; gz[i] = g * dz;
+    }
+    double dx = x[n] - x[n - 1], dy = y[n] - y[n - 1], dz = z[n] - z[n - 1];
+    return sqrt(gx[n - 1] * gx[n - 1] + gy[n - 1] * gy[n - 1] + gz[n - 1] * gz[n - 1]) * (dx * dx + dy * dy + dz * dz > 0);
+}
+
+/* kick (w: h, or h/2 at the ends of the run) and drift h, every node */
+static inline void soa_kick_drift(soa_chain *c, double w, double h)
+{
+    const int n = c->n;
+    const double *restrict gx = c->gx, *restrict gy = c->gy, *restrict gz = c->gz, *restrict im = c->im;
+    double *restrict x = c->x, *restrict y = c->y, *restrict z = c->z;
+    double *restrict vx = c->vx, *restrict vy = c->vy, *restrict vz = c->vz;
+    /* node 0: only segment 0; node n: only segment n-1 and the thrust */
+    vx[0] += w * im[0] * gx[0]; vy[0] += w * im[0] * gy[0]; vz[0] += w * im[0] * gz[0];
+    for (int i = 1; i < n; i++) {
+        double a = w * im[i];
+        vx[i] += a * (gx[i] - gx[i - 1]);
+        vy[i] += a * (gy[i] - gy[i - 1]);
+        vz[i] += a * (gz[i] - gz[i - 1]);
+    }
+    vx[n] += w * im[n] * (20.0 - gx[n - 1]); vy[n] -= w * im[n] * gy[n - 1]; vz[n] -= w * im[n] * gz[n - 1];
+    for (int i = 0; i <= n; i++) { x[i] += h * vx[i]; y[i] += h * vy[i]; z[i] += h * vz[i]; }
+}
+
+/* dur s at step h: tension at node N every DT_S (the samples fall on steps
+ * for the steps used: DT_S / h rounded) */
+__attribute__((noinline)) static result run_soa(int N, double h, double dur, double tmax)
+{
+    result r = {0};
+    soa_chain c = soa_make(N);
+    double k = CT * N, ls = L0 / N;
+    long ns = (long)(dur / h + 0.5);
+    double every = DT_S / h, next = every;
+    r.nT = (int)(dur / DT_S + 0.5);
+    r.T = calloc((size_t)r.nT, sizeof *r.T);
+    int j = 0;
+    double c0 = cpu_now(), w0 = fx_wall_now(), T = soa_forces(&c, k, ls);
+    soa_kick_drift(&c, 0.5 * h, h);
+    for (long s = 1; s <= ns; s++) {
+        T = soa_forces(&c, k, ls);
+        if (!(T < tmax)) { r.err = INFINITY; break; }
+        if (s + 0.5 >= next && j < r.nT) { r.T[j++] = T; next += every; }
+        soa_kick_drift(&c, h, h);
+    }
+    r.cpu = cpu_now() - c0;
+    r.wall = fx_wall_now() - w0;
+    r.h = h;
+    r.substeps = 1;
+    free(c.x);
+    return r;
+}
+
+/* ---- the chain's added cost in the tow ---- */
+
+/* CPU seconds of the tow's run loop (default settings: case 1, h = 2 ms, no
+ * recording), `dur` s, with the given tether model; lumped: N segments and the
+ * integrator ("auto", "explicit", "genalpha"). */
+__attribute__((noinline)) static double tow_cpu(const char *model, int N, const char *integ, double dur, int *scheme)
+{
+    fx_config cfg;
+    fx_err err;
+    char v[64];
+    fx_config_init(&cfg, fx_tow_keys, &err);
+    for (const char *const *row = fx_tow_case_rows(1); *row; row++) fx_config_assign(&cfg, *row, "bench", &err);
+    fx_config_set(&cfg, "tether.model", model, "bench", &err);
+    snprintf(v, sizeof v, "%d", N);
+    fx_config_set(&cfg, "tether.segments", v, "bench", &err);
+    fx_config_set(&cfg, "tether.integrator", integ, "bench", &err);
+    fx_tow tow;
+    if (fx_tow_build(&tow, &cfg, &err)) { fprintf(stderr, "%s\n", err.msg); exit(1); }
+    fx_run run = {.w = tow.w, .label = "bench", .duration = dur, .quiet = 1};
+    double c0 = cpu_now();
+    if (fx_run_loop(&run)) { fprintf(stderr, "%s\n", run.err.msg); exit(1); }
+    double c = cpu_now() - c0;
+    if (scheme) *scheme = strcmp(model, "lumped") ? 0 : fx_lumped_scheme(tow.tether);
+    fx_tow_free(&tow);
+    fx_config_free(&cfg);
+    return c;
+}
+
+/* ---- auto's choice, measured: the tow with each integrator against a converged chain ---- */
+
+typedef struct tow_res { double cpu, err, brk[2], *T; int nT, sub; } tow_res;
+
+static double ma_err(const double *x, const double *ref, int n);
+
+typedef struct tow_sampler { tow_res *res; const fx_tether *th; } tow_sampler;
+
+static int sample_tension(fx_run *r, void *data)
+{
+    tow_sampler *s = data;
+    (void)r;
+    s->res->T[s->res->nT++] = s->th->tension_b;
+    return 0;
+}
+
+/* The tow of `cas` (1 or 2), default settings, lumped N, `integ`; wh > 0
+ * sets the explicit sub-steps' w_max h_s; tension every 0.02 s, break times. */
+static tow_res tow_case(int cas, int N, const char *integ, double wh, double dur)
+{
+    fx_config cfg;
+    fx_err err;
+    char v[64];
+    fx_config_init(&cfg, fx_tow_keys, &err);
+    snprintf(v, sizeof v, "%d", cas);
+    fx_config_set(&cfg, "case", v, "bench", &err);
+    for (const char *const *row = fx_tow_case_rows(cas); *row; row++) fx_config_assign(&cfg, *row, "bench", &err);
+    fx_config_set(&cfg, "tether.model", "lumped", "bench", &err);
+    snprintf(v, sizeof v, "%d", N);
+    fx_config_set(&cfg, "tether.segments", v, "bench", &err);
+    fx_config_set(&cfg, "tether.integrator", integ, "bench", &err);
+    fx_tow tow;
+    if (fx_tow_build(&tow, &cfg, &err)) { fprintf(stderr, "%s\n", err.msg); exit(1); }
+    fx_tether *th = (fx_tether *)tow.tether;
+    if (wh > 0) th->p.wh = wh;
+    tow_res o = {.T = malloc(sizeof(double) * (size_t)(dur / 0.02 + 2))};
+    tow_sampler sm = {&o, th};
+    fx_run run = {.w = tow.w, .label = "bench", .duration = dur, .quiet = 1, .sample_dt = 0.02,
+                  .sample = sample_tension, .data = &sm};
+    double c0 = cpu_now();
+    if (fx_run_loop(&run)) { fprintf(stderr, "%s\n", run.err.msg); exit(1); }
+    o.cpu = cpu_now() - c0;
+    for (int i = 0; i < 2; i++) o.brk[i] = fx_modal_break_time(tow.panels, i);
+    o.sub = fx_lumped_substeps(tow.tether);
+    fx_tow_free(&tow);
+    fx_config_free(&cfg);
+    return o;
+}
+
+static int same_break(double a, double b) { return (isnan(a) && isnan(b)) || fabs(a - b) <= 0.002 + 1e-9; }
+
+/* bench-tether --auto N...: the table auto's rule comes from (docs/fidelity.md) */
+static void auto_table(int argc, char **argv)
+{
+    const double dur = 60;
+    printf("tow, default settings, h = 2 ms, %g s; reference: explicit sub-steps at w_max h_s = 0.125 (4x finer than the "
+           "default), same world step; error: RMS of the 1 s moving-average tension difference over the reference's\n\n", dur);
+    printf("| case | N | explicit sub-steps | explicit: CPU s, error, breaks | genalpha: CPU s, error, breaks | reference breaks | fastest within 1 %% and one step |\n");
+    printf("| --- | --- | --- | --- | --- | --- | --- |\n");
+    for (int cas = 1; cas <= 2; cas++)
+        for (int a = 2; a < argc; a++) {
+            int N = atoi(argv[a]);
+            tow_res ref = tow_case(cas, N, "explicit", 0.125, dur), r[2];
+            const char *names[2] = {"explicit", "genalpha"};
+            int ok[2];
+            for (int i = 0; i < 2; i++) {
+                r[i] = tow_case(cas, N, names[i], 0, dur);
+                int n = r[i].nT < ref.nT ? r[i].nT : ref.nT;
+                r[i].err = ma_err(r[i].T, ref.T, n);
+                ok[i] = r[i].err <= 0.01 && same_break(r[i].brk[0], ref.brk[0]) && same_break(r[i].brk[1], ref.brk[1]);
+            }
+            int best = ok[0] && ok[1] ? (r[0].cpu <= r[1].cpu ? 0 : 1) : ok[0] ? 0 : ok[1] ? 1 : -1;
+            printf("| %d | %d | %d |", cas, N, r[0].sub);
+            for (int i = 0; i < 2; i++)
+                printf(" %.2f, %.3g %%, %.3f / %.3f s%s |", r[i].cpu, 100 * r[i].err, r[i].brk[0], r[i].brk[1], ok[i] ? "" : " (fails)");
+            printf(" %.3f / %.3f s | %s |\n", ref.brk[0], ref.brk[1], best < 0 ? "none" : names[best]);
+            fflush(stdout);
+            free(ref.T); free(r[0].T); free(r[1].T);
+        }
+}
+
+#define TOW_DUR 20.0 /* s simulated per tow run */
+#define TOW_ROUNDS 3
+
+/* The tow with the lumped chain minus the tow with the spring, per simulated
+ * second, best of TOW_ROUNDS interleaved rounds. */
+static double tow_added(int N, const char *integ, int *scheme)
+{
+    double sp = INFINITY, lu = INFINITY;
+    for (int r = 0; r < TOW_ROUNDS; r++) {
+        double a = tow_cpu("spring", N, "auto", TOW_DUR, NULL), b = tow_cpu("lumped", N, integ, TOW_DUR, scheme);
+        if (a < sp) sp = a;
+        if (b < lu) lu = b;
+    }
+    return (lu - sp) / TOW_DUR;
+}
+
 /* ---- comparison ---- */
 
 /* 1 s moving-average relative RMS tension error (issue 3) */
@@ -204,6 +425,7 @@ static double ode_ladder(int N, const result *ref, result *best)
 
 static void bench_n(int N)
 {
+    double auto_added = NAN;
     result ref = run_ours(N, FX_LUMPED_EXPLICIT, 1e-4, DUR), ref2 = run_ours(N, FX_LUMPED_EXPLICIT, 2e-4, DUR);
     ref.err = ref.err100 = 0;
     errors(&ref2, &ref);
@@ -230,17 +452,94 @@ static void bench_n(int N)
         }
         free(r.T);
     }
+    /* the floor: its largest step within 1 % (w_max h from the linear limit 2 down) */
+    double wmax = 2 * sqrt(CT * N / (RHO * L0 / N)), tmax = 0, floor_cpu = INFINITY, floor_wh = NAN;
+    for (int k = 0; k < ref.nT; k++) if (ref.T[k] > tmax) tmax = ref.T[k];
+    static const double whs[] = {1.9, 1.6, 1.3, 1.0, 0.7, 0.5};
+    for (size_t s = 0; s < sizeof whs / sizeof *whs; s++) {
+        result f = run_soa(N, whs[s] / wmax, DUR, 10 * tmax);
+        if (isfinite(f.err)) errors(&f, &ref);
+        char what[64];
+        snprintf(what, sizeof what, "floor: plain-C SoA Verlet, w_max h = %.1f", whs[s]);
+        row(N, what, &f, DUR);
+        if (f.err <= 0.01 && isfinite(floor_wh) == 0) { floor_cpu = f.cpu; floor_wh = whs[s]; }
+        free(f.T);
+    }
+    printf("| %d | **floor**: largest step within 1 %%: w_max h = %.1f, %.3g ms CPU per simulated s | | | | | | | |\n", N,
+           floor_wh, 1e3 * floor_cpu / DUR);
+    /* the tow (default settings, case 1): the chain's added cost against the floor, measured right after it */
+    static const char *const integs[] = {"auto", "explicit", "genalpha"};
+    static const char *const snames[4] = {"", "explicit", "implicit", "genalpha"};
+    for (int i = 0; i < 3; i++) {
+        int sch = 0;
+        double add = tow_added(N, integs[i], &sch);
+        /* the floor again, right after (paired: the machine is shared) */
+        result f = run_soa(N, floor_wh / wmax, TOW_DUR, 10 * tmax);
+        double fl = f.cpu / TOW_DUR;
+        free(f.T);
+        printf("| %d | **tow, case 1, h = 2 ms, integrator = %s (%s)**: added cost %.3g ms per simulated s, floor %.3g ms: ratio %.2f | | | | | | | |\n",
+               N, integs[i], snames[sch], 1e3 * add, 1e3 * fl, add / fl);
+        if (i == 0) auto_added = add;
+        fflush(stdout);
+    }
     result o;
     double dur = ode_ladder(N, &ref, &o);
     row(N, "ODE bodies + dBodyAddForce", &o, dur);
     double ratio = (o.cpu / dur) / (best_cpu / DUR);
     printf("| %d | **ratio**: ODE chain CPU / fastest within 1 %% (%s) | | | %.0fx | | | | |\n", N, best_what, ratio);
+    printf("| %d | **ratio**: ODE chain CPU / the chain's added cost in the tow (auto) | | | %.0fx | | | | |\n", N,
+           (o.cpu / dur) / auto_added);
     free(o.T);
+    free(ref.T);
+}
+
+/* bench-tether --wh N: ours, explicit at world step 2 ms, at w_max h_s from 1.9 down */
+static void wh_ladder(int N)
+{
+    result ref = run_ours(N, FX_LUMPED_EXPLICIT, 1e-4, DUR);
+    static const double whs[] = {1.9, 1.6, 1.3, 1.0, 0.7, 0.5};
+    for (size_t s = 0; s < sizeof whs / sizeof *whs; s++) {
+        g_wh = whs[s];
+        result r = run_ours(N, FX_LUMPED_EXPLICIT, 2e-3, DUR);
+        if (isfinite(r.err)) errors(&r, &ref);
+        char what[64];
+        snprintf(what, sizeof what, "explicit, w_max h_s = %.1f", whs[s]);
+        row(N, what, &r, DUR);
+        free(r.T);
+        fflush(stdout);
+    }
+    g_wh = 0;
     free(ref.T);
 }
 
 int main(int argc, char **argv)
 {
+    if (argc > 4 && !strcmp(argv[1], "--one")) { /* --one N h wh [dur]: ours explicit, error vs ref */
+        dInitODE2(0);
+        int N = atoi(argv[2]);
+        double h = atof(argv[3]), dur = argc > 5 ? atof(argv[5]) : 20;
+        result ref = run_ours(N, FX_LUMPED_EXPLICIT, 1e-4, dur);
+        g_wh = atof(argv[4]);
+        result r = run_ours(N, FX_LUMPED_EXPLICIT, h, dur);
+        int n = r.nT < ref.nT ? r.nT : ref.nT;
+        r.err = ma_err(r.T, ref.T, n);
+        double mx = 0;
+        for (int k = 0; k < r.nT; k++) if (fabs(r.T[k]) > mx) mx = fabs(r.T[k]);
+        printf("N %d h %g wh %g: substeps %d err %.3g max T %.4g cpu %.2f\n", N, h, g_wh, r.substeps, r.err, mx, r.cpu);
+        return 0;
+    }
+    if (argc > 2 && !strcmp(argv[1], "--auto")) {
+        dInitODE2(0);
+        auto_table(argc, argv);
+        dCloseODE();
+        return 0;
+    }
+    if (argc > 2 && !strcmp(argv[1], "--wh")) {
+        dInitODE2(0);
+        for (int i = 2; i < argc; i++) wh_ladder(atoi(argv[i]));
+        dCloseODE();
+        return 0;
+    }
     int Ns[8] = {10, 50, 200}, n = 3;
     if (argc > 1) {
         n = 0;
