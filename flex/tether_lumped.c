@@ -41,7 +41,14 @@
  * segments re-tightening) pumps energy in at 1.6 and 1.0 (the free-tether
  * workload with N = 50 and 200 blew up within 70 s); 0.5 held for 200 s. */
 #define SAFETY 0.5
-#define EXPLICIT_MAX_SUB 100 /* AUTO: explicit up to this many sub-steps per world step */
+/* AUTO: explicit up to this many sub-steps per world step, generalized-alpha
+ * beyond. Measured (bench-tether --auto, the tow at 2 ms, cases 1 and 2,
+ * N = 5..200, docs/fidelity.md): both meet the accuracy (tension within 1 %
+ * of a 4x finer explicit chain on the 1 s moving average, break times to the
+ * step); explicit is the cheaper at 5-9 sub-steps, they tie at 14, and
+ * generalized-alpha is 1.6-10x cheaper from 22 on. (At 100, the old limit,
+ * explicit cost 3-10x more.) */
+#define EXPLICIT_MAX_SUB 12
 
 typedef struct lumped {
     fx_tether t;
@@ -650,7 +657,7 @@ static void update_shape(lumped *L)
 }
 
 /* AUTO: explicit (accurate, undamped) while it needs at most
- * EXPLICIT_MAX_SUB sub-steps of the world step h, implicit beyond. */
+ * EXPLICIT_MAX_SUB sub-steps of the world step h, generalized-alpha beyond. */
 static int pick_scheme(const lumped *L, double h)
 {
     /* generalized-alpha beyond the explicit limit: as fast as backward Euler
