@@ -61,7 +61,7 @@ __attribute__((noinline)) static double floor_run(double h, double T, double ct)
     return el;
 }
 
-static int out_sample(fx_run *r, void *data) { return fx_tow_out_sample((fx_tow_out *)data, r); }
+static int out_sample(fx_run *r, void *data) { return fx_scene_out_sample((fx_scene_out *)data, r); }
 
 /* Wall seconds of the run loop; all_in: with flexode-tow's recorders into dir. */
 __attribute__((noinline)) static double flexode_run(double h, double T, int all_in, const char *dir, long *nsamples)
@@ -74,18 +74,22 @@ __attribute__((noinline)) static double flexode_run(double h, double T, int all_
     char hs[32];
     snprintf(hs, sizeof hs, "%.17g", h);
     fx_config_set(&cfg, "run.dt", hs, "bench", &err);
+    /* the tow as flexode-tow builds it: its scene, the builder, the generic recorder */
+    static fx_scene sc;
+    fx_built b;
     fx_tow tow;
-    if (fx_tow_build(&tow, &cfg, &err)) { fprintf(stderr, "%s\n", err.msg); exit(1); }
-    static fx_tow_out out;
-    if (all_in && fx_tow_out_open(&out, &tow, &cfg, dir, &err)) { fprintf(stderr, "%s\n", err.msg); exit(1); }
+    if (fx_tow_scene(&sc, &cfg, &err) || fx_scene_validate(&sc, &err) || fx_scene_build(&sc, &b, &err) ||
+        fx_tow_from_built(&tow, &sc, &b, &cfg)) { fprintf(stderr, "%s\n", err.msg); exit(1); }
+    static fx_scene_out out;
+    if (all_in && fx_scene_out_open(&out, &sc, &b, dir, &err)) { fprintf(stderr, "%s\n", err.msg); exit(1); }
     fx_run run = {.w = tow.w, .label = "bench", .duration = T, .quiet = 1,
                   .sample_dt = all_in ? fx_cfg_d(&cfg, "run.sample_dt") : 0,
                   .blowup = all_in ? 10 : 0, .sample = all_in ? out_sample : NULL, .data = &out};
     double t0 = fx_wall_now();
     if (fx_run_loop(&run)) { fprintf(stderr, "%s\n", run.err.msg); exit(1); }
     if (all_in) {
-        fx_events_close(&out.ev, tow.w);
-        fx_series_close(&out.ts);
+        fx_events_close(&out.ev, tow.w, &err);
+        fx_series_close(&out.ts, &err);
         *nsamples = out.ts.nrows;
     }
     double el = fx_wall_now() - t0;

@@ -245,6 +245,7 @@ typedef struct runner {
     fid_result res;
     fx_frames *frames;  /* NULL without --frames */
     const char *label;
+    char vtk[1200];     /* --vtk: runs/<label>/ (its vtk/ holds the files); empty: none */
 } runner;
 
 static int frame(fx_run *r, void *data)
@@ -281,8 +282,9 @@ static int sample(fx_run *r, void *data)
     row[FC_LENGTH] = t->length;
     row[FC_NSLACK] = t->nslack;
     if (t->tension_b > u->res.tension_max) u->res.tension_max = t->tension_b;
-    fx_events_flush(&u->ev, r->w);
-    return fx_csv_row(&u->csv, row) ? fx_errf(&r->err, FX_EIO, "runs CSV: write failed") : FX_OK;
+    if (fx_events_flush(&u->ev, r->w, &r->err)) return FX_EIO;
+    errno = 0;
+    return fx_csv_row(&u->csv, row) ? fx_errf(&r->err, FX_EIO, "%s: write failed (%s)", u->csv.path, errno ? strerror(errno) : "I/O error") : FX_OK;
 }
 
 static void write_res(const char *path, const fid_result *r)
@@ -303,6 +305,7 @@ static int run_loop(runner *u, const fx_config *cfg, double frame_dt)
         .w = u->sc.tow.w, .label = "flexode-fidelity", .duration = fx_cfg_d(cfg, "run.duration"),
         .sample_dt = fx_cfg_d(cfg, "run.sample_dt"), .quiet = 1, .blowup = 10.0, .sample = sample, .data = u,
         .frame_dt = u->frames ? frame_dt : 0, .frame = u->frames ? frame : NULL,
+        .vtk_dir = u->vtk[0] ? u->vtk : NULL,
     };
     int rc = fx_run_loop(&run);
     fid_result *r = &u->res;
@@ -349,6 +352,10 @@ int fid_run_model(fx_config *cfg, int workload, const fid_model *m, const char *
     if (!rc) rc = fx_events_open(&u.ev, path, &err);
     u.res.break_t[0] = u.res.break_t[1] = NAN;
     if (!rc && cli && cli->frames) rc = open_frames(&u, cfg, dir, cli, &err);
+    if (!rc && cli && cli->vtk) {
+        snprintf(u.vtk, sizeof u.vtk, "%s/runs/%s", dir, u.label);
+        if (mkdir(u.vtk, 0777) && errno != EEXIST) rc = fx_errf(&err, FX_EIO, "%s: cannot create (%s)", u.vtk, strerror(errno));
+    }
     if (rc) snprintf(u.res.error, sizeof u.res.error, "%s", err.msg);
     else rc = run_loop(&u, cfg, cli ? 1.0 / cli->fps : 0);
     if (u.frames && fx_frames_close(u.frames, cli->video, 1, &err) && !rc) {
@@ -357,8 +364,9 @@ int fid_run_model(fx_config *cfg, int workload, const fid_model *m, const char *
     }
     u.res.pluck_f[0] = u.res.pluck_f[1] = u.res.pluck_f[2] = NAN;
     if (strcmp(m->model, "spring")) fid_pluck(cfg, m, u.res.pluck_f);
-    if (u.ev.f) fx_events_close(&u.ev, u.sc.tow.w);
-    if (u.csv.f) fx_csv_close(&u.csv);
+    if (u.ev.f && fx_events_close(&u.ev, u.sc.tow.w, &err) && !rc) { snprintf(u.res.error, sizeof u.res.error, "%s", err.msg); rc = FX_EIO; }
+    if (u.csv.f && fx_csv_close(&u.csv, &err) && !rc) { snprintf(u.res.error, sizeof u.res.error, "%s", err.msg); rc = FX_EIO; }
+    if (rc) u.res.ok = 0;
     snprintf(path, sizeof path, "%s/runs/%s.res", dir, m->label);
     write_res(path, &u.res);
     if (u.sc.tow.w) fid_scene_free(&u.sc);

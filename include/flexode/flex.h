@@ -1,4 +1,4 @@
-/* flex/flex.h — flexible elements that ODE lacks, each an fx_elem (engine/world.h):
+/* include/flexode/flex.h — flexible elements that ODE lacks, each an fx_elem (world.h):
  * the modal appendage (cantilever panels on a host body), tethers (massless
  * spring, lumped-mass chain, string modes). flex/ depends on engine/ only;
  * it adds forces to ODE bodies in apply() and integrates its own state in
@@ -7,6 +7,11 @@
 #define FX_FLEX_H
 
 #include "world.h"
+
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 #define FX_MAX_MODES 12
 #define FX_MAX_PANELS 8
@@ -118,6 +123,9 @@ void fx_lumped_node(const fx_elem *e, int i, double pos_w[3], double vel_w[3]);
 void fx_lumped_set_node(fx_elem *e, int i, const double pos_w[3], const double vel_w[3]);
 int fx_lumped_substeps(const fx_elem *e);  /* explicit sub-steps per world step (0: implicit) */
 int fx_lumped_scheme(const fx_elem *e);    /* the FX_LUMPED_* in use (AUTO before the first step) */
+/* Largest rounding fix-up of the end impulses so far (implicit, genalpha):
+ * max over steps of |dp - ja - jb| / (|ja| + |jb|), dp the nodes' momentum change. */
+double fx_lumped_fixup_max(const fx_elem *e);
 
 /* The string-mode tether (physics.md §3): massless axial spring plus p->modes
  * transverse modes per plane normal to the chord. */
@@ -140,5 +148,9 @@ void fx_tether_init(fx_tether *t, const fx_elem_ops *ops, const fx_tether_params
                     const double pa_g[3], fx_body *b, const double pb_g[3]);
 /* Logs slack/taut transitions of the whole tether (events "slack" / "taut"). */
 void fx_tether_update_slack(fx_tether *t, fx_world *w, int slack_now);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif
