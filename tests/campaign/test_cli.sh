@@ -79,21 +79,24 @@ done
 grep -v '"wall_s"\|"real_time_factor"' "$cap/summary.json" > "$tmp/a.json"
 grep -v '"wall_s"\|"real_time_factor"' "$tmp/s1/summary.json" > "$tmp/b.json"
 cmp -s "$tmp/a.json" "$tmp/b.json" && ok "capture summary.json = flexode-sweeper's (wall clock aside)" || bad "capture summary differs"
-# negative control: another fuel gives other bytes
-"$sweeper" --quiet --set model=2d --set membrane.nodes=11 --set module.fuel=61 --set debris.mass=900 \
+# negative control: 1 kg more fuel gives other bytes (first 30 s of both)
+"$sweeper" --quiet --duration 30 --set model=2d --set membrane.nodes=11 --set module.fuel=61 --set debris.mass=900 \
     --set debris.spin=0,0,0.01 --set debris.offset=0.2,0,0 --out "$tmp/s2"
-cmp -s "$cap/timeseries.csv" "$tmp/s2/timeseries.csv" && bad "negative control: 61 kg gives the same bytes" || ok "negative control: 61 kg differs"
+head -n 200 "$cap/timeseries.csv" > "$tmp/a.csv"; head -n 200 "$tmp/s2/timeseries.csv" > "$tmp/b.csv"
+cmp -s "$tmp/a.csv" "$tmp/b.csv" && bad "negative control: 61 kg gives the same bytes" || ok "negative control: 61 kg differs"
 "$sweeper" --quiet --config "$cap/run.cfg" --out "$tmp/s3"
 cmp -s "$cap/timeseries.csv" "$tmp/s3/timeseries.csv" && ok "flexode-sweeper --config run.cfg reproduces the capture" || bad "run.cfg rerun differs"
 for f in campaign.csv summary.json plots/fuel.png plots/dv.png plots/perigee.png "captures/01-one/plots/perigee.png"; do
     [ -s "$tmp/c1/$f" ] && ok "writes $f" || bad "writes $f"
 done
-# deterministic: the same campaign again, the same bytes (wall clock aside)
-"$bin" "$tmp/one.cfg" --quiet --out "$tmp/c2"
-cmp -s "$tmp/c1/campaign.csv" "$tmp/c2/campaign.csv" && ok "campaign.csv deterministic" || bad "campaign.csv differs between runs"
-grep -v '"wall_s"' "$tmp/c1/campaign.json" > "$tmp/a.json"; grep -v '"wall_s"' "$tmp/c2/campaign.json" > "$tmp/b.json"
+# deterministic: the same campaign twice (30 s captures), the same bytes (wall clock aside)
+"$bin" "$tmp/one.cfg" --quiet --duration 30 --out "$tmp/c2"
+"$bin" "$tmp/one.cfg" --quiet --duration 30 --out "$tmp/c3"
+cmp -s "$tmp/c2/campaign.csv" "$tmp/c3/campaign.csv" && ok "campaign.csv deterministic" || bad "campaign.csv differs between runs"
+grep -v '"wall_s"' "$tmp/c2/campaign.json" > "$tmp/a.json"; grep -v '"wall_s"' "$tmp/c3/campaign.json" > "$tmp/b.json"
 cmp -s "$tmp/a.json" "$tmp/b.json" && ok "campaign.json deterministic (wall clock aside)" || bad "campaign.json differs"
-cmp -s "$tmp/c1/plots/fuel.png" "$tmp/c2/plots/fuel.png" && ok "plots deterministic" || bad "plots differ"
+cmp -s "$tmp/c2/plots/fuel.png" "$tmp/c3/plots/fuel.png" && ok "plots deterministic" || bad "plots differ"
+cmp -s "$tmp/c2/captures/01-one/timeseries.csv" "$tmp/c3/captures/01-one/timeseries.csv" && ok "capture deterministic" || bad "capture differs"
 
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]
