@@ -98,5 +98,19 @@ cmp -s "$tmp/a.json" "$tmp/b.json" && ok "campaign.json deterministic (wall cloc
 cmp -s "$tmp/c2/plots/fuel.png" "$tmp/c3/plots/fuel.png" && ok "plots deterministic" || bad "plots differ"
 cmp -s "$tmp/c2/captures/01-one/timeseries.csv" "$tmp/c3/captures/01-one/timeseries.csv" && ok "capture deterministic" || bad "capture differs"
 
+# campaign.on_failure (docs/campaign.md "Stopping rule"): captures cut at 2 s
+# never finish; abort stops after the first, skip recovers and tries the second
+two="$sw
+fuel = 60.0;
+parking = { altitude = 800e3; inclination = 98.0; raan = 0.0; };
+targets = ( $tgt, { name = \"two\"; mass = 500.0; altitude = 810e3; inclination = 98.0; } );"
+printf '%s\n' "$two" > "$tmp/two.cfg"
+"$bin" "$tmp/two.cfg" --quiet --duration 2 --set campaign.on_failure=abort --out "$tmp/ab"
+grep -Eq '"stop_reason":[[:space:]]*"capture_failed"' "$tmp/ab/summary.json" && grep -Eq '"attempted":[[:space:]]*1,' "$tmp/ab/summary.json" \
+    && ok "on_failure = abort stops after the failed capture" || bad "on_failure = abort"
+"$bin" "$tmp/two.cfg" --quiet --duration 2 --set campaign.on_failure=skip --out "$tmp/sk"
+grep -Eq '"attempted":[[:space:]]*2,' "$tmp/sk/summary.json" && grep -Eq '"removed":[[:space:]]*0,' "$tmp/sk/summary.json" \
+    && ok "on_failure = skip goes on to the next target" || bad "on_failure = skip"
+
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]
