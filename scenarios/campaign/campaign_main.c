@@ -74,6 +74,8 @@ static int parse(args *a, int argc, char **argv, fx_err *err)
         for (const char *const *w = with_value; *w && !known; w++) known = !strcmp(o, *w);
         if (!known) return fx_errf(err, FX_EINPUT, "%s: unknown option (see --help)", o);
         if (i + 1 >= argc) return fx_errf(err, FX_EINPUT, "%s: missing value", o);
+        if (argv[i + 1][0] == '-' && argv[i + 1][1] == '-')
+            return fx_errf(err, FX_EINPUT, "%s %s: missing value (the next argument is an option)", o, argv[i + 1]);
         const char *v = argv[++i];
         char *end;
         if (!strcmp(o, "--config")) {
@@ -129,7 +131,7 @@ int main(int argc, char **argv)
         in.frames = a.cli.frames;
     }
     if (!rc) rc = fx_camp_prepare(&c, &in, &a.cli, &err);
-    if (!rc) rc = fx_outdir_prepare(a.cli.out, &err);
+    if (!rc) rc = fx_outdir_prepare(a.cli.out, &a.cli.out, &err);
     if (rc) {
         fprintf(stderr, "flexode-campaign: %s\n", err.msg);
         fx_camp_free(&in);
@@ -141,8 +143,13 @@ int main(int argc, char **argv)
     fx_err e2 = {{0}};
     rc = fx_camp_write(&c, a.cli.out, run_rc, &e2);
     if (rc) fprintf(stderr, "flexode-campaign: %s\n", e2.msg);
-    if (!a.cli.quiet && !run_rc) report(&c, a.cli.out);
+    if (fx_outdir_finish(&e2)) {
+        fprintf(stderr, "flexode-campaign: %s\n", e2.msg);
+        if (!rc) rc = FX_EIO;
+    }
+    if (!a.cli.quiet && !run_rc && !rc) report(&c, fx_outdir_final());
     fx_camp_free(&in);
     dCloseODE();
+    if (run_rc == FX_EINTR) return fx_exit_status(run_rc);
     return run_rc || rc ? 1 : 0;
 }

@@ -1,4 +1,4 @@
-/* flex/membrane.h — a pretensioned lumped-mass membrane (or string) spanning a
+/* include/flexode/membrane.h — a pretensioned lumped-mass membrane (or string) spanning a
  * rigid frame body, with compliant contact against rigid bodies
  * (physics.md §4–5, the sweeper of seed 001).
  *
@@ -13,6 +13,11 @@
 
 #include "contact.h"
 #include "world.h"
+
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 #define FX_MEMBRANE_MAX_BODIES 4
 
@@ -74,5 +79,9 @@ double fx_membrane_max_deflection(const fx_elem *e);
 void fx_membrane_normal_w(const fx_elem *e, double n_w[3]);
 /* Centre of the flat membrane in the world (frame point origin_g). */
 void fx_membrane_centre_w(const fx_elem *e, double c_w[3]);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -1,4 +1,4 @@
-/* engine/shaper.h — thrust-magnitude profiles: input shapers (Singer &
+/* include/flexode/shaper.h — thrust-magnitude profiles: input shapers (Singer &
  * Seering 1990), a ramp, and a general piecewise-linear profile
  * (docs/shaping.md gives the equations and the sources).
  *
@@ -24,6 +24,11 @@
 #define FX_SHAPER_H
 
 #include "fx.h"
+
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 enum { FX_SHAPER_NONE = 0, FX_SHAPER_RAMP, FX_SHAPER_ZV, FX_SHAPER_ZVD, FX_SHAPER_EI, FX_SHAPER_PROFILE };
 
@@ -73,11 +78,23 @@ void fx_shaper_none(fx_shaper *s);
 
 /* The shaped unit step g(tau) (0 before tau = 0). For a profile, P(tau). */
 double fx_shaper_step(const fx_shaper *s, double tau);
+/* A smooth reference shaped: the cosine ramp c(x) = (1 - cos(pi x))/2 over
+ * T s (c = 0 before, 1 after; T = 0: a step) convolved with the impulses,
+ * sum_i A_i c((tau - tau_i)/T); FX_SHAPER_NONE gives c(tau/T) itself. Reaches
+ * 1 at tau = T + duration. (The sweeper's burn, docs/shaping.md §7.) */
+double fx_shaper_cosine_ramp(const fx_shaper *s, double T, double tau);
 /* The burn's magnitude scale s(t) (see the top of this file); t_off may be inf. */
 double fx_shaper_scale(const fx_shaper *s, double t_on, double t_off, double t);
 /* The mean of s over [t0, t1] (t1 > t0), integrated exactly (s is piecewise
  * linear): a thruster holding this for a step delivers the shaped impulse. */
 double fx_shaper_scale_mean(const fx_shaper *s, double t_on, double t_off, double t0, double t1);
+
+/* What the shaping costs in motion: the integral of 1 - g(tau) over the rise,
+ * s. After the rise the shaped tow moves exactly as the unshaped one would
+ * have this much later (impulse F x delay short): ramp T/2, ZV dT/2, ZVD and
+ * EI dT (their impulse centroid sum A_i tau_i). For a profile the integral of
+ * 1 - P over [0, its last point]. */
+double fx_shaper_delay(const fx_shaper *s);
 
 /* Residual vibration of the impulse train on an oscillator of frequency w
  * (rad/s) and damping ratio zeta, relative to the unshaped step's (Singer &
@@ -88,5 +105,9 @@ double fx_shaper_scale_mean(const fx_shaper *s, double t_on, double t_off, doubl
  * Undamped closed forms with r = w / w_design: ZV |cos(pi r / 2)|,
  * ZVD cos^2(pi r / 2); a ramp of T: |sinc(w T / 2)| = |sin(w T/2) / (w T/2)|. */
 double fx_shaper_residual(const fx_shaper *s, double w, double zeta);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

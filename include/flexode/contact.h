@@ -1,4 +1,4 @@
-/* flex/contact.h — compliant contact (physics.md §4) and the friction laws
+/* include/flexode/contact.h — compliant contact (physics.md §4) and the friction laws
  * shared by the membrane's node contacts and by rigid ODE contacts.
  *
  * Owns: the Hunt–Crossley family normal force F = k d^1.5 (1 + chi d'), never
@@ -13,6 +13,11 @@
 #define FX_CONTACT_H
 
 #include "world.h"
+
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /* physics.md §4: undamped Hertz impact lasts TAU_HERTZ (m_star / k)^(2/5) v0^(-1/5).
  * This is the dimensionless duration of x'' = -x^1.5, x(0)=0, x'(0)=1. */
@@ -100,5 +105,9 @@ typedef struct fx_rigid_contact {
  * speed, friction direction 1 along the slip, ERP = hk/(hk + c) and
  * CFM = 1/(hk + c) (the ODE manual's spring-damper equivalence). */
 int fx_rigid_contact_collide(fx_world *w, fx_rigid_contact *rc, dGeomID a, dGeomID b);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

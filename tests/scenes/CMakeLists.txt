@@ -1,0 +1,25 @@
+# Scenes (docs/scenes.md): byte identity with the front-ends, the file's
+# round trip and errors, conservation with every element kind, the new
+# scenes' oracles, the generated key reference.
+set(FX_SCENES ${CMAKE_SOURCE_DIR}/scenarios/scenes)
+add_test(NAME scene_identity COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/identity.sh
+         $<TARGET_FILE:flexode-run> $<TARGET_FILE:flexode-tow> ${FX_SCENES} 20)
+set_tests_properties(scene_identity PROPERTIES LABELS cli TIMEOUT 600)
+
+add_test(NAME scene_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/errors.sh $<TARGET_FILE:flexode-run>)
+set_tests_properties(scene_errors PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME scene_roundtrip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/roundtrip.sh $<TARGET_FILE:flexode-run>
+         ${FX_SCENES}/tow_case2.cfg)
+set_tests_properties(scene_roundtrip PROPERTIES LABELS cli TIMEOUT 300)
+
+fx_test(test_scene_momentum SOURCES test_scene_momentum.c LABEL physics
+        ARGS ${CMAKE_CURRENT_SOURCE_DIR}/all_kinds.cfg)
+
+add_test(NAME scene_oracles COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oracles.sh $<TARGET_FILE:flexode-run> ${FX_SCENES} ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(scene_oracles PROPERTIES LABELS physics TIMEOUT 300)
+
+add_test(NAME scene_docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.sh $<TARGET_FILE:flexode-run>
+         ${CMAKE_SOURCE_DIR}/docs/scenes.md)
+set_tests_properties(scene_docs PROPERTIES LABELS unit TIMEOUT 60)
+
+fx_scale_timeouts()
