@@ -25,7 +25,9 @@ set_tests_properties(lib_vtk_tow lib_vtk_sweeper PROPERTIES LABELS lib TIMEOUT 1
 
 
 # plugin mode in the tree: the example built against the build tree's
-# library, and flexode's own loop on the same system (tests/lib/plugin_ref.c)
+# library, against flexode-run on the same system as a scene
+# (examples/ode_plugin/system.cfg) and tests/lib/plugin_ref.c (the same
+# system built in C on fx_world_step); the negative control perturbs the thrust
 add_executable(ode_plugin_example ${PROJECT_SOURCE_DIR}/examples/ode_plugin/main.c)
 target_link_libraries(ode_plugin_example PRIVATE flexode)
 target_include_directories(ode_plugin_example PRIVATE ${PROJECT_SOURCE_DIR}/include)
@@ -33,7 +35,7 @@ add_executable(plugin_ref plugin_ref.c)
 target_link_libraries(plugin_ref PRIVATE flexode_static)
 target_include_directories(plugin_ref PRIVATE ${PROJECT_SOURCE_DIR}/include)
 add_test(NAME lib_plugin_tree
-         COMMAND bash -c "$<TARGET_FILE:ode_plugin_example> 20 > ex.txt && $<TARGET_FILE:plugin_ref> 20 > ref.txt && $<TARGET_FILE:plugin_ref> 20 perturb > neg.txt && ${FX_SYS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_plugin.py ex.txt ref.txt && ${FX_SYS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_plugin.py ex.txt neg.txt --expect-differ"
+         COMMAND bash -c "$<TARGET_FILE:ode_plugin_example> 20 > ex.txt && $<TARGET_FILE:plugin_ref> 20 > ref.txt && $<TARGET_FILE:plugin_ref> 20 perturb > neg.txt && rm -rf run && $<TARGET_FILE:flexode-run> ${PROJECT_SOURCE_DIR}/examples/ode_plugin/system.cfg --quiet --out run && tail -n +2 run/timeseries.csv | tr , ' ' > run.txt && ${FX_SYS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_plugin.py ex.txt run.txt && ${FX_SYS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_plugin.py ex.txt ref.txt && ${FX_SYS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_plugin.py ex.txt neg.txt --expect-differ"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(lib_plugin_tree PROPERTIES LABELS lib TIMEOUT 120)
 

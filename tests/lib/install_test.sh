@@ -6,9 +6,11 @@
 #   2. examples/ode_plugin/main.c built with `pkg-config --cflags --libs
 #      flexode` only, and again by a tiny CMake project with
 #      find_package(flexode); both run;
-#   3. their outputs (tip deflections, tension) equal plugin_ref's — the same
-#      system stepped by flexode's own fx_world loop — to 1e-12
-#      (tests/lib/compare_plugin.py; measured: identical bytes);
+#   3. their outputs (tip deflections, tension every 0.1 s over 20 s) equal
+#      those of the same system run by the installed flexode-run
+#      (examples/ode_plugin/system.cfg, its timeseries.csv) and by plugin_ref
+#      (the same system built in C on flexode's own fx_world loop), to 1e-12
+#      (tests/lib/compare_plugin.py; measured: equal to the last bit);
 #   4. one version everywhere: --version, pkg-config --modversion,
 #      FLEXODE_VERSION from the installed header, the CMake package version;
 #   5. the installed flexode-tow runs; man pages; bash completion of a key.
@@ -53,7 +55,12 @@ cmake --build "$tmp/cm/build" > "$tmp/cmb.log" 2>&1 || { cat "$tmp/cmb.log"; fai
 "$tmp/cm/build/ode_plugin" 20 > "$tmp/cm.txt" || fail "run the find_package build"
 echo "ok   find_package(flexode) build"
 
-# 3. equal to flexode's own loop on the same system
+# 3. equal to flexode's own loop on the same system: flexode-run on the scene, and plugin_ref
+"$P/bin/flexode-run" "$src/examples/ode_plugin/system.cfg" --quiet --out "$tmp/run" || fail "flexode-run system.cfg"
+[ "$(head -1 "$tmp/run/timeseries.csv")" = "t,tip1,tip2,tension" ] || fail "flexode-run columns"
+tail -n +2 "$tmp/run/timeseries.csv" | tr , ' ' > "$tmp/run.txt"
+"$py" "$src/tests/lib/compare_plugin.py" "$tmp/pc.txt" "$tmp/run.txt" || fail "pkg-config build differs from flexode-run"
+"$py" "$src/tests/lib/compare_plugin.py" "$tmp/cm.txt" "$tmp/run.txt" || fail "find_package build differs from flexode-run"
 "$ref" 20 > "$tmp/ref.txt"
 "$py" "$src/tests/lib/compare_plugin.py" "$tmp/pc.txt" "$tmp/ref.txt" || fail "pkg-config build differs from flexode's own loop"
 "$py" "$src/tests/lib/compare_plugin.py" "$tmp/cm.txt" "$tmp/ref.txt" || fail "find_package build differs from flexode's own loop"
@@ -71,8 +78,9 @@ v_h=$("$tmp/v")
 echo "ok   version $v_h everywhere"
 
 # 5. the installed executables, man page, completion
-"$P/bin/flexode-tow" --case 2 --duration 1 --quiet --out "$tmp/run" || fail "installed flexode-tow"
-[ -s "$tmp/run/summary.json" ] || fail "installed flexode-tow wrote no summary"
+"$P/bin/flexode-tow" --case 2 --duration 1 --quiet --out "$tmp/tow" || fail "installed flexode-tow"
+[ -s "$tmp/tow/summary.json" ] || fail "installed flexode-tow wrote no summary"
+[ -f "$P/share/flexode/scenes/tow_case2.cfg" ] || fail "scenes not installed"
 grep -q '^\.TH "\?FLEXODE-TOW' "$P/share/man/man1/flexode-tow.1" || fail "man page header"
 got=$(bash -c "source '$P/share/bash-completion/completions/flexode-tow'; COMP_WORDS=(flexode-tow --set tether.c); COMP_CWORD=2; _flexode_tow; echo \${COMPREPLY[*]}")
 [ "$got" = "tether.ct=" ] || fail "completion of '--set tether.c' gave '$got'"
