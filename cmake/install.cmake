@@ -1,7 +1,7 @@
 # cmake/install.cmake — `cmake --install build --prefix P` (included last by
 # CMakeLists.txt): libflexode (shared + static), its headers under
 # include/flexode/, flexode.pc, the CMake package, the executables, the shipped
-# sweep specs and scenes, man pages (help2man, from --help) and bash completion
+# sweep specs, scenes and campaign files, man pages (help2man, from --help) and bash completion
 # (options from --help, --set keys from --help-keys).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -50,8 +50,8 @@ fx_collect_exes(${PROJECT_SOURCE_DIR} FX_EXES)
 list(SORT FX_EXES)
 install(TARGETS ${FX_EXES} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# ---- data: sweep specs, scenes ----
-foreach(d sweeps scenes)
+# ---- data: sweep specs, scenes, campaign files ----
+foreach(d sweeps scenes campaigns)
   if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/${d})
     install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/${d} DESTINATION ${CMAKE_INSTALL_DATADIR}/flexode)
   endif()
