@@ -120,8 +120,16 @@ killed=0 survived=0 errors=0
 for r in "${sel[@]}"; do
   IFS=$'\t' read -r id file tests what <<< "$r"
   t0=$(date +%s)
+  # rebuild only what the mutant's tests run (their executables: CTest's commands
+  # under the build tree); everything with --all
+  targets=()
+  if [ $all -eq 0 ]; then
+    re=$(printf '%s|' $tests); re="^(${re%|})\$"
+    mapfile -t targets < <(cd "$work/build" && ctest --show-only=json-v1 -R "$re" 2>/dev/null |
+      jq -r '.tests[].command[]' | grep "^$work/build/" | while read -r f; do [ -x "$f" ] && basename "$f"; done | sort -u)
+  fi
   if ! $apply apply "$work/src" "$id"; then errors=$((errors + 1)); res=ERROR by=apply
-  elif ! cmake --build "$work/build" -j"$jobs" > "$work/build_$id.log" 2>&1; then
+  elif ! cmake --build "$work/build" -j"$jobs" ${targets[@]:+--target "${targets[@]}"} > "$work/build_$id.log" 2>&1; then
     errors=$((errors + 1)); res=ERROR by=build; tail -5 "$work/build_$id.log"
   else
     out=$(run_tests "$tests" "$file"); rc=$?
