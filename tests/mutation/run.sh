@@ -64,10 +64,12 @@ done
 
 # --all: the suite's tests that can run the mutated file (a test that never
 # executes it cannot kill it): the sweeper's files only reach the test_sw_*
-# tests, the tow's and tethers' files every test but those; engine/ reaches all.
+# tests, the lumped and modal tethers only tests/fidelity and tow_cli, the
+# other tow and tether files every test but the sweeper's; engine/ reaches all.
 scope() {
   case $1 in
     flex/contact.c|flex/membrane.c|scenarios/sweeper/*) echo "-R ^test_sw_" ;;
+    flex/tether_lumped.c|flex/tether_modal.c) echo "-R ^(test_tether_|fidelity_cli|tow_cli)" ;; # the only tests with those tethers
     flex/*|scenarios/*) echo "-E ^test_sw_" ;;
     *) echo "" ;;
   esac
