@@ -56,7 +56,9 @@ static void run(const char *path, const char *bc_model, int thrust, double *dp, 
     for (long k = 0; k < n; k++) {
         fx_body_point_vel_w(ba, ac->a_point, va);
         fx_body_point_vel_w(bb, ac->b_point, vb);
-        CHECK(fx_world_step(b.w) == FX_OK || (k = n), "step: %s", b.w->err.msg);
+        int src = fx_world_step(b.w);
+        CHECK(src == FX_OK, "step: %s", b.w->err.msg);
+        if (src) break;
         fx_body_point_vel_w(ba, ac->a_point, d1);
         fx_body_point_vel_w(bb, ac->b_point, d2);
         fx_v3_sub(d1, d1, va);
