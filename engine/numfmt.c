@@ -169,12 +169,18 @@ int fx_fmt_double(char *buf, double v)
     int incl = !(m & 1);
     uint64_t f = (uint64_t)F;
     uint64_t best = f + (rem > half || (rem == half && (f & 1)));
-    for (int j = 1; j <= 16; j++) {
-        uint64_t pj = P10[j], q = f / pj, r = f % pj, h = pj >> 1;
-        q += r > h || (r == h && (rem != 0 || (q & 1)));
-        uint64_t C = q * pj;
-        if (!inside(C, K, A, lo, up, incl)) break;
-        best = C;
+    /* p = 16 first with a constant divisor (most recorded values stop there:
+     * a division by a variable costs tens of cycles), then the rest */
+    uint64_t q1 = f / 10, r1 = f % 10, C1 = 10 * (q1 + (r1 > 5 || (r1 == 5 && (rem != 0 || (q1 & 1)))));
+    if (inside(C1, K, A, lo, up, incl)) {
+        best = C1;
+        for (int j = 2; j <= 16; j++) {
+            uint64_t pj = P10[j], q = f / pj, r = f % pj, h = pj >> 1;
+            q += r > h || (r == h && (rem != 0 || (q & 1)));
+            uint64_t C = q * pj;
+            if (!inside(C, K, A, lo, up, incl)) break;
+            best = C;
+        }
     }
     char d[34];
     memset(d + 17, '0', 17);

@@ -528,6 +528,42 @@ int main(int argc, char **argv)
         printf("N %d h %g wh %g: substeps %d err %.3g max T %.4g cpu %.2f\n", N, h, g_wh, r.substeps, r.err, mx, r.cpu);
         return 0;
     }
+    if (argc > 2 && !strcmp(argv[1], "--tow")) { /* --tow N...: only the floor, the tow's added cost (auto) and the ODE chain, 50 s */
+        dInitODE2(0);
+        for (int a = 2; a < argc; a++) {
+            int N = atoi(argv[a]);
+            const double dur = T_CMP;
+            result ref = run_ours(N, FX_LUMPED_EXPLICIT, 1e-4, dur);
+            double wmax = 2 * sqrt(CT * N / (RHO * L0 / N)), tmax = 0, wh = NAN, fl = NAN;
+            for (int k = 0; k < ref.nT; k++) if (ref.T[k] > tmax) tmax = ref.T[k];
+            static const double whs[] = {1.9, 1.6, 1.3, 1.0, 0.7, 0.5};
+            for (size_t s = 0; s < sizeof whs / sizeof *whs && isnan(wh); s++) {
+                result f = run_soa(N, whs[s] / wmax, dur, 10 * tmax);
+                if (isfinite(f.err)) errors(&f, &ref);
+                char what[64];
+                snprintf(what, sizeof what, "floor: plain-C SoA Verlet, w_max h = %.1f", whs[s]);
+                row(N, what, &f, dur);
+                if (f.err <= 0.01) { wh = whs[s]; fl = f.cpu / dur; }
+                free(f.T);
+            }
+            int sch = 0;
+            double add = tow_added(N, "auto", &sch);
+            result f = run_soa(N, wh / wmax, TOW_DUR, 10 * tmax);
+            double fl2 = f.cpu / TOW_DUR;
+            free(f.T);
+            printf("| %d | **tow, case 1, h = 2 ms, auto (%s)**: added cost %.3g ms per simulated s; floor (w_max h = %.1f) %.3g ms before, %.3g ms right after: ratio %.2f | | | | | | | |\n",
+                   N, sch == FX_LUMPED_GENALPHA ? "genalpha" : "explicit", 1e3 * add, wh, 1e3 * fl, 1e3 * fl2, add / fl2);
+            result o;
+            double od = ode_ladder(N, &ref, &o);
+            row(N, "ODE bodies + dBodyAddForce", &o, od);
+            printf("| %d | **ratio**: ODE chain CPU / the chain's added cost in the tow (auto) | | | %.0fx | | | | |\n", N, (o.cpu / od) / add);
+            fflush(stdout);
+            free(o.T);
+            free(ref.T);
+        }
+        dCloseODE();
+        return 0;
+    }
     if (argc > 2 && !strcmp(argv[1], "--auto")) {
         dInitODE2(0);
         auto_table(argc, argv);

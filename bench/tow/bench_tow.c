@@ -11,7 +11,8 @@
  *   the end are not in it).
  * The three run interleaved, ROUNDS times, in one process; each figure is its
  * best round, and the ratios are of those (the machine is shared: the ratios
- * within a run are what to compare). The cost per sample is (all in - no
+ * within a run are what to compare; times are CPU seconds of the process).
+ * The cost per sample is (all in - no
  * recording) / samples.
  * Usage: bench-tow [seconds simulated, 200] [--once: one floor and one
  * no-recording run at 2 ms, for callgrind (bench/run.sh)] */
@@ -19,6 +20,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -27,6 +29,14 @@
 #include "tow_out.h"
 
 #define ROUNDS 5
+
+/* CPU seconds of this process: the machine is shared, and the loops are single-threaded */
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
 
 __attribute__((noinline)) static double floor_run(double h, double T, double ct)
 {
@@ -42,7 +52,7 @@ __attribute__((noinline)) static double floor_run(double h, double T, double ct)
     dBodySetPosition(tug, 51, 0, 0.3);
     dBodySetAngularVel(deb, 0.05, 0, 0);
     long n = (long)(T / h + 0.5);
-    double t0 = fx_wall_now();
+    double t0 = cpu_now();
     for (long k = 0; k < n; k++) {
         dVector3 A;
         dBodyGetRelPointPos(deb, 1, 0, 0.3, A);
@@ -56,7 +66,7 @@ __attribute__((noinline)) static double floor_run(double h, double T, double ct)
         dBodyAddForce(tug, 20, 0, 0);
         dWorldStep(w, h);
     }
-    double el = fx_wall_now() - t0;
+    double el = cpu_now() - t0;
     dWorldDestroy(w);
     return el;
 }
@@ -85,14 +95,14 @@ __attribute__((noinline)) static double flexode_run(double h, double T, int all_
     fx_run run = {.w = tow.w, .label = "bench", .duration = T, .quiet = 1,
                   .sample_dt = all_in ? fx_cfg_d(&cfg, "run.sample_dt") : 0,
                   .blowup = all_in ? 10 : 0, .sample = all_in ? out_sample : NULL, .data = &out};
-    double t0 = fx_wall_now();
+    double t0 = cpu_now();
     if (fx_run_loop(&run)) { fprintf(stderr, "%s\n", run.err.msg); exit(1); }
     if (all_in) {
         fx_events_close(&out.ev, tow.w, &err);
         fx_series_close(&out.ts, &err);
         *nsamples = out.ts.nrows;
     }
-    double el = fx_wall_now() - t0;
+    double el = cpu_now() - t0;
     fx_tow_free(&tow);
     fx_config_free(&cfg);
     return el;
@@ -111,7 +121,7 @@ int main(int argc, char **argv)
     }
     char dir[] = "/tmp/bench-tow-XXXXXX";
     if (!mkdtemp(dir)) { perror("mkdtemp"); return 1; }
-    printf("# flexode-tow case 2, %.0f s simulated; %d interleaved rounds, best of each (wall clock)\n", T, ROUNDS);
+    printf("# flexode-tow case 2, %.0f s simulated; %d interleaved rounds, best of each (process CPU time)\n", T, ROUNDS);
     printf("| step h (s) | floor: bare ODE (steps/s) | flexode, no recording (steps/s) | ratio | flexode all in (steps/s) | ratio | cost per sample (us) | real-time factor, all in |\n");
     printf("| --- | --- | --- | --- | --- | --- | --- | --- |\n");
     const double hs[] = {0.001, 0.002};
