@@ -64,10 +64,12 @@ done
 
 # --all: the suite's tests that can run the mutated file (a test that never
 # executes it cannot kill it): the sweeper's files only reach the test_sw_*
-# tests, the tow's and tethers' files every test but those; engine/ reaches all.
+# tests, the lumped and modal tethers only tests/fidelity and tow_cli, the
+# other tow and tether files every test but the sweeper's; engine/ reaches all.
 scope() {
   case $1 in
     flex/contact.c|flex/membrane.c|scenarios/sweeper/*) echo "-R ^test_sw_" ;;
+    flex/tether_lumped.c|flex/tether_modal.c) echo "-R ^(test_tether_|fidelity_cli|tow_cli)" ;; # the only tests with those tethers
     flex/*|scenarios/*) echo "-E ^test_sw_" ;;
     *) echo "" ;;
   esac
@@ -120,8 +122,16 @@ killed=0 survived=0 errors=0
 for r in "${sel[@]}"; do
   IFS=$'\t' read -r id file tests what <<< "$r"
   t0=$(date +%s)
+  # rebuild only what the mutant's tests run (their executables: CTest's commands
+  # under the build tree); everything with --all
+  targets=()
+  if [ $all -eq 0 ]; then
+    re=$(printf '%s|' $tests); re="^(${re%|})\$"
+    mapfile -t targets < <(cd "$work/build" && ctest --show-only=json-v1 -R "$re" 2>/dev/null |
+      jq -r '.tests[].command[]' | grep "^$work/build/" | while read -r f; do [ -x "$f" ] && basename "$f"; done | sort -u)
+  fi
   if ! $apply apply "$work/src" "$id"; then errors=$((errors + 1)); res=ERROR by=apply
-  elif ! cmake --build "$work/build" -j"$jobs" > "$work/build_$id.log" 2>&1; then
+  elif ! cmake --build "$work/build" -j"$jobs" ${targets[@]:+--target "${targets[@]}"} > "$work/build_$id.log" 2>&1; then
     errors=$((errors + 1)); res=ERROR by=build; tail -5 "$work/build_$id.log"
   else
     out=$(run_tests "$tests" "$file"); rc=$?
