@@ -376,8 +376,16 @@ static int membrane_apply(fx_elem *e, fx_world *w)
  * each a straight loop GCC vectorizes; the arithmetic is the one-loop
  * version's, operation for operation (d0^2 + d1^2 + d2^2, then
  * k (1 - l0 / l), then s d + c dv). sc: 4 len doubles of scratch. */
+/* ifunc resolvers run before ThreadSanitizer's runtime is up and crash a
+ * -fsanitize=thread build at start (make test-tsan): one version there. */
+#if defined(__SANITIZE_THREAD__)
+#define FX_CLONES
+#else
+#define FX_CLONES __attribute__((target_clones("avx2", "default")))
+#endif
+
 /* 256-bit sqrt/div where the CPU has them; no FMA, so the same bits (ifunc) */
-__attribute__((target_clones("avx2", "default")))
+FX_CLONES
 static void edge_run(const double *restrict x, const double *restrict v, double *restrict fe, double *restrict sc,
                      int q0, int len, int dq, double k, double l0, double c)
 {
@@ -398,19 +406,19 @@ static void edge_run(const double *restrict x, const double *restrict v, double 
 }
 
 /* The flat node loops, cloned like edge_run. */
-__attribute__((target_clones("avx2", "default")))
+FX_CLONES
 static void node_sum(double *restrict f, const double *restrict fu, const double *restrict fv, int n3, int row)
 {
     for (int i = 0; i < n3; i++) f[i] = ((-fv[i - row] - fu[i - 3]) + fu[i]) + fv[i];
 }
 
-__attribute__((target_clones("avx2", "default")))
+FX_CLONES
 static void kick(double *restrict v, const double *restrict f, const double *restrict a, double hm, double hs, int n3)
 {
     for (int i = 0; i < n3; i++) v[i] += hm * f[i] + hs * a[i];
 }
 
-__attribute__((target_clones("avx2", "default")))
+FX_CLONES
 static void drift(double *restrict x, const double *restrict v, double hs, int n3)
 {
     for (int i = 0; i < n3; i++) x[i] += hs * v[i];

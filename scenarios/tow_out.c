@@ -277,7 +277,8 @@ int fx_tow_out_close(fx_tow_out *o, fx_run *r, int run_rc, fx_err *err)
     int rc = fx_events_close(&o->ev, r->w, &e);
     if (!rc) rc = fx_csv_close(&o->ts.csv, &e);
     if (!rc) rc = plots(o, r->e0, &e);
-    if (rc && !run_rc) {
+    int first = rc && !run_rc; /* an output failed in a run that was ok: its error is the run's */
+    if (first) {
         run_rc = rc;
         r->err = e;
     }
@@ -287,6 +288,6 @@ int fx_tow_out_close(fx_tow_out *o, fx_run *r, int run_rc, fx_err *err)
     cJSON_Delete(s);
     fx_series_close(&o->ts, NULL);
     if (src) return src;
-    if (rc) *err = e;
+    if (first) *err = e; /* later failures after the first are not repeated */
     return run_rc;
 }

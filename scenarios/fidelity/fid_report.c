@@ -379,6 +379,9 @@ static int write_summary(const fid_study *st, const analysis *a, const char *sen
 {
     char path[1200];
     cJSON *s = fx_summary_new("fidelity", st->cfg);
+    int nok = 0;
+    for (int i = 0; i < st->n; i++) nok += st->r[i].ok;
+    cJSON_AddStringToObject(s, "status", fx_signal_caught() ? "interrupted" : nok == st->n ? "ok" : "failed");
     cJSON_AddStringToObject(s, "verdict", sentence);
     cJSON_AddStringToObject(s, "reference", st->m[a->ref].label);
     cJSON_AddBoolToObject(s, "fidelity_changes_verdict", a->nsame != st->n);

@@ -35,6 +35,7 @@ printf '%s grid = ( { key = "tether.ct"; scale = "linear"; from = "abc"; to = 2.
 printf '%s duration = -1.0; grid = ( { key = "tether.ct"; values = [1000.0]; } );\n' "$base" > s_dur.cfg
 printf '%s grid = ( { key = "tether.ct"; values = [1000.0]; } ); fail_if = "max_abs_q >> 1";\n' "$base" > s_fail.cfg
 printf '%s grdi = 1;\n' "$base" > s_unknown.cfg
+printf '%s grid = ( { key = "tether.ct"; from = 1.0; to = 2.0; n = 3; } );\n' "$base" > s_noscale.cfg
 printf '%s grid = ( { key = "tether.ct"; values = [1000.0]; } );\n' "$base" > s_ok.cfg
 printf 'not a png\n' > notpng.png
 head -c 300 /dev/zero | tr '\0' a > long300
@@ -155,6 +156,7 @@ expect sweep_from_str   'grid[0].from = "abc"|finite number' "$SWEEP" s_from.cfg
 expect sweep_dur_neg    "duration = -1|must be > 0"          "$SWEEP" s_dur.cfg --out o
 expect sweep_fail_if    "fail_if|max_abs_q >> 1"             "$SWEEP" s_fail.cfg --out o
 expect sweep_unknown    "grdi|unknown key"                   "$SWEEP" s_unknown.cfg --out o
+expect sweep_no_scale   "grid[0]|need scale"                 "$SWEEP" s_noscale.cfg --out o
 expect sweep_out_file   "--out afile|not a directory"        "$SWEEP" s_ok.cfg --out afile
 [ $RO = 1 ] && expect sweep_out_ro "--out ro/x|not writable" "$SWEEP" s_ok.cfg --out ro/x
 expect sweep_out_option "--out|--quiet|missing value"        "$SWEEP" s_ok.cfg --out --quiet

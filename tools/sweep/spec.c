@@ -25,6 +25,7 @@ static const char *const DIST_KEYS[] = {"key", "template", "dist", "min", "max",
 /* The spec's own name for a setting: grid[1].scale */
 static void where(char *out, size_t n, const config_setting_t *st)
 {
+    if (!st) { snprintf(out, n, "(spec)"); return; } /* a caller's missing setting: never a crash */
     const config_setting_t *par = config_setting_parent(st);
     char up[256] = "";
     if (par && config_setting_parent(par)) where(up, sizeof up, par);
@@ -190,6 +191,7 @@ static int axis_range(const sw_spec *s, sw_axis *a, const config_setting_t *g, f
     if (rc) return rc;
     const config_setting_t *ms = config_setting_get_member(g, "scale");
     const config_setting_t *mn = config_setting_get_member(g, "n");
+    if (!ms) return bad(err, s, g, ": from, to and n need scale = \"linear\" or \"log\"%s", "");
     if (strcmp(scale, "linear") == 0) a->range = SW_LINEAR;
     else if (strcmp(scale, "log") == 0) a->range = SW_LOG;
     else return bad(err, s, ms, "\"%s\": unknown scale (linear or log)", scale);
