@@ -5,7 +5,7 @@ set(FX_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 # Sanitized binaries run 3-10x slower: every test folder calls this last to
 # scale its tests' timeouts (set_tests_properties only reaches its own folder).
 function(fx_scale_timeouts)
-  if(NOT FX_SANITIZE)
+  if(NOT FX_SANITIZE AND NOT FX_TSAN)
     return()
   endif()
   get_property(tests DIRECTORY PROPERTY TESTS)
