@@ -116,6 +116,9 @@ int fx_run_loop(fx_run *r)
         if (nf && k % nf == 0 && r->frame && (rc = r->frame(r, r->data))) break;
         if (k >= nsteps || (r->stop && r->stop(r, r->data))) break;
         if (fx_signal_caught()) { /* SIGINT/SIGTERM: stop here, the caller writes everything */
+            /* the time series ends at the time reached, as the summary's t_end does */
+            if (ns && k % ns != 0 && !(rc = audit(r)) && r->sample) rc = r->sample(r, r->data);
+            if (rc) break;
             rc = fx_errf(&r->err, FX_EINTR, "interrupted by signal %d at t = %.6g s (step %ld)", fx_signal_caught(),
                          w->t, w->steps);
             break;
