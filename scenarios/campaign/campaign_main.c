@@ -19,6 +19,7 @@ static const char usage[] =
     "  --duration S      run.duration of every capture (s)\n"
     "  --out DIR         output directory (default out/campaign)\n"
     "  --frames          each capture writes frames/ (--fps N, --size WxH, --video as flexode-sweeper)\n"
+    "  --vtk             each capture writes ParaView files in vtk/ (as flexode-sweeper --vtk)\n"
     "  --quiet           no progress on stderr\n"
     "  --help-keys       the campaign's and a target's keys\n"
     "  --help, --version\n\n"
@@ -64,6 +65,7 @@ static int parse(args *a, int argc, char **argv, fx_err *err)
         if (!strcmp(o, "--quiet")) { a->cli.quiet = 1; continue; }
         if (!strcmp(o, "--frames")) { a->cli.frames = 1; continue; }
         if (!strcmp(o, "--video")) { a->cli.frames = a->cli.video = 1; continue; }
+        if (!strcmp(o, "--vtk")) { a->cli.vtk = 1; continue; }
         if (o[0] != '-') {
             if (a->file) return fx_errf(err, FX_EINPUT, "%s: a second campaign file (%s is the first)", o, a->file);
             a->file = o;

@@ -137,6 +137,7 @@ static int run_capture(fx_campaign *c, fx_camp_leg *L, const fx_elements *tgt, d
     fx_run run = {
         .w = s->w,
         .label = label,
+        .vtk_dir = c->cli->vtk ? dir : NULL,
         .duration = fx_cfg_d(&a.cfg, "run.duration"),
         .sample_dt = fx_cfg_d(&a.cfg, "run.sample_dt"),
         .frame_dt = a.frames ? 1.0 / c->cli->fps : 0,

@@ -112,5 +112,12 @@ grep -Eq '"stop_reason":[[:space:]]*"capture_failed"' "$tmp/ab/summary.json" && 
 grep -Eq '"attempted":[[:space:]]*2,' "$tmp/sk/summary.json" && grep -Eq '"removed":[[:space:]]*0,' "$tmp/sk/summary.json" \
     && ok "on_failure = skip goes on to the next target" || bad "on_failure = skip"
 
+# --vtk: each capture writes its ParaView series, one time step per timeseries.csv row (docs/vtk.md)
+"$bin" "$tmp/one.cfg" --quiet --duration 4 --vtk --out "$tmp/vt"
+pvd="$tmp/vt/captures/01-one/vtk/flexode.pvd"
+nt=$(grep -o 'timestep="[^"]*"' "$pvd" 2>/dev/null | sort -u | wc -l)
+nr=$(($(wc -l < "$tmp/vt/captures/01-one/timeseries.csv") - 1))
+[ "$nt" -gt 1 ] && [ "$nt" -eq "$nr" ] && ok "--vtk: $nt time steps = $nr rows" || bad "--vtk: $nt time steps, $nr rows"
+
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]
