@@ -7,6 +7,8 @@
 
 #include "config.h"
 #include "flex.h"
+#include "scene.h"
+#include "scene_build.h"
 #include "shaper.h"
 #include "world.h"
 
@@ -26,7 +28,13 @@ typedef struct fx_tow {
     double shaper_w_model; /* rad/s, the model's axial frequency (fx_tow_axial_freq) */
 } fx_tow;
 
-/* Builds the world (FX_EINPUT naming the key on a bad combination). */
+/* The tow's flat keys as a scene (bodies debris and tug, panels panel1/2,
+ * tether main, thruster thrust; the tow's columns and results as outputs). */
+int fx_tow_scene(fx_scene *sc, const fx_config *cfg, fx_err *err);
+/* Picks the tow's bodies and elements out of a world built from that scene. */
+int fx_tow_from_built(fx_tow *tow, const fx_scene *sc, const fx_built *b, const fx_config *cfg);
+
+/* Builds the world through the scene (FX_EINPUT naming the key on a bad combination). */
 int fx_tow_build(fx_tow *tow, const fx_config *cfg, fx_err *err);
 void fx_tow_free(fx_tow *tow);
 

@@ -64,10 +64,12 @@ done
 
 # --all: the suite's tests that can run the mutated file (a test that never
 # executes it cannot kill it): the sweeper's files only reach the test_sw_*
-# tests, the tow's and tethers' files every test but those; engine/ reaches all.
+# tests, the lumped and modal tethers only tests/fidelity and tow_cli, the
+# other tow and tether files every test but the sweeper's; engine/ reaches all.
 scope() {
   case $1 in
     flex/contact.c|flex/membrane.c|scenarios/sweeper/*) echo "-R ^test_sw_" ;;
+    flex/tether_lumped.c|flex/tether_modal.c) echo "-R ^(test_tether_|fidelity_cli|tow_cli)" ;; # the only tests with those tethers
     flex/*|scenarios/*) echo "-E ^test_sw_" ;;
     *) echo "" ;;
   esac
@@ -75,10 +77,24 @@ scope() {
 suite_args=(-LE 'image|slurm|mutation')
 run_tests() { # $1: space-separated test names (ignored with --all); $2: the mutated file; prints the first failing test, status 1 if one failed
   if [ $all -eq 1 ]; then
-    local log=$work/ctest.log
-    (cd "$work/build" && ctest "${suite_args[@]}" $(scope "${2:-}") --stop-on-failure -j"$jobs" > "$log" 2>&1)
-    local rc=$?
-    if [ $rc -ne 0 ]; then
+    # the quick tests one by one, quickest first (CTest's cost data of the
+    # baseline), the first failure stops; then the long ones in parallel
+    local log=$work/ctest.log cost=$work/build/Testing/Temporary/CTestCostData.txt t quick=() long=()
+    local names
+    names=$(cd "$work/build" && ctest "${suite_args[@]}" $(scope "${2:-}") -N | sed -nE 's/^ *Test +#[0-9]+: ([^ ]+).*/\1/p')
+    while read -r t c; do
+      [ -n "$t" ] || continue
+      if awk -v c="$c" 'BEGIN { exit !(c < 20) }'; then quick+=("$t"); else long+=("$t"); fi
+    done < <(for t in $names; do echo "$t $(awk -v t="$t" '$1 == t { print $3 }' "$cost" 2>/dev/null | head -1)"; done |
+             awk '{ print $1, ($2 == "" ? 1 : $2) }' | sort -k2 -g)
+    for t in "${quick[@]}"; do
+      if ! (cd "$work/build" && ctest -R "^${t}\$" > "$log" 2>&1); then echo "$t"; return 1; fi
+    done
+    [ ${#long[@]} -gt 0 ] || return 0
+    local re
+    re=$(printf '%s|' "${long[@]}"); re="^(${re%|})\$"
+    (cd "$work/build" && ctest -R "$re" --stop-on-failure -j"$jobs" > "$log" 2>&1)
+    if [ $? -ne 0 ]; then
       grep -E '^\s+[0-9]+ - ' "$log" | sed -E 's/^\s+[0-9]+ - ([^ ]+).*/\1/' | head -3 | tr '\n' ' '
       return 1
     fi
@@ -106,8 +122,16 @@ killed=0 survived=0 errors=0
 for r in "${sel[@]}"; do
   IFS=$'\t' read -r id file tests what <<< "$r"
   t0=$(date +%s)
+  # rebuild only what the mutant's tests run (their executables: CTest's commands
+  # under the build tree); everything with --all
+  targets=()
+  if [ $all -eq 0 ]; then
+    re=$(printf '%s|' $tests); re="^(${re%|})\$"
+    mapfile -t targets < <(cd "$work/build" && ctest --show-only=json-v1 -R "$re" 2>/dev/null |
+      jq -r '.tests[].command[]' | grep "^$work/build/" | while read -r f; do [ -x "$f" ] && basename "$f"; done | sort -u)
+  fi
   if ! $apply apply "$work/src" "$id"; then errors=$((errors + 1)); res=ERROR by=apply
-  elif ! cmake --build "$work/build" -j"$jobs" > "$work/build_$id.log" 2>&1; then
+  elif ! cmake --build "$work/build" -j"$jobs" ${targets[@]:+--target "${targets[@]}"} > "$work/build_$id.log" 2>&1; then
     errors=$((errors + 1)); res=ERROR by=build; tail -5 "$work/build_$id.log"
   else
     out=$(run_tests "$tests" "$file"); rc=$?

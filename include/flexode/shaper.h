@@ -1,4 +1,4 @@
-/* engine/shaper.h — thrust-magnitude profiles: input shapers (Singer &
+/* include/flexode/shaper.h — thrust-magnitude profiles: input shapers (Singer &
  * Seering 1990), a ramp, and a general piecewise-linear profile
  * (docs/shaping.md gives the equations and the sources).
  *
@@ -24,6 +24,11 @@
 #define FX_SHAPER_H
 
 #include "fx.h"
+
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 enum { FX_SHAPER_NONE = 0, FX_SHAPER_RAMP, FX_SHAPER_ZV, FX_SHAPER_ZVD, FX_SHAPER_EI, FX_SHAPER_PROFILE };
 
@@ -84,6 +89,13 @@ double fx_shaper_scale(const fx_shaper *s, double t_on, double t_off, double t);
  * linear): a thruster holding this for a step delivers the shaped impulse. */
 double fx_shaper_scale_mean(const fx_shaper *s, double t_on, double t_off, double t0, double t1);
 
+/* What the shaping costs in motion: the integral of 1 - g(tau) over the rise,
+ * s. After the rise the shaped tow moves exactly as the unshaped one would
+ * have this much later (impulse F x delay short): ramp T/2, ZV dT/2, ZVD and
+ * EI dT (their impulse centroid sum A_i tau_i). For a profile the integral of
+ * 1 - P over [0, its last point]. */
+double fx_shaper_delay(const fx_shaper *s);
+
 /* Residual vibration of the impulse train on an oscillator of frequency w
  * (rad/s) and damping ratio zeta, relative to the unshaped step's (Singer &
  * Seering's V):  V = e^{-zeta w tau_last} sqrt(C^2 + S^2),
@@ -93,5 +105,9 @@ double fx_shaper_scale_mean(const fx_shaper *s, double t_on, double t_off, doubl
  * Undamped closed forms with r = w / w_design: ZV |cos(pi r / 2)|,
  * ZVD cos^2(pi r / 2); a ramp of T: |sinc(w T / 2)| = |sin(w T/2) / (w T/2)|. */
 double fx_shaper_residual(const fx_shaper *s, double w, double zeta);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -1,4 +1,4 @@
-/* flex/flex.h — flexible elements that ODE lacks, each an fx_elem (engine/world.h):
+/* include/flexode/flex.h — flexible elements that ODE lacks, each an fx_elem (world.h):
  * the modal appendage (cantilever panels on a host body), tethers (massless
  * spring, lumped-mass chain, string modes). flex/ depends on engine/ only;
  * it adds forces to ODE bodies in apply() and integrates its own state in
@@ -7,6 +7,11 @@
 #define FX_FLEX_H
 
 #include "world.h"
+
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 #define FX_MAX_MODES 12
 #define FX_MAX_PANELS 8
@@ -75,6 +80,7 @@ typedef struct fx_tether_params {
     int modes;       /* modal: transverse string modes per plane */
     double zeta;     /* modal: damping ratio of the string modes */
     int scheme;      /* lumped: FX_LUMPED_AUTO (0), _EXPLICIT, _IMPLICIT or _GENALPHA */
+    double wh;       /* lumped, explicit: w_max h_s of the sub-steps (0: the default, flex/tether_lumped.c) */
 } fx_tether_params;
 
 /* Lumped-chain integrators (flex/tether_lumped.c opens with the design note). */
@@ -142,5 +148,9 @@ void fx_tether_init(fx_tether *t, const fx_elem_ops *ops, const fx_tether_params
                     const double pa_g[3], fx_body *b, const double pb_g[3]);
 /* Logs slack/taut transitions of the whole tether (events "slack" / "taut"). */
 void fx_tether_update_slack(fx_tether *t, fx_world *w, int slack_now);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif
