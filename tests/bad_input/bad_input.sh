@@ -8,6 +8,7 @@
 # same harness must fail the "nothing created" check, so the check can fail.
 set -u
 TOW=$1 SWEEPER=$2 FID=$3 MISSION=$4 SWEEP=$5 IMGDIFF=$6
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 W=$(mktemp -d)
 trap 'umount "$W/ro" 2>/dev/null; rm -rf "$W"' EXIT
 pass=0 fail=0 n=0
@@ -168,12 +169,20 @@ expect sweep_no_out     "--out|missing"                      "$SWEEP" s_ok.cfg
 
 # ---- flexode-campaign (beside flexode-tow) ----
 CAMP=$(dirname "$TOW")/flexode-campaign
-LEO=$(cd "$(dirname "$0")/../.." && pwd)/scenarios/campaigns/leo_upper_stages.cfg
+LEO=$ROOT/scenarios/campaigns/leo_upper_stages.cfg
 if [ -x "$CAMP" ] && [ -f "$LEO" ]; then
   expect camp_out_option "--out|--quiet|missing value"       "$CAMP" "$LEO" --out --quiet
   expect camp_config_dir "cfgdir|is a directory"              "$CAMP" cfgdir --out o
   expect camp_fuel_huge  "fuel|1e308|physical range"          "$CAMP" "$LEO" --set fuel=1e308 --out o
   expect camp_duration   "run.duration|1e+308|physical range" "$CAMP" "$LEO" --duration 1e308 --out o
+fi
+
+# ---- flexode-run (beside flexode-tow; the scene parser's own errors: tests/scenes. Not yet: a directory as the scene file says "No such file or directory") ----
+RUN=$(dirname "$TOW")/flexode-run
+SCENE=$ROOT/scenarios/scenes/tow_case1.cfg
+if [ -x "$RUN" ] && [ -f "$SCENE" ]; then
+  expect run_out_option  "--out|--quiet|missing value"        "$RUN" "$SCENE" --out --quiet
+  expect run_duration    "run.duration|1e308"                 "$RUN" "$SCENE" --duration 1e308 --out o
 fi
 
 # ---- flexode-imgdiff ----
