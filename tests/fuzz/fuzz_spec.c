@@ -19,7 +19,8 @@ static int too_big(const config_setting_t *g)
         const char *name = config_setting_name(c);
         int t = config_setting_type(c);
         if (name && (!strcmp(name, "n") || !strcmp(name, "draws")) &&
-            (t == CONFIG_TYPE_INT || t == CONFIG_TYPE_INT64) && config_setting_get_int64(c) > 4096)
+            (((t == CONFIG_TYPE_INT || t == CONFIG_TYPE_INT64) && config_setting_get_int64(c) > 4096) ||
+             (t == CONFIG_TYPE_FLOAT && !(config_setting_get_float(c) <= 4096))))
             return 1;
         if ((config_setting_is_group(c) || config_setting_is_list(c)) && too_big(c)) return 1;
     }
