@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.18)
 project(flexode VERSION 0.1.0 LANGUAGES C)
 
 # One project; every module is a subdirectory with its own CMakeLists.txt.
-# Executables land in build/bin/ (the command-line contract of design.md).
+# Executables land in build/bin/ (the command-line contract of README.md).
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)

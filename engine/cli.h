@@ -1,4 +1,4 @@
-/* engine/cli.h — the command line every scenario shares (design.md "Command
+/* engine/cli.h — the command line every scenario shares (README, the command-line contract "Command
  * line and outputs"), the effective configuration it builds, and the output
  * directory. Scenario-specific options are aliases of keys (--case N is
  * --set case=N) so everything a user sets ends up in run.cfg. */

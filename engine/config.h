@@ -1,4 +1,4 @@
-/* engine/config.h — typed, validated parameters (design.md "Parameter names").
+/* engine/config.h — typed, validated parameters (README, "Scenarios": the key contract).
  *
  * A scenario declares its keys in a table of fx_param_def (key, type, default,
  * bounds, unit, help). Values come, in order, from the defaults, the case row

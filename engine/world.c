@@ -1,6 +1,6 @@
 /* engine/world.c — bodies, thrusters, elements and the fixed step.
  *
- * The step (design.md): control -> apply pass 0 -> apply pass 1 -> collide ->
+ * The step (README.md, the command-line contract): control -> apply pass 0 -> apply pass 1 -> collide ->
  * dWorldStep -> t += h -> advance (on the bodies' new time). Force accumulators are zeroed by ODE after
  * each step, so every force is applied again every step. */
 #include "world.h"

@@ -1,4 +1,4 @@
-/* flex/beam.c — clamped-free beam modes (physics.md §2), computed, not tabulated.
+/* flex/beam.c — clamped-free beam modes (docs/model.md §2), computed, not tabulated.
  *
  * The textbook shape cosh x - cos x - a (sinh x - sin x) loses every digit to
  * cancellation for high modes (a -> 1, cosh x ~ e^x / 2). With d = 1 - a,

@@ -2,7 +2,7 @@
  *
  * Design note. With d scaled by (m* v0^2/k)^(2/5) and t by that length over
  * v0, the Hunt–Crossley impact becomes x'' = -x^1.5 (1 + c x') with c = chi v0
- * (physics.md §4), so the restitution is e = g(c) for every mass, stiffness
+ * (docs/model.md §4), so the restitution is e = g(c) for every mass, stiffness
  * and speed. g is monotone (more damping, less rebound), so the exact damping
  * c = g^-1(e) is a bracketed root, solved once per model. The force never
  * pulls: max(0, 1 + c x') in the dimensionless form, max(0, F) in the node.
@@ -109,7 +109,7 @@ int fx_restitution_inverse(double e, double *c, fx_err *err)
 double fx_damping_c(int model, double e, double c_exact)
 {
     switch (model) {
-    case FX_DAMP_FLORES: return 8.0 * (1 - e) / (5.0 * e);   /* physics.md §4 */
+    case FX_DAMP_FLORES: return 8.0 * (1 - e) / (5.0 * e);   /* docs/model.md §4 */
     case FX_DAMP_HC: return 1.5 * (1 - e);                   /* 3(1-e)/2 */
     case FX_DAMP_LN: return 0.75 * (1 - e * e);              /* 3(1-e^2)/4 */
     default: return c_exact;

@@ -1,12 +1,12 @@
 /* flex/membrane.c — lumped-mass membrane / string on a rigid frame, with
- * compliant node contact (physics.md §4–5).
+ * compliant node contact (docs/model.md §4–5).
  *
  * Design note. Node (i, j) sits at origin + (i dx - lx/2) u + (j dy - ly/2) v
  * in the frame's geometric frame. Each grid edge is a tension-only spring
  * representing a strip of the membrane: along u, stiffness et dy/dx and
  * tension N dy at its flat length dx (free length dx (1 - N/et)), so the
  * transverse wave speed is c = sqrt(N/sigma) and the lumped first frequency is
- * 2 sqrt(N/sigma) sqrt(sin^2(pi/2Nx)/dx^2 + sin^2(pi/2Ny)/dy^2) (physics.md §3's
+ * 2 sqrt(N/sigma) sqrt(sin^2(pi/2Nx)/dx^2 + sin^2(pi/2Ny)/dy^2) (docs/model.md §3's
  * chain formula in two directions). Shear stiffness comes from the
  * pretension alone (a woven mesh). Each edge also carries a dashpot on the
  * full relative velocity, c = beta (N dy/dx) with beta = 2 zeta/omega1: the
@@ -172,7 +172,7 @@ static void add_link(fx_membrane *m, int i, int j, double tension, double k, dou
     m->lc[q] = c;
 }
 
-/* physics.md §3 lumped chain, in each direction of the grid */
+/* docs/model.md §3 lumped chain, in each direction of the grid */
 static double lumped_omega1(const fx_membrane_params *p, double dx, double dy)
 {
     double sx = sin(M_PI / (2.0 * (p->nx - 1))) / dx;

@@ -1,4 +1,4 @@
-/* flex/modal.c — cantilever panels clamped to a host ODE body (physics.md §2).
+/* flex/modal.c — cantilever panels clamped to a host ODE body (docs/model.md §2).
  *
  * Design note. The host's ODE body carries the bus plus the undeformed panels
  * (a rigid composite, origin at its centre of mass). What the panels add is

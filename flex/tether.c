@@ -1,5 +1,5 @@
 /* flex/tether.c — what every tether model shares (ends, slack events, the
- * model dispatch) and the massless spring (physics.md §1, paper eq. 6):
+ * model dispatch) and the massless spring (docs/model.md §1, paper eq. 6):
  * T = ct (l - l0) + dt l' when l > l0, else 0, along the line A -> B. */
 #include <stdlib.h>
 #include <string.h>

@@ -1,4 +1,4 @@
-/* flex/tether_lumped.c — the lumped-mass tether (physics.md §3): N segments of
+/* flex/tether_lumped.c — the lumped-mass tether (docs/model.md §3): N segments of
  * free length l0/N, N-1 interior nodes of rho l0/N, each segment tension-only
  * with stiffness N ct and damping N dt. The nodes are this element's own
  * contiguous arrays (structure of arrays, so the loops vectorize), not ODE
@@ -439,7 +439,7 @@ static galpha galpha_for(double h, double rho)
      * form: af = (1 - rho)/(1 + rho)): with am != 0 (Chung-Hulbert's optimum
      * am = (2 rho - 1)/(rho + 1)) the end impulse keeps a tail decaying by
      * -am/(1-am) per step after a segment goes slack, never exactly zero,
-     * where physics.md §1 eq. 6 wants T = 0 */
+     * where docs/model.md §1 eq. 6 wants T = 0 */
     galpha g = {.h = h, .am = 0.0, .af = (1 - rho) / (1 + rho)};
     g.gamma = 0.5 - g.am + g.af;
     g.beta = 0.25 * (1 - g.am + g.af) * (1 - g.am + g.af);

@@ -1,4 +1,4 @@
-/* flex/tether_modal.c — the string-mode tether (physics.md §3): the massless
+/* flex/tether_modal.c — the string-mode tether (docs/model.md §3): the massless
  * axial spring plus n transverse string modes in the two planes normal to the
  * chord A -> B.
  *

@@ -1,4 +1,4 @@
-/* scenarios/tow.h — the tethered tow of seed 000 (physics.md §1): a tug pulls
+/* scenarios/tow.h — the tethered tow of seed 000 (docs/model.md §1): a tug pulls
  * a debris bus with two cantilever panels through a tether. fx_tow_build()
  * makes the world from a configuration; flexode-tow and flexode-fidelity both
  * use it, so every tether model runs in the same scene. */
@@ -13,7 +13,7 @@
 #include "world.h"
 
 extern const fx_param_def fx_tow_keys[];
-/* Paper cases 1..3 as key=value rows (physics.md §1 table). */
+/* Paper cases 1..3 as key=value rows (docs/model.md §1 table). */
 const char *const *fx_tow_case_rows(int n);
 
 typedef struct fx_tow {

@@ -1,4 +1,4 @@
-/* scenarios/tow_model.c — the tow's keys, cases and world (physics.md §1). */
+/* scenarios/tow_model.c — the tow's keys, cases and world (docs/model.md §1). */
 #include "tow.h"
 
 #include <stdlib.h>
@@ -7,7 +7,7 @@
 #include "render.h"
 #include "scene_build.h"
 
-/* Defaults are the paper's Table 1 (case 1); physics.md §1 gives each number. */
+/* Defaults are the paper's Table 1 (case 1); docs/model.md §1 gives each number. */
 const fx_param_def fx_tow_keys[] = {
     {"case", FX_T_INT, "1", 0, 1, 3, NULL, "", "paper case 1, 2 or 3 (sets tether.ct and panel.mount)"},
     {"tug.mass", FX_T_DOUBLE, "500", FX_P_POS, 0, 0, NULL, "kg", "tug mass"},
@@ -54,7 +54,7 @@ const fx_param_def fx_tow_keys[] = {
     {0},
 };
 
-/* physics.md §1, cases table */
+/* docs/model.md §1, cases table */
 static const char *const case1[] = {"tether.ct=15586", "panel.mount=fore", NULL};
 static const char *const case2[] = {"tether.ct=1558", "panel.mount=fore", NULL};
 static const char *const case3[] = {"tether.ct=1558", "panel.mount=aft", NULL};

@@ -1,7 +1,7 @@
 /* tests/check.h — the test kit: CHECK / CHECK_NEAR count failures and say
  * where; a test's main returns fx_check_report() (0 pass, 1 fail), whose last
  * line "N passed, M failed" CTest logs. Every CHECK_NEAR names its oracle in a
- * comment next to it (physics.md section, closed form, paper figure). */
+ * comment next to it (docs/model.md section, closed form, paper figure). */
 #ifndef FX_CHECK_H
 #define FX_CHECK_H
 

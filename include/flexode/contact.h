@@ -1,4 +1,4 @@
-/* include/flexode/contact.h — compliant contact (physics.md §4) and the friction laws
+/* include/flexode/contact.h — compliant contact (docs/model.md §4) and the friction laws
  * shared by the membrane's node contacts and by rigid ODE contacts.
  *
  * Owns: the Hunt–Crossley family normal force F = k d^1.5 (1 + chi d'), never
@@ -19,7 +19,7 @@
 extern "C" {
 #endif
 
-/* physics.md §4: undamped Hertz impact lasts TAU_HERTZ (m_star / k)^(2/5) v0^(-1/5).
+/* docs/model.md §4: undamped Hertz impact lasts TAU_HERTZ (m_star / k)^(2/5) v0^(-1/5).
  * This is the dimensionless duration of x'' = -x^1.5, x(0)=0, x'(0)=1. */
 #define FX_TAU_HERTZ 3.218065
 
@@ -28,7 +28,7 @@ enum { FX_DAMP_EXACT = 0, FX_DAMP_FLORES, FX_DAMP_HC, FX_DAMP_LN };
 /* Parses "exact|flores|hunt-crossley|lankarani-nikravesh"; -1 if none. */
 int fx_damping_model(const char *name);
 
-/* physics.md §4: k = (4/3) E* sqrt(R*), 1/E* = (1-nu1^2)/E1 + (1-nu2^2)/E2,
+/* docs/model.md §4: k = (4/3) E* sqrt(R*), 1/E* = (1-nu1^2)/E1 + (1-nu2^2)/E2,
  * 1/R* = 1/R1 + 1/R2 (R2 = inf for a flat face). N/m^1.5. */
 double fx_hertz_k(double E1, double nu1, double E2, double nu2, double R1, double R2);
 

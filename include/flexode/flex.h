@@ -16,7 +16,7 @@ extern "C" {
 #define FX_MAX_MODES 12
 #define FX_MAX_PANELS 8
 
-/* ---- cantilever (clamped-free) beam: physics.md §2 ---- */
+/* ---- cantilever (clamped-free) beam: docs/model.md §2 ---- */
 
 /* j-th root (j >= 1) of cosh k cos k = -1 (k1 = 1.875104...). */
 double fx_cantilever_root(int j);
@@ -111,7 +111,7 @@ fx_elem *fx_tether_create(const char *model, const fx_tether_params *p, fx_body 
                           fx_body *b, const double pb_g[3], fx_err *err);
 fx_elem *fx_tether_spring_create(const fx_tether_params *p, fx_body *a, const double pa_g[3], fx_body *b,
                                  const double pb_g[3], fx_err *err);
-/* The lumped-mass chain (physics.md §3): p->segments segments, interior
+/* The lumped-mass chain (docs/model.md §3): p->segments segments, interior
  * nodes of density * l0 / segments each, tension-only segments of stiffness
  * segments * ct and damping segments * dt. */
 fx_elem *fx_tether_lumped_create(const fx_tether_params *p, fx_body *a, const double pa_g[3], fx_body *b,
@@ -127,7 +127,7 @@ int fx_lumped_scheme(const fx_elem *e);    /* the FX_LUMPED_* in use (AUTO befor
  * max over steps of |dp - ja - jb| / (|ja| + |jb|), dp the nodes' momentum change. */
 double fx_lumped_fixup_max(const fx_elem *e);
 
-/* The string-mode tether (physics.md §3): massless axial spring plus p->modes
+/* The string-mode tether (docs/model.md §3): massless axial spring plus p->modes
  * transverse modes per plane normal to the chord. */
 fx_elem *fx_tether_modal_create(const fx_tether_params *p, fx_body *a, const double pa_g[3], fx_body *b,
                                 const double pb_g[3], fx_err *err);

@@ -1,6 +1,6 @@
 /* include/flexode/membrane.h — a pretensioned lumped-mass membrane (or string) spanning a
  * rigid frame body, with compliant contact against rigid bodies
- * (physics.md §4–5, the sweeper of seed 001).
+ * (docs/model.md §4–5, the sweeper of seed 001).
  *
  * Owns its nodes (contiguous arrays, not ODE bodies) and their contact state.
  * Boundary nodes ride on the frame body (their mass belongs to the frame's ODE

@@ -1,5 +1,5 @@
 /* include/flexode/world.h — the world: ODE world and space, rigid bodies, thrusters,
- * registered elements, events, and the fixed-step loop (design.md "The step").
+ * registered elements, events, and the fixed-step loop (docs/model.md "The step").
  *
  * The world owns its ODE objects, bodies, thrusters and elements (it destroys
  * them). It knows nothing of the element kinds in flex/: an element is a table

@@ -15,7 +15,7 @@
 #include "run.h"
 
 static const fx_cli_alias aliases[] = {
-    {"--case", "case", "paper case 1, 2 or 3 (physics.md §1; default 2)"},
+    {"--case", "case", "paper case 1, 2 or 3 (docs/model.md §1; default 2)"},
     {"--workload", "fidelity.workload", "tow (default) or free (issue 3's free tether, 100 s)"},
     {"--lumped", "fidelity.lumped", "lumped segment counts, e.g. 5,10,20,50,100,200"},
     {"--modal", "fidelity.modal", "modal string-mode counts, e.g. 1,3,5,10"},

@@ -164,7 +164,7 @@ double fid_pluck_tension(const fx_config *cfg)
     fx_cfg_v3(cfg, "tug.thrust", F);
     if (strcmp(fx_cfg_s(cfg, "fidelity.workload"), "free"))
         m2 += fx_cfg_i(cfg, "panel.count") * fx_cfg_d(cfg, "panel.mu") * fx_cfg_d(cfg, "panel.length");
-    return fx_v3_norm(F) * m2 / (m1 + m2); /* physics.md §1: 17.22 N with the panels */
+    return fx_v3_norm(F) * m2 / (m1 + m2); /* docs/model.md §1: 17.22 N with the panels */
 }
 
 void fid_peaks_near(const double *x, int n, double dt, const double f_ref[3], double f[3])

@@ -1,4 +1,4 @@
-# scenarios/sweeper/: flexode-sweeper (seed 001, physics.md §5) and flexode-mission.
+# scenarios/sweeper/: flexode-sweeper (seed 001, docs/model.md §5) and flexode-mission.
 add_library(fx_sweeper STATIC sweeper_model.c control.c sweeper_out.c) # orbit.c: in fx_scen
 target_include_directories(fx_sweeper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fx_sweeper PUBLIC fx_scen)

@@ -108,7 +108,7 @@ int fx_mission_run(const fx_mission_params *p, fx_leg *legs, fx_err *err)
         memset(L, 0, sizeof *L);
         fx_mission_transfer(p->phasing_revs, &cur, t, L);
         L->fuel_leg = burn(&m, L->dv_leg, p->isp);
-        /* the de-orbit: sweeper + debris together (physics.md §5) */
+        /* the de-orbit: sweeper + debris together (docs/model.md §5) */
         double rb = p->deorbit_at_apogee ? t->ra : t->rp;
         L->dv_deorbit = fx_dv_lower(FX_MU_EARTH, t->rp, t->ra, rb, p->rp_deorbit);
         double ms = m + t->mass;

@@ -1,5 +1,5 @@
 /* scenarios/sweeper/mission.h — the seed's dv budget for a sweeper visiting a
- * list of debris (seed 001, physics.md §5): per target, plane change dv_i,
+ * list of debris (seed 001, docs/model.md §5): per target, plane change dv_i,
  * two Hohmann burns dv_H1 and dv_H2, node dv_O, argument of perigee dv_w and
  * phasing dv_ph, then the de-orbit dv given to the debris (delivered by the
  * sweeper pushing it, so its own orbit is lowered too). Fuel by the rocket

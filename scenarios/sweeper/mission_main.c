@@ -45,7 +45,7 @@ static const char usage_extra[] =
 static void example(fx_mission_params *p)
 {
     /* a 600 km sun-synchronous parking orbit and three upper stages at the
-     * physics.md §5 altitudes, each in a slightly different plane */
+     * docs/model.md §5 altitudes, each in a slightly different plane */
     static const struct { const char *name; double alt, m, i, raan, phase; } T[] = {
         {"stage-700", 700e3, 1000, 98.1, 0.5, 30}, {"stage-800", 800e3, 1400, 98.3, 1.0, -60}, {"stage-900", 900e3, 1000, 98.4, 1.5, 90}};
     memset(p, 0, sizeof *p);

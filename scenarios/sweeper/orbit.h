@@ -1,4 +1,4 @@
-/* scenarios/sweeper/orbit.h — the scene's orbital frame (physics.md §5).
+/* scenarios/sweeper/orbit.h — the scene's orbital frame (docs/model.md §5).
  *
  * The world lives in the LVLH frame of a reference circular orbit of radius
  * r0: x radial (up), y along-track (the orbital velocity), z along the orbit
@@ -14,8 +14,8 @@
 
 #include "world.h"
 
-#define FX_MU_EARTH 3.986004418e14 /* m^3/s^2, physics.md §5 */
-#define FX_R_EARTH 6378137.0       /* m, physics.md §5 */
+#define FX_MU_EARTH 3.986004418e14 /* m^3/s^2, docs/model.md §5 */
+#define FX_R_EARTH 6378137.0       /* m, docs/model.md §5 */
 #define FX_G0 9.80665              /* m/s^2, standard gravity (Isp) */
 
 enum { FX_GRAV_NONE = 0, FX_GRAV_HCW, FX_GRAV_NONLINEAR };
@@ -46,7 +46,7 @@ void fx_orbit_absolute(const fx_orbit *o, double t, const double x[3], const dou
 double fx_perigee_radius(double mu, const double r[3], const double v[3]);
 /* Osculating perigee altitude (m) of an LVLH state at time t. */
 double fx_orbit_perigee_alt(const fx_orbit *o, double t, const double x[3], const double v[3]);
-/* physics.md §5: retrograde dv that lowers the perigee of a circular orbit
+/* docs/model.md §5: retrograde dv that lowers the perigee of a circular orbit
  * of radius r to rp: v_c - sqrt(mu (2/r - 2/(r + rp))). */
 double fx_deorbit_dv(double mu, double r, double rp);
 

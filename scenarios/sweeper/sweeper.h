@@ -1,5 +1,5 @@
 /* scenarios/sweeper/sweeper.h — the momentum-exchange debris sweeper of seed
- * 001 (physics.md §5): four thruster modules on a rigid square frame hold a
+ * 001 (docs/model.md §5): four thruster modules on a rigid square frame hold a
  * membrane that captures a debris, pushes it through the de-orbit burn and
  * throws it off. --model 2d is the seed's reduction: two modules on the
  * frame's section and a string, in the orbital plane.

@@ -1,5 +1,5 @@
 /* scenarios/sweeper/sweeper_main.c — flexode-sweeper: the momentum-exchange
- * debris sweeper of seed 001 (physics.md §5). Parse -> configure -> build ->
+ * debris sweeper of seed 001 (docs/model.md §5). Parse -> configure -> build ->
  * prepare --out -> run until departure is done -> outputs. */
 #include <stdio.h>
 #include <string.h>

@@ -12,7 +12,7 @@
 
 #include "render.h"
 
-/* physics.md §5 gives frame side 10 m, modules 250 kg, membrane 0.2 kg/m^2 at
+/* docs/model.md §5 gives frame side 10 m, modules 250 kg, membrane 0.2 kg/m^2 at
  * 100 N/m, a 1000 kg debris at 0.1 m/s; every other number is our choice,
  * documented in docs/sweeper.md. */
 const fx_param_def fx_sw_keys[] = {
@@ -70,7 +70,7 @@ const fx_param_def fx_sw_keys[] = {
     {"capture.lost", FX_T_DOUBLE, "2", FX_P_POS, 0, 0, NULL, "s", "contact lost this long after contact = slipped off"},
     {"capture.timeout", FX_T_DOUBLE, "120", FX_P_POS, 0, 0, NULL, "s", "capture phase timeout"},
     {"approach.timeout", FX_T_DOUBLE, "60", FX_P_POS, 0, 0, NULL, "s", "approach phase timeout"},
-    {"burn.dv", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "m/s", "de-orbit dv (0: from orbit.perigee_target, physics.md §5)"},
+    {"burn.dv", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "m/s", "de-orbit dv (0: from orbit.perigee_target, docs/model.md §5)"},
     {"burn.accel", FX_T_DOUBLE, "0", FX_P_NONNEG, 0, 0, NULL, "m/s^2", "stack acceleration in the burn (0: burn.thrust_fraction of full thrust)"},
     {"burn.thrust_fraction", FX_T_DOUBLE, "0.8", FX_P_POS, 0, 1, NULL, "", "share of the total thrust the burn may use"},
     {"burn.ramp", FX_T_DOUBLE, "10", FX_P_NONNEG, 0, 0, NULL, "s", "burn ramp-up time"},
@@ -283,7 +283,7 @@ static int add_contact(fx_sweeper *s, fx_err *err)
     const fx_config *cfg = s->cfg;
     int damping = fx_damping_model(fx_cfg_s(cfg, "contact.damping"));
     fx_contact_params p = {
-        /* physics.md §4: node sphere (pad) on the debris's flat skin, R2 = inf */
+        /* docs/model.md §4: node sphere (pad) on the debris's flat skin, R2 = inf */
         .k = fx_hertz_k(fx_cfg_d(cfg, "contact.e_node"), fx_cfg_d(cfg, "contact.nu_node"), fx_cfg_d(cfg, "contact.e_debris"),
                         fx_cfg_d(cfg, "contact.nu_debris"), fx_cfg_d(cfg, "membrane.node_radius"), INFINITY),
         .e = fx_cfg_d(cfg, "contact.e"),

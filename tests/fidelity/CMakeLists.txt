@@ -1,4 +1,4 @@
-# Tether oracles (physics.md §3): frequencies, conservation, slack, the
+# Tether oracles (docs/model.md §3): frequencies, conservation, slack, the
 # lumped -> spring limit and modal vs lumped agreement.
 set(FID_SPECTRUM ${PROJECT_SOURCE_DIR}/scenarios/fidelity/spectrum.c)
 fx_test(test_tether_freq SOURCES test_tether_freq.c LABEL physics)

@@ -1,6 +1,6 @@
 #!/bin/bash
 # tests/fidelity/cli_test.sh — flexode-fidelity's command-line contract
-# (design.md): bad input exits 2 naming the key and writes nothing; a short
+# (README.md, the command-line contract): bad input exits 2 naming the key and writes nothing; a short
 # study writes report.md, the CSV tables, plots, summary.json and run.cfg; the
 # same input gives the same bytes (wall times aside), at any --jobs.
 set -u

@@ -1,5 +1,5 @@
 /* tests/fidelity/test_tether_conservation.c — the lumped tether's mass in the
- * momentum and energy audit (physics.md §3, with §2's conservation oracles):
+ * momentum and energy audit (docs/model.md §3, with §2's conservation oracles):
  * total linear momentum including the nodes obeys dP/dt = F to 1e-9
  * relative and the implicit schemes' rounding fix-up stays below 1e-12 of the
  * end impulses; without damping or thrust the energy trend over 100 s is
@@ -7,7 +7,7 @@
 #include "util.h"
 
 /* A spinning 3000 kg debris (tether at (1, 0, 0.3) off its centre) and a
- * 500 kg tug with 20 N along x: physics.md §1's tow without panels, the chain
+ * 500 kg tug with 20 N along x: docs/model.md §1's tow without panels, the chain
  * bowed by 0.05 sin(pi x / l) m in z so its nodes carry momentum of their own. */
 static rig tow_rig(int N, int scheme, double F)
 {
@@ -52,7 +52,7 @@ static void momentum(int N, int scheme)
     static const char *const names[4] = {"auto", "explicit", "implicit", "genalpha"};
     CHECK(rc == 0, "%s N=%d: 100 s without a numerical error (%s)", names[scheme], N, rc ? r.w->err.msg : "");
     snprintf(what, sizeof what, "%s N=%d: max |P - P0 - F t| / |F t|", names[scheme], N);
-    /* physics.md §2-3: dP/dt = F to 1e-9 relative, nodes included */
+    /* docs/model.md §2-3: dP/dt = F to 1e-9 relative, nodes included */
     CHECK_NEAR(dmax, 0, 1e-9, what);
     if (scheme != FX_LUMPED_EXPLICIT) {
         /* the implicit schemes compute the end impulses from the step's own

@@ -1,10 +1,10 @@
 /* tests/fidelity/test_tether_freq.c — transverse frequencies of the lumped
- * and modal tethers under a fixed tension (physics.md §3 oracles). The ends
+ * and modal tethers under a fixed tension (docs/model.md §3 oracles). The ends
  * are bodies of 1e12 kg (fixed for all purposes) 50 m + T/ct apart, so every
- * segment carries T = 17.14 N, the tow's mean tension (physics.md §1). */
+ * segment carries T = 17.14 N, the tow's mean tension (docs/model.md §1). */
 #include "util.h"
 
-#define T_FIX 17.14 /* N, physics.md §1: F m2 / (m1 + m2) */
+#define T_FIX 17.14 /* N, docs/model.md §1: F m2 / (m1 + m2) */
 
 /* Runs the rig h = 1 ms for `dur` s recording z at node / point, returns the frequency. */
 static double ring(rig *r, int node, double s_modal, double dur)
@@ -41,7 +41,7 @@ static void lumped_mode(int N, int n, int scheme)
     char what[80];
     static const char *const names[4] = {"auto", "explicit", "implicit", "genalpha"};
     snprintf(what, sizeof what, "lumped %s N=%d n=%d omega", names[scheme], N, n);
-    /* physics.md §3: omega_n,N = 2 (c N / l) sin(n pi / 2N); the oracle allows 0.5 % */
+    /* docs/model.md §3: omega_n,N = 2 (c N / l) sin(n pi / 2N); the oracle allows 0.5 % */
     CHECK_NEAR(got, want, 0.005 * want, what);
     rig_free(&r);
 }
@@ -58,7 +58,7 @@ static void modal_mode(int n, int nm)
     double got = ring(&r, -1, 0.5 / n, 12 * 2 * M_PI / want);
     char what[80];
     snprintf(what, sizeof what, "modal n=%d of %d omega", n, nm);
-    /* physics.md §3: omega_n = (n pi / l) sqrt(T / rho); the oracle allows 0.5 % */
+    /* docs/model.md §3: omega_n = (n pi / l) sqrt(T / rho); the oracle allows 0.5 % */
     CHECK_NEAR(got, want, 0.005 * want, what);
     rig_free(&r);
 }

@@ -67,7 +67,7 @@ static void tow_case(int c)
     snprintf(what, sizeof what, "case %d: 0-30 s peak tension vs explicit (N)", c);
     CHECK_NEAR(Tmax_c, Tmax_x, 0.003 * Tmax_x, what);
     if (c == 1) CHECK_NEAR(sum / cnt, 20.0 * 3100 / 3600, 0.005 * 17.2222, "case 1: mean tension 20-100 s vs closed form (N)");
-    /* physics.md §1: a snap is bounded by the start's 2x steady pull; 10x is a blow-up */
+    /* docs/model.md §1: a snap is bounded by the start's 2x steady pull; 10x is a blow-up */
     CHECK(Tmax < 172.0, "case %d: peak tension %g N < 172 N over 200 s", c, Tmax);
     printf("     case %d: peak tension %.3f N over 200 s, %d steps slack\n", c, Tmax, nslack);
     fx_tow_free(&g);

@@ -1,5 +1,5 @@
 /* tests/fidelity/test_tether_limits.c — where the models must agree
- * (physics.md §3): the lumped tether tends to the spring as rho -> 0 (tension
+ * (docs/model.md §3): the lumped tether tends to the spring as rho -> 0 (tension
  * histories, 1 s moving average, within 1 % RMS on case 1), and the modal
  * (n = 5) and lumped (N = 100) tethers ring at the same first three
  * transverse frequencies (within 2 %) after the same pluck. */
@@ -62,14 +62,14 @@ static void to_spring(void)
         prev = e;
         free(Tl);
     }
-    /* physics.md §3: lumped -> spring as rho -> 0; issue 3 allows 1 % RMS (1 s moving average) */
+    /* docs/model.md §3: lumped -> spring as rho -> 0; issue 3 allows 1 % RMS (1 s moving average) */
     CHECK_NEAR(prev, 0, 0.01, "case 1, rho = 1e-3 rho0: RMS(MA(T_lumped) - MA(T_spring)) / RMS(MA(T_spring))");
     free(Ts);
 }
 
 /* ---- modal n = 5 vs lumped N = 100: pluck under a fixed tension ---- */
 
-#define T_FIX 17.14 /* N, physics.md §1 mean tow tension */
+#define T_FIX 17.14 /* N, docs/model.md §1 mean tow tension */
 
 /* A pluck: a triangle of height 2 cm peaking at s = 0.2, in z. */
 static void pluck(double s, double out[3], void *ctx)
@@ -123,7 +123,7 @@ static void modal_vs_lumped(void)
     for (int i = 0; i < 3; i++) {
         char what[80];
         snprintf(what, sizeof what, "f%d: lumped N=100 vs modal n=5 (Hz)", i + 1);
-        /* physics.md §3: the modal and lumped tethers agree on the first modes; issue 3 allows 2 % */
+        /* docs/model.md §3: the modal and lumped tethers agree on the first modes; issue 3 allows 2 % */
         CHECK_NEAR(fl[i], fm[i], 0.02 * fm[i], what);
     }
 }

@@ -1,4 +1,4 @@
-/* tests/fidelity/test_tether_slack.c — tension only (physics.md §1 eq. 6,
+/* tests/fidelity/test_tether_slack.c — tension only (docs/model.md §1 eq. 6,
  * §3): a tether whose ends are pushed together carries exactly zero tension
  * and logs `slack`; pulled apart again it logs `taut`. Every model. */
 #include "util.h"
@@ -35,7 +35,7 @@ static void push_pull(const char *model, int scheme)
     char what[96];
     snprintf(what, sizeof what, "%s%s: steps pushed together with tension != 0 (of %d)", model,
              scheme == FX_LUMPED_IMPLICIT ? " implicit" : scheme == FX_LUMPED_GENALPHA ? " genalpha" : "", slack_steps);
-    /* physics.md §1 eq. 6: T = 0 when l <= l0, exactly */
+    /* docs/model.md §1 eq. 6: T = 0 when l <= l0, exactly */
     CHECK(slack_steps > 1000 && nonzero == 0, "%s: %d", what, nonzero);
     CHECK(count_events(r.w, "slack", &ts) == 1, "%s: one slack event", model);
     dBodySetLinearVel(r.a->id, -0.1, 0, 0);

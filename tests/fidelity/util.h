@@ -1,5 +1,5 @@
 /* tests/fidelity/util.h — a two-body tether rig shared by the tether oracle
- * tests (physics.md §3): body a at the origin, body b at (l, 0, 0), a tether
+ * tests (docs/model.md §3): body a at the origin, body b at (l, 0, 0), a tether
  * of any model between their centres. */
 #ifndef FX_TEST_FID_UTIL_H
 #define FX_TEST_FID_UTIL_H
@@ -18,7 +18,7 @@ typedef struct rig {
     fx_tether *t;
 } rig;
 
-/* The paper's tether (physics.md §1): l0 50 m, ct 15586 N/m, rho 0.01123 kg/m. */
+/* The paper's tether (docs/model.md §1): l0 50 m, ct 15586 N/m, rho 0.01123 kg/m. */
 static inline fx_tether_params rig_params(int segments, int modes)
 {
     fx_tether_params p;

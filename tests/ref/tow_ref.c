@@ -47,7 +47,7 @@
 #define NG 24 /* Gauss-Legendre mass points per panel */
 #define ND (6 + NP * NM) /* debris unknowns: A (3), alpha (3), q'' */
 
-/* ---- parameters (physics.md's numbers, repeated here on purpose) ---- */
+/* ---- parameters (docs/model.md's numbers, repeated here on purpose) ---- */
 typedef struct par {
     double m1, F[3];        /* tug kg, thrust N (world) */
     double m2, J2[3];       /* bus kg, principal inertia kg m^2 about its centre */

@@ -1,5 +1,5 @@
 /* tests/sweep/fake_scenario.c — a tiny scenario executable that honours
- * design.md's command-line contract, for testing flexode-sweep without the
+ * the command-line contract of README.md, for testing flexode-sweep without the
  * physics: its outputs are closed-form functions of its keys, and it fails,
  * crashes or dawdles on request, deterministically.
  *   keys: x, y (numbers, default 1 and 2), v (vector a,b,c, default 0,0,0),

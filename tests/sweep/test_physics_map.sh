@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
-# Physics of the safety map (issue 6; physics.md §1-2). Needs the real
+# Physics of the safety map (issue 6; docs/model.md §1-2). Needs the real
 # flexode-tow (4th argument); reports SKIP (77) when it is not built.
 # Map: ct x EJ of the tow (case 2, panels unbreakable, 100 s). Oracle, per EJ row:
 #  - the tether frequency sqrt(ct/m_red) meets the cantilever frequency
 #      w1 = k1^2 sqrt(EJ/(mu l^4)),  k1^2 = 3.516015, mu = 10 kg/m, l = 5 m,
-#    at ct_res = m_red w1^2, m_red = 500*3000/3500 = 428.571 kg (physics.md §1;
+#    at ct_res = m_red w1^2, m_red = 500*3000/3500 = 428.571 kg (docs/model.md §1;
 #    1560 N/m at EJ = 1840, the paper's case 2): a local maximum of max_abs_q
 #    lies within one grid cell of ct_res, well above the row's ends;
 #  - the row's worst deflection lies within one cell of ct_res or of the second
-#    resonance, the antisymmetric panel mode, which rolls the bus (physics.md §2's
+#    resonance, the antisymmetric panel mode, which rolls the bus (docs/model.md §2's
 #    coupled frequency w1/sqrt(1 - m_eff/M_h), with roll inertias): per panel
 #    (mu int f (y0 + xi) dxi)^2 / (mu int f^2) = (10 (1.95748 + 7.11032))^2 / 12.5
 #    = 657.8 kg m^2 (y0 = 1 m root offset), two panels 1315.6 kg m^2, against the

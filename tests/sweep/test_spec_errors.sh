@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The spec is checked up front (issue 6, design.md's contract): a bad spec or
+# The spec is checked up front (issue 6, README.md's contract): a bad spec or
 # option exits 2 with one line naming the key, the value and the reason,
 # before anything runs (the fixture's log stays empty, --out is not created).
 # Expected texts: spec.c's and main.c's messages; the scenario's own message

@@ -1,4 +1,4 @@
-# tests/sweeper/: the sweeper's oracles (physics.md §4–5) and its CLI contract.
+# tests/sweeper/: the sweeper's oracles (docs/model.md §4–5) and its CLI contract.
 fx_test(test_sw_contact SOURCES test_contact.c LABEL physics)
 fx_test(test_sw_membrane SOURCES test_membrane.c LABEL physics)
 fx_test(test_sw_orbit SOURCES test_orbit.c LABEL physics)

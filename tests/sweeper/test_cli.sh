@@ -1,6 +1,6 @@
 #!/bin/sh
 # tests/sweeper/test_cli.sh BIN — flexode-sweeper's command-line contract
-# (design.md): help, version, bad input exits 2 naming the key, outputs,
+# (README.md, the command-line contract): help, version, bad input exits 2 naming the key, outputs,
 # rerun from run.cfg reproduces the bytes.
 bin="$1"
 tmp=$(mktemp -d)

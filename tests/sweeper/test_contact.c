@@ -1,5 +1,5 @@
 /* tests/sweeper/test_contact.c — compliant contact and friction oracles
- * (physics.md §4): Hertz duration, restitution with the exact damping and
+ * (docs/model.md §4): Hertz duration, restitution with the exact damping and
  * with each closed form, a point mass and a rigid block on a tilted plane. */
 #include <string.h>
 
@@ -46,11 +46,11 @@ static fx_contact_model model(double k, double e, int damping, double mu_s, doub
 
 static void test_hertz(void)
 {
-    /* physics.md §4: m = 1 kg, k = 1e6 N/m^1.5, v0 = 0.5 m/s lasts 14.716 ms */
-    CHECK_NEAR(fx_hertz_duration(1, 1e6, 0.5), 14.716e-3, 1e-6, "t_c closed form (physics.md §4)");
+    /* docs/model.md §4: m = 1 kg, k = 1e6 N/m^1.5, v0 = 0.5 m/s lasts 14.716 ms */
+    CHECK_NEAR(fx_hertz_duration(1, 1e6, 0.5), 14.716e-3, 1e-6, "t_c closed form (docs/model.md §4)");
     double e, tau;
     CHECK(fx_impact_dimless(0, &e, &tau) == 0, "dimensionless impact");
-    /* physics.md §4 quotes 3.2182 (its t_c formula 3.218); RK4 at h = 1e-5 gives 3.218065 */
+    /* docs/model.md §4 quotes 3.2182 (its t_c formula 3.218); RK4 at h = 1e-5 gives 3.218065 */
     CHECK_NEAR(tau, 3.218, 1e-4, "dimensionless Hertz duration");
     CHECK_NEAR(e, 1.0, 1e-9, "undamped restitution");
     fx_contact_model m = model(1e6, 1.0, FX_DAMP_EXACT, 0, 0);
@@ -67,7 +67,7 @@ static void test_hertz(void)
 static void test_restitution(void)
 {
     const double es[] = {0.1, 0.3, 0.5, 0.7, 0.9, 0.95};
-    /* physics.md §4 table: restitution each closed form actually delivers */
+    /* docs/model.md §4 table: restitution each closed form actually delivers */
     const double tab[3][6] = {{0.069, 0.256, 0.470, 0.683, 0.894, 0.947},
                               {0.516, 0.581, 0.663, 0.768, 0.909, 0.952},
                               {0.665, 0.684, 0.725, 0.796, 0.913, 0.954}};
@@ -81,7 +81,7 @@ static void test_restitution(void)
             double e, tc;
             drop(&m, 1.0, v0s[s], 2e-7 * pow(0.5 / v0s[s], 0.2), &e, &tc);
             snprintf(what, sizeof what, "exact damping e = %.2f at v0 = %.2f m/s", es[i], v0s[s]);
-            /* physics.md §4 oracle: within 0.5 % of the target */
+            /* docs/model.md §4 oracle: within 0.5 % of the target */
             CHECK_NEAR(e, es[i], 0.005 * es[i], what);
             printf("     duration %.6g s\n", tc);
         }
@@ -89,7 +89,7 @@ static void test_restitution(void)
             double e, tau;
             fx_impact_dimless(fx_damping_c(models[j], es[i], m.c_exact), &e, &tau);
             snprintf(what, sizeof what, "%s at target e = %.2f", names[j], es[i]);
-            /* physics.md §4 table, within 1 % */
+            /* docs/model.md §4 table, within 1 % */
             CHECK_NEAR(e, tab[j][i], 0.01 * tab[j][i], what);
         }
     }

@@ -1,6 +1,6 @@
 /* tests/sweeper/test_membrane.c — the lumped membrane's first transverse
  * frequency against the continuum membrane and the 2-d string against the
- * string (physics.md §3, §5). The frame is welded to the world, damping off,
+ * string (docs/model.md §3, §5). The frame is welded to the world, damping off,
  * and the grid starts in its first mode shape at 1 mm amplitude. */
 #include "check.h"
 #include "membrane.h"
@@ -52,7 +52,7 @@ int main(void)
 {
     dInitODE2(0);
     double wl, wc;
-    /* physics.md §5: 10 m square, 0.2 kg/m^2, 100 N/m: c = sqrt(N/sigma) = 22.36 m/s */
+    /* docs/model.md §5: 10 m square, 0.2 kg/m^2, 100 N/m: c = sqrt(N/sigma) = 22.36 m/s */
     double w = measure_omega(21, 21, 10, 10, 0.2, 100, &wl, &wc);
     CHECK_NEAR(wc, 2 * M_PI * 0.5 * sqrt(100 / 0.2) * sqrt(2.0) / 10, 1e-9, "continuum omega1 = pi c sqrt(2)/a, rad/s");
     /* the oracle: (c/2) sqrt(1/a^2 + 1/b^2) within 2 % */
@@ -62,7 +62,7 @@ int main(void)
     w = measure_omega(21, 11, 10, 5, 0.2, 100, &wl, &wc);
     CHECK_NEAR(w, wc, 0.02 * wc, "rectangular 10 x 5 m membrane omega1 vs continuum");
     /* 2-d string: l = 10 m, T = 1000 N, rho = 2 kg/m (the membrane's section);
-     * physics.md §3: the 40-segment chain is 0.077 % below (pi/l) sqrt(T/rho); 0.5 % */
+     * docs/model.md §3: the 40-segment chain is 0.077 % below (pi/l) sqrt(T/rho); 0.5 % */
     w = measure_omega(41, 1, 10, 0, 2.0, 1000, &wl, &wc);
     CHECK_NEAR(wc, M_PI / 10 * sqrt(1000 / 2.0), 1e-9, "string omega1 = (pi/l) sqrt(T/rho)");
     CHECK_NEAR(w, wc, 0.005 * wc, "40-segment string omega1 vs string, rad/s");

@@ -1,5 +1,5 @@
 /* tests/sweeper/test_mission.c — flexode-mission's closed forms against
- * independent textbook forms and physics.md §5. */
+ * independent textbook forms and docs/model.md §5. */
 #include "check.h"
 #include "mission.h"
 #include "orbit.h"
@@ -7,11 +7,11 @@
 int main(void)
 {
     const double mu = FX_MU_EARTH, R = FX_R_EARTH;
-    /* physics.md §5: lowering a circular orbit's perigee to 200 km */
+    /* docs/model.md §5: lowering a circular orbit's perigee to 200 km */
     const double alt[3] = {700e3, 800e3, 900e3}, want[3] = {138.66, 164.32, 189.35};
     for (int k = 0; k < 3; k++) {
         double r = R + alt[k];
-        CHECK_NEAR(fx_dv_lower(mu, r, r, r, R + 200e3), want[k], 0.1, "de-orbit dv from a circular orbit (physics.md §5)");
+        CHECK_NEAR(fx_dv_lower(mu, r, r, r, R + 200e3), want[k], 0.1, "de-orbit dv from a circular orbit (docs/model.md §5)");
     }
     /* Hohmann 600 -> 700 km: sqrt(mu/r1)(sqrt(2 r2/(r1+r2)) - 1) + sqrt(mu/r2)(1 - sqrt(2 r1/(r1+r2))) */
     double r1 = R + 600e3, r2 = R + 700e3;

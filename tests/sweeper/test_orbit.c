@@ -1,6 +1,6 @@
-/* tests/sweeper/test_orbit.c — the LVLH frame (physics.md §5): HCW free drift
+/* tests/sweeper/test_orbit.c — the LVLH frame (docs/model.md §5): HCW free drift
  * against its closed form over one orbit, perigee after an impulsive dv
- * against physics.md §5's table, the nonlinear option against HCW. */
+ * against docs/model.md §5's table, the nonlinear option against HCW. */
 #include "check.h"
 #include "orbit.h"
 
@@ -73,7 +73,7 @@ static void test_perigee(void)
     char what[80];
     for (int i = 0; i < 3; i++) {
         snprintf(what, sizeof what, "dv %.0f km -> 200 km perigee (osculating), m/s", alt[i] / 1e3);
-        /* physics.md §5 table; the oracle allows 0.1 m/s */
+        /* docs/model.md §5 table; the oracle allows 0.1 m/s */
         CHECK_NEAR(dv_for(alt[i], 200e3), want[i], 0.1, what);
         snprintf(what, sizeof what, "dv %.0f km -> 200 km (closed form), m/s", alt[i] / 1e3);
         CHECK_NEAR(fx_deorbit_dv(FX_MU_EARTH, FX_R_EARTH + alt[i], FX_R_EARTH + 200e3), want[i], 0.1, what);

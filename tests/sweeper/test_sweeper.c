@@ -143,7 +143,7 @@ static void check_default(const char *model, double dv_tol)
     CHECK(cJSON_IsTrue(cJSON_GetObjectItem(js, "capture_held")), "%s: capture held", model);
     double dv = cJSON_GetObjectItem(js, "dv_delivered")->valuedouble;
     snprintf(what, sizeof what, "%s: dv delivered vs target, m/s", model);
-    /* issue 5: within 1 % of the target (physics.md §5: 164.32 m/s from 800 km) */
+    /* issue 5: within 1 % of the target (docs/model.md §5: 164.32 m/s from 800 km) */
     CHECK_NEAR(dv, s.cp.dv_target, dv_tol * s.cp.dv_target, what);
     vd = dBodyGetLinearVel(s.debris->id);
     double dvo[3], sdir[3];

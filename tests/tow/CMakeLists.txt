@@ -1,4 +1,4 @@
-# The tow's oracles (physics.md §1-2) and its command-line contract.
+# The tow's oracles (docs/model.md §1-2) and its command-line contract.
 fx_test(test_modal SOURCES test_modal.c LABEL physics)
 fx_test(test_conservation SOURCES test_conservation.c LABEL physics)
 fx_test(test_tow_cases SOURCES test_tow_cases.c LABEL physics)

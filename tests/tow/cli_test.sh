@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# tests/tow/cli_test.sh — flexode-tow's command-line contract (design.md
+# tests/tow/cli_test.sh — flexode-tow's command-line contract (README.md,
 # "Command line and outputs"): help/version, bad input -> exit 2 with one line
 # naming the problem and nothing written, numerical failure -> exit 1 keeping
 # the CSV, determinism, and run.cfg reproducing a run.

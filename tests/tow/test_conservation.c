@@ -1,5 +1,5 @@
 /* tests/tow/test_conservation.c — momentum and energy of the coupled
- * host + panels + tether system (physics.md §2 oracles). */
+ * host + panels + tether system (docs/model.md §2 oracles). */
 #include "util.h"
 
 /* A spinning, drifting debris with two deflected, vibrating panels and no
@@ -27,13 +27,13 @@ static void momentum_free(void)
         if (!(fx_v3_norm(d) <= dmax)) dmax = fx_v3_norm(d); /* NaN sticks */
     }
     CHECK(rc == 0, "free: 100 s without a numerical error (%s)", rc ? w->err.msg : "");
-    /* physics.md §2 oracle: constant to 1e-9 relative */
+    /* docs/model.md §2 oracle: constant to 1e-9 relative */
     CHECK_NEAR(dmax / fx_v3_norm(P0), 0, 1e-9, "free: max |P - P0| / |P0| over 100 s");
     fx_world_destroy(w);
 }
 
 /* The tow of case 2 (thrust 20 N, panels break): dP/dt = F, so P(t) = P0 + F t,
- * to 1e-9 relative, also across both breaks (physics.md §2 oracle). */
+ * to 1e-9 relative, also across both breaks (docs/model.md §2 oracle). */
 static void momentum_thrust(void)
 {
     fx_config cfg;
@@ -106,10 +106,10 @@ static void energy(void)
     double d1, o1, d2, o2;
     energy_run(0.002, &d1, &o1);
     energy_run(0.001, &d2, &o2);
-    /* physics.md §2 oracle: secular drift below 1e-4 relative over 100 s */
+    /* docs/model.md §2 oracle: secular drift below 1e-4 relative over 100 s */
     CHECK_NEAR(d1, 0, 1e-4, "energy drift over 100 s, h = 2 ms");
     CHECK_NEAR(d2, 0, 1e-4, "energy drift over 100 s, h = 1 ms");
-    /* physics.md §2: symplectic Euler's bounded oscillation ~ omega h / 2 halves with h */
+    /* docs/model.md §2: symplectic Euler's bounded oscillation ~ omega h / 2 halves with h */
     CHECK_NEAR(o1 / o2, 2.0, 0.3, "energy oscillation ratio h = 2 ms / 1 ms");
     printf("info: oscillation RMS / E0: %.3g (2 ms), %.3g (1 ms)\n", o1, o2);
 }

@@ -1,8 +1,8 @@
-/* tests/tow/test_modal.c — the modal appendage against physics.md §2:
+/* tests/tow/test_modal.c — the modal appendage against docs/model.md §2:
  * constants, fixed-base vibration, the coupled frequency on a free host. */
 #include "util.h"
 
-/* physics.md §2 tables; the oracle asks 1e-5 relative */
+/* docs/model.md §2 tables; the oracle asks 1e-5 relative */
 static void constants(void)
 {
     const double k[3] = {1.875104, 4.694091, 7.854757};
@@ -10,7 +10,7 @@ static void constants(void)
     const double If[3] = {1.95748, -1.08484, 0.63606}, Ixf[3] = {7.11032, -1.13458, 0.40520};
     const double meff[3] = {30.654, 9.415, 3.237}, Kmod[3] = {45.494, 1786.71, 14008.1}; /* kg; N/m */
     /* tolerance: 1e-5 relative, or half a unit of the table's last digit where
-     * physics.md rounds coarser than that (e.g. 45.494, 3.237) */
+     * docs/model.md rounds coarser than that (e.g. 45.494, 3.237) */
 #define TOL(v, ulp) fmax(1e-5 * fabs(v), 0.5 * (ulp))
     const double If_u = 1e-5, Ixf_u = 1e-5, meff_u = 1e-3;
     fx_beam_modes bm;
@@ -33,7 +33,7 @@ static void constants(void)
         snprintf(what, sizeof what, "effective mass %d kg", j + 1);
         CHECK_NEAR(me, meff[j], TOL(meff[j], meff_u), what);
         snprintf(what, sizeof what, "modal stiffness %d N/m", j + 1);
-        /* physics.md's K column is omega^2 M from its rounded omega (45.494 for
+        /* docs/model.md's K column is omega^2 M from its rounded omega (45.494 for
          * 1.90774^2 x 12.5 = 45.4935): compare with that product at 1e-5 */
         CHECK_NEAR(bm.omega[j] * bm.omega[j] * 10 * bm.I_ff[j], w[j] * w[j] * 12.5, 1e-5 * Kmod[j], what);
     }
@@ -68,7 +68,7 @@ static double run_mode(double m_bus, double J, int modes, int j, double T, doubl
     return om;
 }
 
-/* physics.md §2 oracle: fixed base, free vibration at omega_j within 0.2 %, no drift */
+/* docs/model.md §2 oracle: fixed base, free vibration at omega_j within 0.2 %, no drift */
 static void fixed_base(void)
 {
     const double w[3] = {1.90774, 11.9556, 33.4761};
@@ -83,7 +83,7 @@ static void fixed_base(void)
     }
 }
 
-/* physics.md §2 oracle: translating free host (rotation locked by a huge inertia),
+/* docs/model.md §2 oracle: translating free host (rotation locked by a huge inertia),
  * one mode, host mass M_h carrying the undeformed panel:
  * omega = omega_1 / sqrt(1 - m_eff / M_h), within 1 %. The last ratio makes the
  * panel 30 % of its host (the stability requirement of issue 2). */

@@ -10,7 +10,7 @@
 #include "flex.h"
 #include "tow.h"
 
-/* The paper's panel (physics.md §1): 5 m, EJ 1840, mu 10, root (x, side*1, 0),
+/* The paper's panel (docs/model.md §1): 5 m, EJ 1840, mu 10, root (x, side*1, 0),
  * spanning side*y, bending along z. */
 static inline fx_panel_params test_panel(double x, double side, int modes)
 {

@@ -1,5 +1,5 @@
 /* tools/sweep/sweep.h — flexode-sweep: parameter sweeps and Monte Carlo of any
- * scenario executable that honours design.md's command-line contract.
+ * scenario executable that honours the command-line contract of README.md.
  *
  * Data flow:
  *   spec.cfg --sw_spec_load--> sw_spec --sw_plan_build--> sw_plan (points)
