@@ -47,19 +47,7 @@ static int stop_cb(fx_run *r, void *data)
 static int frame_cb(fx_run *r, void *data)
 {
     app *a = data;
-    const fx_sweeper *s = &a->sw;
-    fx_membrane_stats st;
-    fx_membrane_stats_get(s->membrane, &st);
-    char l0[96], l1[96], l2[96];
-    snprintf(l0, sizeof l0, "t = %7.2f s   %s   phase: %s", r->w->t, fx_cfg_s(&a->cfg, "model"), fx_sw_phase_name(s->c.phase));
-    snprintf(l1, sizeof l1, "contact %7.1f N   deflection %5.3f m   dv %7.2f / %.2f m/s", fx_v3_norm(st.f_contact),
-             fx_membrane_max_deflection(s->membrane), s->c.dv_sensed, s->cp.dv_target);
-    snprintf(l2, sizeof l2, "perigee %7.1f km", fx_sw_perigee(s) / 1e3);
-    const char *lines[3] = {l0, l1, l2};
-    fx_err err;
-    int rc = fx_frames_write(a->frames, r->w, lines, 3, &err);
-    if (rc) r->err = err;
-    return rc;
+    return fx_sw_out_frame(a->frames, &a->sw, r);
 }
 
 static int setup(app *a, int argc, char **argv, fx_err *err)

@@ -206,3 +206,19 @@ int fx_sw_out_close(fx_sw_out *o, fx_run *r, int run_rc, fx_err *err)
     if (first) *err = e; /* later failures after the first are not repeated */
     return run_rc;
 }
+
+int fx_sw_out_frame(fx_frames *f, const fx_sweeper *s, fx_run *r)
+{
+    fx_membrane_stats st;
+    fx_membrane_stats_get(s->membrane, &st);
+    char l0[96], l1[96], l2[96];
+    snprintf(l0, sizeof l0, "t = %7.2f s   %s   phase: %s", r->w->t, fx_cfg_s(s->cfg, "model"), fx_sw_phase_name(s->c.phase));
+    snprintf(l1, sizeof l1, "contact %7.1f N   deflection %5.3f m   dv %7.2f / %.2f m/s", fx_v3_norm(st.f_contact),
+             fx_membrane_max_deflection(s->membrane), s->c.dv_sensed, s->cp.dv_target);
+    snprintf(l2, sizeof l2, "perigee %7.1f km", fx_sw_perigee(s) / 1e3);
+    const char *lines[3] = {l0, l1, l2};
+    fx_err err;
+    int rc = fx_frames_write(f, r->w, lines, 3, &err);
+    if (rc) r->err = err;
+    return rc;
+}

@@ -4,6 +4,7 @@
 #ifndef FX_SWEEPER_OUT_H
 #define FX_SWEEPER_OUT_H
 
+#include "render.h"
 #include "run.h"
 #include "series.h"
 #include "sweeper.h"
@@ -21,6 +22,9 @@ int fx_sw_out_sample(fx_sw_out *o, fx_run *r);
 /* The CSVs closed and the plots drawn, then summary.json with the results and
  * the status: the run's, or the first output that failed (as fx_tow_out_close). */
 int fx_sw_out_close(fx_sw_out *o, fx_run *r, int run_rc, fx_err *err);
+/* One frame with the sweeper's text (time, model, phase; contact, deflection,
+ * dv; perigee): flexode-sweeper and flexode-campaign's captures draw the same. */
+int fx_sw_out_frame(fx_frames *f, const fx_sweeper *s, fx_run *r);
 /* The results as a JSON object (also used by the tests). */
 cJSON *fx_sw_summary(const fx_sweeper *s, const fx_run *r, int run_rc);
 
