@@ -68,14 +68,17 @@ check "SIGTERM: the new run's case 3" grep -q '"case":	3,' "$R/summary.json"
 t_end=$(sed -n 's/^\t"t_end":\t\([0-9.e+-]*\),$/\1/p' "$R/summary.json")
 check "SIGTERM: t_end = $t_end s, in (0, 200)" awk -v t="$t_end" 'BEGIN { exit !(t > 0 && t < 200) }'
 check "SIGTERM: six plots written" [ "$(ls "$R/plots" | wc -l)" -eq 6 ]
-check "SIGTERM: timeseries.csv ends at t_end" awk -F, -v t="$t_end" 'END { exit !($1 + 0 == t + 0) }' "$R/timeseries.csv"
+# cJSON writes t_end with 15 significant digits when they read back within
+# DBL_EPSILON (11.12 for the clock's 11.120000000000001), so compare to 1e-12
+check "SIGTERM: timeseries.csv ends at t_end" awk -F, -v t="$t_end" 'END { d = $1 - t; if (d < 0) d = -d; exit !(d <= 1e-12 * (t > 1 ? t : 1)) }' "$R/timeseries.csv"
 nfr=$(ls "$R/frames" | wc -l)
 check "SIGTERM: frames up to t_end ($nfr frames at 25 fps)" awk -v n="$nfr" -v t="$t_end" 'BEGIN { exit !(n == int(t * 25 + 1e-6) + 1) }'
 check "SIGTERM: run.cfg is the new run's" grep -q 'mount = "aft"' "$R/run.cfg"
 check "SIGTERM: no temporary files" no_tmp_left
 
 # SIGINT: 130
-"$TOW" --quiet --duration 200 --out "$W/int" 2>/dev/null &
+# long enough that the signal lands mid-run on a fast idle machine (case 1 runs ~1500x real time)
+"$TOW" --quiet --duration 20000 --out "$W/int" 2>/dev/null &
 pid=$!
 for i in $(seq 1 100); do [ -n "$(ls -d "$W"/int.flexode-tmp.* 2>/dev/null)" ] && break; sleep 0.05; done
 sleep 0.2
