@@ -6,7 +6,28 @@
 
 static int sample_cb(fx_run *r, void *data)
 {
-    return fx_scene_out_sample(&((fx_app *)data)->out, r);
+    fx_app *a = data;
+    if (a->ctl) return a->ctl->sample(a, r);
+    return fx_scene_out_sample(&a->out, r);
+}
+
+static int stop_cb(fx_run *r, void *data)
+{
+    fx_app *a = data;
+    return a->ctl->stop(a, r);
+}
+
+/* The scene's controller among the program's, or NULL when it has none. */
+static int find_controller(fx_app *a, fx_err *err)
+{
+    if (a->sc.ncontrollers == 0) return FX_OK;
+    const fx_scene_controller *c = &a->sc.controllers[0];
+    for (const fx_app_controller *const *k = a->def->controllers; k && *k; k++)
+        if (!strcmp((*k)->type, c->type)) {
+            a->ctl = *k;
+            return FX_OK;
+        }
+    return fx_errf(err, FX_EINPUT, "controllers.%s.type = %s: %s has no such controller", c->name, c->type, a->def->prog);
 }
 
 static void default_overlay(const fx_app *a, char lines[3][96])
@@ -31,6 +52,7 @@ static void default_overlay(const fx_app *a, char lines[3][96])
 static int frame_cb(fx_run *r, void *data)
 {
     fx_app *a = data;
+    if (a->ctl) return a->ctl->frame(a, r);
     char l[3][96];
     (a->def->overlay ? a->def->overlay : default_overlay)(a, l);
     const char *lines[3] = {l[0], l[1], l[2]};
@@ -115,7 +137,10 @@ static int setup(fx_app *a, int argc, char **argv, fx_err *err)
     /* validate everything before the world exists or --out is touched */
     if ((rc = fx_scene_validate(&a->sc, err))) return rc;
     if ((rc = fx_scene_out_check(&a->sc, err))) return rc;
-    if ((rc = fx_scene_build(&a->sc, &a->b, err))) return rc;
+    if ((rc = find_controller(a, err))) return rc;
+    if (a->ctl) rc = a->ctl->build(a, &a->sc.controllers[0], err);
+    else rc = fx_scene_build(&a->sc, &a->b, err);
+    if (rc) return rc;
     if (d->built && (rc = d->built(a, err))) return rc;
     a->render = fx_scene_render_config(&a->sc);
     if (a->cli.frames && (rc = fx_frames_check(&a->render, &a->cli, a->b.w, err))) return rc;
@@ -124,6 +149,7 @@ static int setup(fx_app *a, int argc, char **argv, fx_err *err)
     if ((rc = fx_outdir_prepare(a->cli.out, &a->cli.out, err))) return rc;
     if (a->cli.frames && !(a->frames = fx_frames_open(a->cli.out, &a->cli, &a->render, err))) return FX_EINPUT;
     if ((rc = write_run_cfg(a, err))) return rc;
+    if (a->ctl) return a->ctl->open(a, a->cli.out, err);
     a->out.params = d->keys ? &a->cfg : NULL;
     a->out.plots = d->plots;
     a->out.result_hook = d->result_hook;
@@ -133,6 +159,7 @@ static int setup(fx_app *a, int argc, char **argv, fx_err *err)
 
 static void cleanup(fx_app *a)
 {
+    if (a->ctl && a->ctl->free) a->ctl->free(a);
     fx_built_free(&a->b);
     fx_config_free(&a->cfg);
     dCloseODE();
@@ -162,6 +189,7 @@ int fx_app_main(const fx_app_def *def, fx_app *a, int argc, char **argv)
         .blowup = a->sc.run.blowup,
         .sample = sample_cb,
         .frame = a->frames ? frame_cb : NULL,
+        .stop = a->ctl ? stop_cb : NULL,
         .data = a,
     };
     int run_rc = fx_run_loop(&run);
@@ -172,13 +200,14 @@ int fx_app_main(const fx_app_def *def, fx_app *a, int argc, char **argv)
     }
     if (run_rc) fprintf(stderr, "%s: %s\n", def->prog, run.err.msg);
     err.msg[0] = 0;
-    rc = fx_scene_out_close(&a->out, &run, run_rc, &err);
+    rc = a->ctl ? a->ctl->close(a, &run, run_rc, &err) : fx_scene_out_close(&a->out, &run, run_rc, &err);
     if (rc && err.msg[0] && (!run_rc || strcmp(err.msg, run.err.msg))) fprintf(stderr, "%s: %s\n", def->prog, err.msg);
     if (fx_outdir_finish(&err)) {
         fprintf(stderr, "%s: %s\n", def->prog, err.msg);
         if (!rc) rc = FX_EIO;
     }
-    if (!a->cli.quiet && !rc)
+    if (!a->cli.quiet && !rc && a->ctl && a->ctl->report) a->ctl->report(a);
+    else if (!a->cli.quiet && !rc)
         fprintf(stderr, "%s: wrote %s/ (plots in %s/plots/)\n", def->prog, fx_outdir_final(), fx_outdir_final());
     cleanup(a);
     return rc == FX_EINTR ? fx_exit_status(rc) : rc ? 1 : 0;

@@ -17,6 +17,22 @@
 
 typedef struct fx_app fx_app;
 
+/* A scene controller (controllers.NAME.type): builds the world of a scene that
+ * has it and records the run in its own form (the sweeper: its timeseries,
+ * events and summary, byte for byte flexode-sweeper's). */
+typedef struct fx_app_controller {
+    const char *type;
+    /* after validation: builds a->b.w (a->b.w set even on failure, so it is freed) */
+    int (*build)(fx_app *a, const fx_scene_controller *c, fx_err *err);
+    int (*open)(fx_app *a, const char *dir, fx_err *err); /* after run.cfg */
+    int (*sample)(fx_app *a, fx_run *r);
+    int (*frame)(fx_app *a, fx_run *r);
+    int (*stop)(fx_app *a, fx_run *r);
+    int (*close)(fx_app *a, fx_run *r, int run_rc, fx_err *err);
+    void (*report)(const fx_app *a); /* the line on stderr after a good run */
+    void (*free)(fx_app *a);
+} fx_app_controller;
+
 typedef struct fx_app_def {
     const char *prog, *purpose, *usage_extra, *out_default;
     const fx_cli_alias *aliases;
@@ -32,6 +48,8 @@ typedef struct fx_app_def {
     fx_scene_plots_fn plots;
     fx_scene_result_hook result_hook;
     const char *run_cfg_header;
+    /* the controllers this program has, NULL-terminated (NULL: none) */
+    const fx_app_controller *const *controllers;
 } fx_app_def;
 
 struct fx_app {
@@ -44,6 +62,8 @@ struct fx_app {
     fx_scene_out out;
     fx_frames *frames;
     void *user;             /* the front-end's own state (its `built` fills it) */
+    const fx_app_controller *ctl; /* the scene's controller, or NULL */
+    void *ctl_data;         /* the controller's state */
 };
 
 /* Runs the whole skeleton; returns the exit status (0, 1, 2). */

@@ -1,5 +1,6 @@
 /* app/run_main.c — flexode-run SCENE.cfg: any scene from a file (docs/scenes.md). */
 #include "app.h"
+#include "sweeper_scene.h"
 
 static const char usage_extra[] =
     "The scene file is the first argument (or --config FILE). --set reaches any key of\n"
@@ -9,7 +10,10 @@ static const char usage_extra[] =
     "flexode-run OUT/run.cfg reproduces it byte for byte), plots/*.png, frames/.\n"
     "Examples:\n"
     "  flexode-run scenarios/scenes/tow_case2.cfg\n"
+    "  flexode-run scenarios/scenes/sweeper.cfg       # the sweeper (controller sweeper)\n"
     "  flexode-run scenarios/scenes/envisat.cfg --set thrusters.push.force=40,0,0 --out out/envisat40\n";
+
+static const fx_app_controller *const controllers[] = {&fx_sw_controller, NULL};
 
 static const fx_app_def def = {
     .prog = "flexode-run",
@@ -18,6 +22,7 @@ static const fx_app_def def = {
     .out_default = "out/scene",
     .run_cfg_header = "# flexode-run: the scene as run (every key).\n"
                       "# Rerun with: flexode-run run.cfg\n",
+    .controllers = controllers,
 };
 
 int main(int argc, char **argv)

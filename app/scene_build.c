@@ -23,11 +23,28 @@ static int shape_code(const char *s)
     return FX_SHAPE_NONE;
 }
 
-/* Full inertia matrix (row-major) from principal moments and products. */
+void fx_scene_solid_inertia(const char *shape, double m, const double d[3], double J[3])
+{
+    if (!strcmp(shape, "cylinder")) { /* axis along body z */
+        J[0] = J[1] = m * (3 * d[0] * d[0] + d[1] * d[1]) / 12;
+        J[2] = 0.5 * m * d[0] * d[0];
+    } else if (!strcmp(shape, "sphere")) {
+        J[0] = J[1] = J[2] = 0.4 * m * d[0] * d[0];
+    } else {
+        J[0] = m * (d[1] * d[1] + d[2] * d[2]) / 12;
+        J[1] = m * (d[0] * d[0] + d[2] * d[2]) / 12;
+        J[2] = m * (d[0] * d[0] + d[1] * d[1]) / 12;
+    }
+}
+
+/* Full inertia matrix (row-major) from principal moments and products
+ * (0,0,0: the solid shape's, fx_scene_validate has checked there is one). */
 static void inertia9(const fx_scene_body *sb, double I[9])
 {
     memset(I, 0, 9 * sizeof *I);
-    I[0] = sb->inertia[0]; I[4] = sb->inertia[1]; I[8] = sb->inertia[2];
+    double J[3] = {sb->inertia[0], sb->inertia[1], sb->inertia[2]};
+    if (J[0] == 0 && J[1] == 0 && J[2] == 0) fx_scene_solid_inertia(sb->shape, sb->mass, sb->dims, J);
+    I[0] = J[0]; I[4] = J[1]; I[8] = J[2];
     I[1] = I[3] = sb->inertia_off[0];
     I[2] = I[6] = sb->inertia_off[1];
     I[5] = I[7] = sb->inertia_off[2];

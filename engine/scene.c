@@ -28,7 +28,7 @@ const fx_param_def fx_scene_render_defs[] = {FX_RENDER_KEYS, {0}};
 #define ST fx_scene_body
 static const fx_scene_key body_keys[] = {
     KD("mass", mass, "1", FX_P_POS, "kg", "mass"),
-    KV("inertia", inertia, "1,1,1", FX_P_POS, "kg m^2", "principal moments about the centre of mass, body axes"),
+    KV("inertia", inertia, "1,1,1", FX_P_NONNEG, "kg m^2", "principal moments about the centre of mass, body axes; 0,0,0: the solid shape's"),
     KV("inertia_off", inertia_off, "0,0,0", 0, "kg m^2", "products of inertia Ixy, Ixz, Iyz"),
     KV("com", com, "0,0,0", 0, "m", "centre of mass in the geometric frame"),
     KS("at", at, "", NULL, "place relative to a point of this body (listed before); empty: pos is absolute"),
@@ -37,8 +37,8 @@ static const fx_scene_key body_keys[] = {
     KV("rot", rot, "0,0,0", 0, "rad", "initial attitude: rotation vector (axis x angle), world"),
     KV("vel", vel, "0,0,0", 0, "m/s", "initial velocity of the centre of mass, world"),
     KV("omega", omega, "0,0,0", 0, "rad/s", "initial angular velocity, body axes"),
-    KS("shape", shape, "none", "none|box|sphere|cylinder", "drawing and (collide = 1) collision shape"),
-    KV("dims", dims, "1,1,1", FX_P_NONNEG, "m", "box: sides; sphere: radius, -, -; cylinder: radius, length (z), -"),
+    KS("shape", shape, "none", "none|box|sphere|cylinder|frame", "drawing and (collide = 1) collision shape; frame: a sweeper's square frame"),
+    KV("dims", dims, "1,1,1", FX_P_NONNEG, "m", "box: sides; sphere: radius, -, -; cylinder: radius, length (z), -; frame: side, bar section, -"),
     KI("collide", collide, "0", 0, 1, "1: give it an ODE geom (contacts)"),
     KEND,
 };
@@ -96,6 +96,88 @@ static const fx_scene_key thruster_keys[] = {
     KEY(FX_T_DOUBLE, "shaper_vtol", shaper_vtol, "0.05", FX_P_NONNEG, 0, 0.5, NULL, "", "ei: residual vibration tolerated at the design frequency"),
     KD("ramp_time", ramp_time, "0", FX_P_NONNEG, "s", "ramp: rise (and fall) time; 0: one period 2 pi / shaper_freq"),
     KS("profile", profile, "", NULL, "profile: magnitude points \"t,s t,s ...\" from t_on (s in [0, 1])"),
+    KD("thrust_max", thrust_max, "inf", FX_P_POS | FX_P_INF, "N", "module: force magnitude limit (a controller's allocation)"),
+    KD("isp", isp, "inf", FX_P_POS | FX_P_INF, "s", "module: specific impulse; fuel drops by |F| dt / (isp g0); inf: no fuel use"),
+    KD("fuel", fuel, "0", FX_P_NONNEG, "kg", "module: fuel at the start (part of the body's mass)"),
+    KD("dry_mass", dry_mass, "0", FX_P_NONNEG, "kg", "module: mass without fuel (part of the body's mass)"),
+    KD("size", size, "0", FX_P_NONNEG, "m", "module: cube side, centred at `point`; 0: a point force, no mass"),
+    KEND,
+};
+#undef ST
+
+/* Defaults: the sweeper's membrane (docs/sweeper.md, docs/model.md §5). */
+#define ST fx_scene_membrane
+static const fx_scene_key membrane_keys[] = {
+    KS("frame", frame, "", NULL, "body it spans (shape frame: the membrane fills the frame's side)"),
+    KS("shape", shape, "square", "square|string", "square: nodes x nodes in the frame's x-z plane, normal +y; string: its 2-d section along x"),
+    KI("nodes", nodes, "21", 3, 401, "nodes per side including the frame edge (string: along it)"),
+    KD("density", density, "0.2", FX_P_POS, "kg/m^2", "areal density"),
+    KD("tension", tension, "100", FX_P_POS, "N/m", "isotropic pretension"),
+    KD("et", et, "5e4", FX_P_POS, "N/m", "in-plane stiffness E t (must exceed tension)"),
+    KD("zeta", zeta, "0.1", FX_P_NONNEG, "", "damping ratio of the first transverse mode"),
+    KD("node_radius", node_radius, "0.05", FX_P_POS, "m", "contact sphere radius of a node"),
+    KI("substeps", substeps, "0", 0, 1000, "sub-steps per step (0: from the stiffest frequency)"),
+    KD("max_deflection", max_deflection, "2.0", FX_P_POS, "m", "deflection bound (the controller fails beyond)"),
+    KEND,
+};
+#undef ST
+
+/* Defaults: the sweeper's node pads on an aluminium debris (docs/model.md §4). */
+#define ST fx_scene_compliant
+static const fx_scene_key compliant_keys[] = {
+    KS("a", a, "", NULL, "membrane whose nodes touch (spheres of its node_radius)"),
+    KS("b", b, "", NULL, "body they touch (its collision shape)"),
+    KS("damping", damping, "exact", "exact|flores|hunt-crossley|lankarani-nikravesh", "Hunt-Crossley damping chi from e"),
+    KEY(FX_T_DOUBLE, "e", e, "0.5", FX_P_POS, 0, 1, NULL, "", "restitution coefficient"),
+    KD("e_a", e_a, "5e6", FX_P_POS, "Pa", "Young's modulus of a's node pads"),
+    KEY(FX_T_DOUBLE, "nu_a", nu_a, "0.45", FX_P_NONNEG, 0, 0.5, NULL, "", "Poisson ratio of the pads"),
+    KD("e_b", e_b, "70e9", FX_P_POS, "Pa", "Young's modulus of b's skin"),
+    KEY(FX_T_DOUBLE, "nu_b", nu_b, "0.33", FX_P_NONNEG, 0, 0.5, NULL, "", "Poisson ratio of b's skin"),
+    KD("mu_s", mu_s, "0.4", FX_P_NONNEG, "", "static friction"),
+    KD("mu_k", mu_k, "0.3", FX_P_NONNEG, "", "kinetic friction"),
+    KD("v_stick", v_stick, "1e-3", FX_P_POS, "m/s", "stick below this tangential speed"),
+    KD("v_min", v_min, "1e-3", FX_P_POS, "m/s", "floor on the onset speed in chi = c / v0"),
+    KD("max_depth", max_depth, "0.01", FX_P_POS, "m", "stated bound on node penetration (sizes the membrane's sub-steps)"),
+    KEND,
+};
+#undef ST
+
+/* type sweeper: the defaults and bounds are flexode-sweeper's control.*,
+ * capture.*, approach.*, burn.*, departure.* and debris placement keys. */
+#define ST fx_scene_controller
+static const fx_scene_key controller_keys[] = {
+    KS("type", type, "sweeper", "sweeper", "the controller: sweeper (phase machine approach, capture, burn, departure; docs/sweeper.md)"),
+    KS("stack", stack, "", NULL, "sweeper: the frame body whose thruster modules it commands"),
+    KS("debris", debris, "", NULL, "sweeper: the body it captures (placed by debris_offset, debris_gap, debris_speed)"),
+    KS("membrane", membrane, "", NULL, "sweeper: the membrane on the stack that holds the debris"),
+    KD("perigee_target", perigee_target, "200e3", FX_P_POS, "m", "debris perigee altitude to reach (sets burn_dv when 0)"),
+    KV("debris_offset", debris_offset, "0.3,0,0.2", 0, "m", "debris start: lateral offset from the membrane centre (x, -, z)"),
+    KD("debris_gap", debris_gap, "0.5", FX_P_POS, "m", "debris start: gap to the membrane"),
+    KD("debris_speed", debris_speed, "0.1", FX_P_POS, "m/s", "debris start: closing speed along +y"),
+    KV("debris_spin", debris_spin, "0,0.02,0", 0, "rad/s", "debris start: angular velocity, world axes"),
+    KD("kd_n", kd_n, "1.0", FX_P_NONNEG, "1/s", "normal relative-velocity gain"),
+    KD("kp_l", kp_l, "0.09", FX_P_NONNEG, "1/s^2", "lateral centring stiffness gain"),
+    KD("kd_l", kd_l, "0.42", FX_P_NONNEG, "1/s", "lateral centring damping gain"),
+    KD("kp_l_burn", kp_l_burn, "0", FX_P_NONNEG, "1/s^2", "lateral stiffness gain in the burn (0: damping only)"),
+    KD("att_omega", att_omega, "0.5", FX_P_POS, "rad/s", "attitude loop bandwidth"),
+    KD("att_zeta", att_zeta, "1.0", FX_P_POS, "", "attitude loop damping ratio"),
+    KD("capture_push", capture_push, "0.02", FX_P_NONNEG, "m/s^2", "stack acceleration holding the debris during capture"),
+    KD("capture_settle", capture_settle, "5", FX_P_NONNEG, "s", "calm this long = captured"),
+    KD("capture_v_tol", capture_v_tol, "0.01", FX_P_POS, "m/s", "calm: relative speed below"),
+    KD("capture_r_tol", capture_r_tol, "0.1", FX_P_POS, "m", "calm: lateral offset below"),
+    KD("capture_lost", capture_lost, "2", FX_P_POS, "s", "contact lost this long after contact = slipped off"),
+    KD("capture_timeout", capture_timeout, "120", FX_P_POS, "s", "capture phase timeout"),
+    KD("approach_timeout", approach_timeout, "60", FX_P_POS, "s", "approach phase timeout"),
+    KD("burn_dv", burn_dv, "0", FX_P_NONNEG, "m/s", "de-orbit dv (0: from perigee_target, docs/model.md §5)"),
+    KD("burn_accel", burn_accel, "0", FX_P_NONNEG, "m/s^2", "stack acceleration in the burn (0: burn_thrust_fraction of full thrust)"),
+    KEY(FX_T_DOUBLE, "burn_thrust_fraction", burn_thrust_fraction, "0.8", FX_P_POS, 0, 1, NULL, "", "share of the total thrust the burn may use"),
+    KD("burn_ramp", burn_ramp, "10", FX_P_NONNEG, "s", "burn ramp-up time"),
+    KS("burn_shaper", burn_shaper, "ramp", "ramp|zv|zvd|ei", "burn start: the cosine ramp alone, or convolved with an input shaper (docs/shaping.md)"),
+    KD("burn_shaper_freq", burn_shaper_freq, "0", FX_P_NONNEG, "rad/s", "zv/zvd/ei: the design frequency (> 0 with them)"),
+    KEY(FX_T_DOUBLE, "burn_shaper_zeta", burn_shaper_zeta, "0", 0, 0, 0.99, NULL, "", "zv/zvd/ei: the design damping ratio"),
+    KD("burn_timeout", burn_timeout, "900", FX_P_POS, "s", "burn phase timeout"),
+    KD("departure_clearance", departure_clearance, "2", FX_P_POS, "m", "gap at which the departure is done"),
+    KD("departure_timeout", departure_timeout, "60", FX_P_POS, "s", "departure phase timeout"),
     KEND,
 };
 #undef ST
@@ -165,6 +247,12 @@ const fx_scene_kind fx_scene_kinds[] = {
           tethers, ntethers, FX_SCENE_MAX_TETHERS),
     NAMED("thrusters", "thruster", "forces at body points with a schedule", thruster_keys, fx_scene_thruster,
           thrusters, nthrusters, FX_SCENE_MAX_THRUSTERS),
+    NAMED("membranes", "membrane", "pretensioned membranes on a frame body (flex/membrane.h, docs/model.md §5)",
+          membrane_keys, fx_scene_membrane, membranes, nmembranes, FX_SCENE_MAX_MEMBRANES),
+    NAMED("compliant", "compliant contact", "compliant contact pairs: a membrane's nodes against a body, Hertz + Hunt-Crossley (flex/contact.h)",
+          compliant_keys, fx_scene_compliant, compliant, ncompliant, FX_SCENE_MAX_COMPLIANT),
+    NAMED("controllers", "controller", "controllers chosen by type with their parameters (sweeper: docs/sweeper.md)",
+          controller_keys, fx_scene_controller, controllers, ncontrollers, FX_SCENE_MAX_CONTROLLERS),
     SINGLE("frame", "frame", "the world's frame: inertial or LVLH with relative gravity (docs/model.md §5)", frame_keys,
            fx_scene_frame, frame),
     SINGLE("contact", "contact", "rigid contacts between the bodies with collide = 1 (docs/model.md §4)", contact_keys,
@@ -474,8 +562,92 @@ static int check_body(const fx_scene *sc, int i, fx_err *err)
         if (!(b->dims[k] > 0))
             return fx_errf(err, FX_EINPUT, "bodies.%s.dims = %g,%g,%g: a %s needs %d positive dimension%s", b->name,
                            b->dims[0], b->dims[1], b->dims[2], b->shape, need, need > 1 ? "s" : "");
+    if (!strcmp(b->shape, "frame")) need = 2;
+    for (int k = 0; k < need; k++)
+        if (!(b->dims[k] > 0))
+            return fx_errf(err, FX_EINPUT, "bodies.%s.dims = %g,%g,%g: a %s needs %d positive dimensions", b->name,
+                           b->dims[0], b->dims[1], b->dims[2], b->shape, need);
     if (b->collide && !need)
         return fx_errf(err, FX_EINPUT, "bodies.%s.collide = 1: needs a shape (box, sphere or cylinder)", b->name);
+    int zeros = (b->inertia[0] == 0) + (b->inertia[1] == 0) + (b->inertia[2] == 0);
+    if (zeros && (zeros < 3 || !need))
+        return fx_errf(err, FX_EINPUT, "bodies.%s.inertia = %g,%g,%g: %s", b->name, b->inertia[0], b->inertia[1],
+                       b->inertia[2], zeros < 3 ? "all three > 0, or 0,0,0 for the solid shape's"
+                                                : "0,0,0 (the solid shape's) needs a shape box, sphere, cylinder or frame");
+    return FX_OK;
+}
+
+static int membrane_index(const fx_scene *sc, const char *name)
+{
+    for (int i = 0; i < sc->nmembranes; i++)
+        if (!strcmp(sc->membranes[i].name, name)) return i;
+    return -1;
+}
+
+static int check_membrane(const fx_scene *sc, const fx_scene_membrane *m, fx_err *err)
+{
+    int rc = need_body(sc, "membranes", m->name, "frame", m->frame, err);
+    if (rc) return rc;
+    if (strcmp(sc->bodies[body_index(sc, m->frame)].shape, "frame"))
+        return fx_errf(err, FX_EINPUT, "membranes.%s.frame = \"%s\": must be a body with shape = \"frame\"", m->name, m->frame);
+    if (!(m->et > m->tension))
+        return fx_errf(err, FX_EINPUT, "membranes.%s.et = %g: must exceed tension = %g (N/m)", m->name, m->et, m->tension);
+    return FX_OK;
+}
+
+static int check_compliant(const fx_scene *sc, const fx_scene_compliant *c, fx_err *err)
+{
+    if (membrane_index(sc, c->a) < 0)
+        return fx_errf(err, FX_EINPUT, "compliant.%s.a = \"%s\": no such membrane (pairs are a membrane's nodes against a body)",
+                       c->name, c->a);
+    int rc = need_body(sc, "compliant", c->name, "b", c->b, err);
+    if (rc) return rc;
+    if (!sc->bodies[body_index(sc, c->b)].collide)
+        return fx_errf(err, FX_EINPUT, "compliant.%s.b = \"%s\": the body needs collide = 1 (its collision shape)", c->name, c->b);
+    if (c->mu_s < c->mu_k)
+        return fx_errf(err, FX_EINPUT, "compliant.%s.mu_s = %g: must be >= mu_k = %g", c->name, c->mu_s, c->mu_k);
+    return FX_OK;
+}
+
+static int check_controller(const fx_scene *sc, const fx_scene_controller *c, fx_err *err)
+{
+    int rc;
+    if ((rc = need_body(sc, "controllers", c->name, "stack", c->stack, err))) return rc;
+    if ((rc = need_body(sc, "controllers", c->name, "debris", c->debris, err))) return rc;
+    if (!strcmp(c->stack, c->debris))
+        return fx_errf(err, FX_EINPUT, "controllers.%s.debris = \"%s\": must differ from stack", c->name, c->debris);
+    if (membrane_index(sc, c->membrane) < 0)
+        return fx_errf(err, FX_EINPUT, "controllers.%s.membrane = \"%s\": no such membrane", c->name, c->membrane);
+    if (strcmp(c->burn_shaper, "ramp") && !(c->burn_shaper_freq > 0))
+        return fx_errf(err, FX_EINPUT, "controllers.%s.burn_shaper_freq = %g: must be > 0 with burn_shaper = %s (rad/s)",
+                       c->name, c->burn_shaper_freq, c->burn_shaper);
+    return FX_OK;
+}
+
+/* Membranes, compliant pairs, frames and thruster modules are built by a
+ * controller's builder (the sweeper's); the generic builder has none of them. */
+static int check_needs_controller(const fx_scene *sc, fx_err *err)
+{
+    if (sc->ncontrollers > 0) {
+        if (sc->ncontrollers > 1)
+            return fx_errf(err, FX_EINPUT, "controllers.%s: a scene has at most one controller", sc->controllers[1].name);
+        if (sc->npanels)
+            return fx_errf(err, FX_EINPUT, "appendages.%s: the sweeper controller's scene has no appendages", sc->panels[0].name);
+        if (sc->ntethers)
+            return fx_errf(err, FX_EINPUT, "tethers.%s: the sweeper controller's scene has no tethers", sc->tethers[0].name);
+        return FX_OK;
+    }
+    const char *why = "needs a controller that builds it (controllers.NAME.type = \"sweeper\")";
+    if (sc->nmembranes) return fx_errf(err, FX_EINPUT, "membranes.%s: %s", sc->membranes[0].name, why);
+    if (sc->ncompliant) return fx_errf(err, FX_EINPUT, "compliant.%s: %s", sc->compliant[0].name, why);
+    for (int i = 0; i < sc->nbodies; i++)
+        if (!strcmp(sc->bodies[i].shape, "frame"))
+            return fx_errf(err, FX_EINPUT, "bodies.%s.shape = frame: %s", sc->bodies[i].name, why);
+    for (int i = 0; i < sc->nthrusters; i++) {
+        const fx_scene_thruster *t = &sc->thrusters[i];
+        if (t->fuel > 0 || t->dry_mass > 0 || t->size > 0 || isfinite(t->isp) || isfinite(t->thrust_max))
+            return fx_errf(err, FX_EINPUT, "thrusters.%s: a module (fuel, dry_mass, size, isp, thrust_max) %s", t->name, why);
+    }
     return FX_OK;
 }
 
@@ -523,6 +695,13 @@ int fx_scene_validate(const fx_scene *sc, fx_err *err)
         if ((rc = check_tether(sc, &sc->tethers[i], err))) return rc;
     for (int i = 0; i < sc->nthrusters; i++)
         if ((rc = check_thruster(sc, &sc->thrusters[i], err))) return rc;
+    for (int i = 0; i < sc->nmembranes; i++)
+        if ((rc = check_membrane(sc, &sc->membranes[i], err))) return rc;
+    for (int i = 0; i < sc->ncompliant; i++)
+        if ((rc = check_compliant(sc, &sc->compliant[i], err))) return rc;
+    for (int i = 0; i < sc->ncontrollers; i++)
+        if ((rc = check_controller(sc, &sc->controllers[i], err))) return rc;
+    if ((rc = check_needs_controller(sc, err))) return rc;
     if (sc->contact.mu_s < sc->contact.mu_k)
         return fx_errf(err, FX_EINPUT, "contact.mu_s = %g: must be >= contact.mu_k = %g", sc->contact.mu_s, sc->contact.mu_k);
     if (!(sc->outputs.mean_t1 >= sc->outputs.mean_t0))

@@ -30,6 +30,9 @@
 #define FX_SCENE_MAX_PANELS 8     /* FX_MAX_PANELS of flex/flex.h */
 #define FX_SCENE_MAX_TETHERS 16
 #define FX_SCENE_MAX_THRUSTERS 16
+#define FX_SCENE_MAX_MEMBRANES 4
+#define FX_SCENE_MAX_COMPLIANT 4
+#define FX_SCENE_MAX_CONTROLLERS 4
 #define FX_SCENE_MAX_COLS 64      /* FX_SERIES_MAX_COLS */
 #define FX_SCENE_MAX_RESULTS 32
 #define FX_SCENE_MAX_RENDER 16
@@ -39,7 +42,8 @@
 typedef struct fx_scene_body {
     char name[FX_SCENE_NAME];
     double mass;           /* kg */
-    double inertia[3];     /* kg m^2, principal moments about the CoM, body axes */
+    double inertia[3];     /* kg m^2, principal moments about the CoM, body axes;
+                            * 0,0,0: the solid shape's (a frame: from its bars and modules) */
     double inertia_off[3]; /* kg m^2, products Ixy, Ixz, Iyz */
     double com[3];         /* m, centre of mass in the geometric frame */
     char at[FX_SCENE_STR]; /* "" or a body listed earlier: pos is then relative to at_point on it */
@@ -48,8 +52,9 @@ typedef struct fx_scene_body {
     double rot[3];         /* rad, initial attitude as a rotation vector (axis times angle), world */
     double vel[3];         /* m/s, velocity of the CoM, world */
     double omega[3];       /* rad/s, angular velocity, body axes */
-    char shape[FX_SCENE_STR]; /* none|box|sphere|cylinder */
-    double dims[3];        /* m: box sides; sphere radius; cylinder radius, length */
+    char shape[FX_SCENE_STR]; /* none|box|sphere|cylinder|frame */
+    double dims[3];        /* m: box sides; sphere radius; cylinder radius, length;
+                            * frame: side, bar section (a square frame of four bars in x-z) */
     int collide;           /* 1: an ODE geom in the world's space */
 } fx_scene_body;
 
@@ -98,7 +103,62 @@ typedef struct fx_scene_thruster {
     double shaper_vtol;    /* ei: residual vibration tolerated */
     double ramp_time;      /* s, ramp rise time; 0: 2 pi / shaper_freq */
     char profile[FX_SCENE_STR]; /* profile: "t,s t,s ..." */
+    /* a thruster module: a cube of side `size` at `point`, part of its body's
+     * mass (dry_mass + fuel, which drops as |F| / (isp g0)); force limited to
+     * thrust_max. Used by a controller that commands the module (sweeper). */
+    double thrust_max;     /* N, inf: no limit */
+    double isp;            /* s, inf: no fuel use */
+    double fuel, dry_mass; /* kg */
+    double size;           /* m, module cube side; 0: a massless point force */
 } fx_scene_thruster;
+
+/* A pretensioned membrane spanning a frame body (flex/membrane.h,
+ * docs/model.md §5): a square net of nodes x nodes in the frame's x-z plane,
+ * normal +y, or (shape string) its 2-d section along x. */
+typedef struct fx_scene_membrane {
+    char name[FX_SCENE_NAME];
+    char frame[FX_SCENE_STR];     /* the body it spans (shape frame) */
+    char shape[FX_SCENE_STR];     /* square|string */
+    int nodes;
+    double density, tension, et, zeta; /* kg/m^2, N/m, N/m, - */
+    double node_radius;           /* m */
+    int substeps;                 /* 0: from the stiffest frequency */
+    double max_deflection;        /* m */
+} fx_scene_membrane;
+
+/* A compliant contact pair (flex/contact.h, docs/model.md §4): the nodes of
+ * membrane a (spheres with a pad) against body b, Hertz stiffness from the
+ * two materials, Hunt-Crossley-type damping from the restitution e,
+ * regularized Coulomb friction. */
+typedef struct fx_scene_compliant {
+    char name[FX_SCENE_NAME];
+    char a[FX_SCENE_STR], b[FX_SCENE_STR];
+    char damping[FX_SCENE_STR];   /* exact|flores|hunt-crossley|lankarani-nikravesh */
+    double e;                     /* restitution */
+    double e_a, nu_a, e_b, nu_b;  /* Pa, -: Young's modulus and Poisson ratio of a's pads and b's skin */
+    double mu_s, mu_k, v_stick;   /* friction */
+    double v_min;                 /* m/s, floor of the onset speed */
+    double max_depth;             /* m, stated penetration bound (sizes the sub-steps) */
+} fx_scene_compliant;
+
+/* A controller chosen by type with its parameters. type sweeper: the
+ * sweeper's phase machine (approach, capture, burn, departure;
+ * scenarios/sweeper/control.c, docs/sweeper.md), which commands the thruster
+ * modules on `stack` and places `debris` at the start of its approach. */
+typedef struct fx_scene_controller {
+    char name[FX_SCENE_NAME];
+    char type[FX_SCENE_STR];      /* sweeper */
+    char stack[FX_SCENE_STR], debris[FX_SCENE_STR], membrane[FX_SCENE_STR];
+    double perigee_target;        /* m */
+    double debris_offset[3], debris_gap, debris_speed, debris_spin[3];
+    double kd_n, kp_l, kd_l, kp_l_burn, att_omega, att_zeta;
+    double capture_push, capture_settle, capture_v_tol, capture_r_tol, capture_lost, capture_timeout;
+    double approach_timeout;
+    double burn_dv, burn_accel, burn_thrust_fraction, burn_ramp;
+    char burn_shaper[FX_SCENE_STR];
+    double burn_shaper_freq, burn_shaper_zeta, burn_timeout;
+    double departure_clearance, departure_timeout;
+} fx_scene_controller;
 
 /* The world's frame: inertial, or the LVLH frame of a circular reference
  * orbit with relative gravity on every body (scenarios/sweeper/orbit.h,
@@ -139,11 +199,14 @@ typedef struct fx_scene_outputs {
 
 typedef struct fx_scene {
     char title[FX_SCENE_STR];
-    int nbodies, npanels, ntethers, nthrusters;
+    int nbodies, npanels, ntethers, nthrusters, nmembranes, ncompliant, ncontrollers;
     fx_scene_body bodies[FX_SCENE_MAX_BODIES];
     fx_scene_panel panels[FX_SCENE_MAX_PANELS];
     fx_scene_tether tethers[FX_SCENE_MAX_TETHERS];
     fx_scene_thruster thrusters[FX_SCENE_MAX_THRUSTERS];
+    fx_scene_membrane membranes[FX_SCENE_MAX_MEMBRANES];
+    fx_scene_compliant compliant[FX_SCENE_MAX_COMPLIANT];
+    fx_scene_controller controllers[FX_SCENE_MAX_CONTROLLERS];
     fx_scene_frame frame;
     fx_scene_contact contact;
     fx_scene_run run;

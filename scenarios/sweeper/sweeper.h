@@ -100,6 +100,8 @@ typedef struct fx_sweeper {
 } fx_sweeper;
 
 int fx_sw_build(fx_sweeper *s, const fx_config *cfg, fx_err *err);
+/* The cross-checks fx_sw_build makes before it builds anything (FX_EINPUT). */
+int fx_sw_check_config(const fx_config *cfg, fx_err *err);
 void fx_sw_free(fx_sweeper *s);
 
 /* Recomputes the stack's mass properties from its parts and fuel. */

@@ -391,6 +391,15 @@ static int add_plane_joints(fx_sweeper *s)
     return FX_OK;
 }
 
+int fx_sw_check_config(const fx_config *cfg, fx_err *err)
+{
+    static fx_sweeper s; /* check_debris fills the debris fields only */
+    memset(&s, 0, sizeof s);
+    s.cfg = cfg;
+    int rc = check_keys(cfg, err);
+    return rc ? rc : check_debris(&s, err);
+}
+
 int fx_sw_build(fx_sweeper *s, const fx_config *cfg, fx_err *err)
 {
     memset(s, 0, sizeof *s);

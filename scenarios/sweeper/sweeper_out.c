@@ -16,14 +16,18 @@ static const char *const tail_cols[] = {"dv", "perigee_km", "sweeper_x", "sweepe
 
 int fx_sw_out_open(fx_sw_out *o, const fx_sweeper *s, const char *dir, fx_err *err)
 {
+    char path[1200];
+    int rc = fx_config_write(s->cfg, fx_path(path, sizeof path, dir, "run.cfg"), FX_SW_RUN_CFG_HEADER, err);
+    return rc ? rc : fx_sw_out_open_series(o, s, dir, err);
+}
+
+int fx_sw_out_open_series(fx_sw_out *o, const fx_sweeper *s, const char *dir, fx_err *err)
+{
     memset(o, 0, sizeof *o);
     o->s = s;
     o->dir = dir;
     char path[1200];
-    int rc = fx_config_write(s->cfg, fx_path(path, sizeof path, dir, "run.cfg"),
-                             "# flexode-sweeper: the complete effective configuration.\n"
-                             "# Rerun with: flexode-sweeper --config run.cfg\n", err);
-    if (rc) return rc;
+    int rc;
     const char *names[FX_SERIES_MAX_COLS];
     int n = 0;
     for (int i = 0; i < NHEAD; i++) names[n++] = head_cols[i];

@@ -17,7 +17,13 @@ typedef struct fx_sw_out {
     char names[2 * FX_SW_MAX_MODULES][24]; /* thrustI, fuelI */
 } fx_sw_out;
 
+#define FX_SW_RUN_CFG_HEADER                                        \
+    "# flexode-sweeper: the complete effective configuration.\n" \
+    "# Rerun with: flexode-sweeper --config run.cfg\n"
+/* run.cfg (the flat keys), then the series below. */
 int fx_sw_out_open(fx_sw_out *o, const fx_sweeper *s, const char *dir, fx_err *err);
+/* timeseries.csv and events.csv only (run.cfg is the caller's). */
+int fx_sw_out_open_series(fx_sw_out *o, const fx_sweeper *s, const char *dir, fx_err *err);
 int fx_sw_out_sample(fx_sw_out *o, fx_run *r);
 /* The CSVs closed and the plots drawn, then summary.json with the results and
  * the status: the run's, or the first output that failed (as fx_tow_out_close). */

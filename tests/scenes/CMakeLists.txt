@@ -6,10 +6,15 @@ add_test(NAME scene_identity COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/identity.s
          $<TARGET_FILE:flexode-run> $<TARGET_FILE:flexode-tow> ${FX_SCENES} 20)
 set_tests_properties(scene_identity PROPERTIES LABELS cli TIMEOUT 600)
 
+add_test(NAME scene_sweeper_identity COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweeper_identity.sh
+         $<TARGET_FILE:flexode-run> $<TARGET_FILE:flexode-sweeper> ${FX_SCENES} 40)
+set_tests_properties(scene_sweeper_identity PROPERTIES LABELS cli TIMEOUT 600)
+
 add_test(NAME scene_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/errors.sh $<TARGET_FILE:flexode-run>)
 set_tests_properties(scene_errors PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME scene_roundtrip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/roundtrip.sh $<TARGET_FILE:flexode-run>
-         ${FX_SCENES}/tow_case2.cfg)
+         ${FX_SCENES}/tow_case2.cfg tethers.main.ct=1558.123456789012 "ct = 1558.1234567890119;"
+         ${FX_SCENES}/sweeper.cfg controllers.control.debris_speed=0.1234567891234567 "debris_speed = 0.1234567891234567;")
 set_tests_properties(scene_roundtrip PROPERTIES LABELS cli TIMEOUT 300)
 
 fx_test(test_scene_momentum SOURCES test_scene_momentum.c LABEL physics
