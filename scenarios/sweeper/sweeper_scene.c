@@ -344,7 +344,7 @@ static int check_structure(const fx_scene *sc, const fx_scene_controller *c, sw_
         double dd[3];
         fx_v3_sub(dd, t->point, want);
         if (fx_v3_norm(dd) > 1e-9 * (1 + L))
-            return fx_errf(err, FX_EINPUT, "thrusters.%s.point = %g,%g,%g: module %d sits at the frame corner %.17g,%.17g,%.17g", t->name,
+            return fx_errf(err, FX_EINPUT, "thrusters.%s.point = %g,%g,%g: module %d sits at the frame corner %g,%g,%g", t->name,
                            t->point[0], t->point[1], t->point[2], i + 1, want[0], want[1], want[2]);
         if (!zero3(t->force))
             return fx_errf(err, FX_EINPUT, "thrusters.%s.force = %g,%g,%g: must be 0,0,0 (the controller commands it)", t->name,

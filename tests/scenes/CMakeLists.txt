@@ -10,7 +10,7 @@ add_test(NAME scene_sweeper_identity COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sw
          $<TARGET_FILE:flexode-run> $<TARGET_FILE:flexode-sweeper> ${FX_SCENES} 40)
 set_tests_properties(scene_sweeper_identity PROPERTIES LABELS cli TIMEOUT 600)
 
-add_test(NAME scene_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/errors.sh $<TARGET_FILE:flexode-run>)
+add_test(NAME scene_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/errors.sh $<TARGET_FILE:flexode-run> ${FX_SCENES}/sweeper.cfg)
 set_tests_properties(scene_errors PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME scene_roundtrip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/roundtrip.sh $<TARGET_FILE:flexode-run>
          ${FX_SCENES}/tow_case2.cfg tethers.main.ct=1558.123456789012 "ct = 1558.1234567890119;"

@@ -3,9 +3,12 @@
 # --set exits 2 with exactly one stderr line naming the element, the key, the
 # value and the reason, and writes nothing (no --out directory). The valid
 # scene they are all made from runs (exit 0): the negative control.
-# Usage: errors.sh FLEXODE-RUN
+# The sweeper's kinds (membranes, compliant pairs, thruster modules, the
+# controller) are broken in the shipped sweeper scene by --set; its unbroken
+# run is their negative control.
+# Usage: errors.sh FLEXODE-RUN [SWEEPER.CFG]
 set -u
-RUN="$1"
+RUN="$1"; SWCFG="${2:-}"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 pass=0; fail=0; n=0
@@ -80,5 +83,39 @@ expect2 'syntax error'                                             'EXTRA=run2 =
 [ $rc -eq 2 ] && [ "$(wc -l < "$T/err")" -eq 1 ] && grep -qF "missing.cfg: cannot read the scene file" "$T/err" && [ ! -e "$T/outm" ] \
   && { pass=$((pass+1)); echo "ok   $(cat "$T/err")"; } || { fail=$((fail+1)); echo "FAIL missing file: rc $rc $(cat "$T/err")"; }
 expect2 'a scene file'                                             -- --config "$T/good.cfg"
+# a membrane, a compliant pair or a thruster module without the controller that builds them
+expect2 'membranes.net: needs a controller that builds it'      'EXTRA=membranes = { net = { frame = "f"; }; };' 'XBODY=f = { mass = 10.0; shape = "frame"; dims = [2.0, 0.1, 0.0]; };'
+expect2 'thrusters.push: a module (fuel, dry_mass, size, isp, thrust_max) needs a controller' 'THRUST=body = "tug"; fuel = 5.0;'
+# expect_sw WANT ARGS...: flexode-run SWEEPER.CFG ARGS must fail as expect2 says
+expect_sw() {
+  local want="$1"; shift
+  n=$((n + 1))
+  local out="$T/out$n"
+  "$RUN" "$SWCFG" --quiet --duration 0.5 --out "$out" "$@" > /dev/null 2> "$T/err"
+  local rc=$? lines
+  lines=$(wc -l < "$T/err")
+  if [ $rc -eq 2 ] && [ "$lines" -eq 1 ] && grep -qF -- "$want" "$T/err" && [ ! -e "$out" ]; then
+    pass=$((pass + 1)); echo "ok   $(cat "$T/err")"
+  else
+    fail=$((fail + 1)); echo "FAIL want '$want': rc $rc, $lines lines: $(cat "$T/err"); out written: $([ -e "$out" ] && echo yes || echo no)"
+  fi
+}
+if [ -n "$SWCFG" ]; then
+  "$RUN" "$SWCFG" --quiet --duration 0.5 --out "$T/swgood" && [ -s "$T/swgood/summary.json" ] \
+    && { pass=$((pass+1)); echo "ok   the unbroken sweeper scene runs"; } || { fail=$((fail+1)); echo "FAIL the unbroken sweeper scene does not run"; }
+  expect_sw 'membranes.membrane.nodes = 2: must be between 3 and 401'          --set membranes.membrane.nodes=2
+  expect_sw 'membranes.membrane.et = 50: must exceed tension = 100 (N/m)'      --set membranes.membrane.et=50
+  expect_sw 'compliant.pads.a = "debris": no such membrane'                    --set compliant.pads.a=debris
+  expect_sw 'compliant.pads.e = 1.5: must be between 0 and 1'                  --set compliant.pads.e=1.5
+  expect_sw 'controllers.control.type = pid: must be one of sweeper'           --set controllers.control.type=pid
+  expect_sw 'controllers.control.debris = "sweeper": must differ from stack'   --set controllers.control.debris=sweeper
+  expect_sw 'thrusters.module2.fuel = 40: the sweeper'"'"'s modules are alike (thrusters.module1.fuel = 50)' --set thrusters.module2.fuel=40
+  expect_sw 'thrusters.module1.point = 0,0,0: module 1 sits at the frame corner -5,0.6,-5' --set thrusters.module1.point=0,0,0
+  expect_sw 'thrusters.module3.isp = -1: must be > 0 (s)'                      --set thrusters.module3.isp=-1
+  expect_sw 'bodies.debris.pos = 1,0,0: must be 0,0,0 in a sweeper scene'      --set bodies.debris.pos=1,0,0
+  expect_sw 'bodies.debris.shape = sphere: must be one of cylinder|box'        --set bodies.debris.shape=sphere
+  expect_sw 'bodies.sweeper.inertia = 0,1,1: all three > 0, or 0,0,0'         --set bodies.sweeper.inertia=0,1,1
+  expect_sw 'frame.kind = inertial: the sweeper controller works in the LVLH frame' --set frame.kind=inertial
+fi
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
