@@ -11,6 +11,8 @@ add_test(NAME test_sw_2d COMMAND test_sw_conservation 2d)
 set_tests_properties(test_sw_2d PROPERTIES LABELS physics TIMEOUT 300)
 add_test(NAME test_sw_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:flexode-sweeper>)
 set_tests_properties(test_sw_cli PROPERTIES LABELS cli TIMEOUT 120)
+fx_test(test_sw_scene SOURCES test_sweeper_scene.c LABEL unit)
+target_link_libraries(test_sw_scene PRIVATE fx_sweeper)
 fx_test(test_sw_mission SOURCES test_mission.c LABEL unit)
 target_link_libraries(test_sw_mission PRIVATE fx_mission fx_sweeper)
 
