@@ -635,6 +635,9 @@ static int check_needs_controller(const fx_scene *sc, fx_err *err)
             return fx_errf(err, FX_EINPUT, "appendages.%s: the sweeper controller's scene has no appendages", sc->panels[0].name);
         if (sc->ntethers)
             return fx_errf(err, FX_EINPUT, "tethers.%s: the sweeper controller's scene has no tethers", sc->tethers[0].name);
+        if (sc->outputs.ncolumns || sc->outputs.nresults)
+            return fx_errf(err, FX_EINPUT, "outputs.%s: the sweeper controller writes flexode-sweeper's columns and results "
+                           "(leave it empty)", sc->outputs.ncolumns ? "columns" : "results");
         return FX_OK;
     }
     const char *why = "needs a controller that builds it (controllers.NAME.type = \"sweeper\")";

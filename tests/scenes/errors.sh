@@ -115,6 +115,7 @@ if [ -n "$SWCFG" ]; then
   expect_sw 'bodies.debris.pos = 1,0,0: must be 0,0,0 in a sweeper scene'      --set bodies.debris.pos=1,0,0
   expect_sw 'bodies.debris.shape = sphere: must be one of cylinder|box'        --set bodies.debris.shape=sphere
   expect_sw 'bodies.sweeper.inertia = 0,1,1: all three > 0, or 0,0,0'         --set bodies.sweeper.inertia=0,1,1
+  expect_sw 'outputs.columns: the sweeper controller writes flexode-sweeper'"'"'s columns' --set 'outputs.columns=t;debris.x'
   expect_sw 'frame.kind = inertial: the sweeper controller works in the LVLH frame' --set frame.kind=inertial
 fi
 echo "$pass passed, $fail failed"
