@@ -28,5 +28,6 @@ add_test(NAME scene_docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.sh $
 set_tests_properties(scene_docs PROPERTIES LABELS unit TIMEOUT 60)
 
 fx_test(test_key_missing SOURCES test_key_missing.c LABEL unit)
+fx_test(test_scene_solid SOURCES test_scene_solid.c LABEL unit)
 
 fx_scale_timeouts()

@@ -85,6 +85,7 @@ expect2 'syntax error'                                             'EXTRA=run2 =
 expect2 'a scene file'                                             -- --config "$T/good.cfg"
 # a membrane, a compliant pair or a thruster module without the controller that builds them
 expect2 'membranes.net: needs a controller that builds it'      'EXTRA=membranes = { net = { frame = "f"; }; };' 'XBODY=f = { mass = 10.0; shape = "frame"; dims = [2.0, 0.1, 0.0]; };'
+expect2 'bodies.x.inertia = 0,0,0: a zero moment (the solid shape'"'"'s inertia) needs a shape' 'XBODY=x = { mass = 1.0; inertia = [0.0, 0.0, 0.0]; };'
 expect2 'thrusters.push: a module (fuel, dry_mass, size, isp, thrust_max) needs a controller' 'THRUST=body = "tug"; fuel = 5.0;'
 # expect_sw WANT ARGS...: flexode-run SWEEPER.CFG ARGS must fail as expect2 says
 expect_sw() {
@@ -114,7 +115,7 @@ if [ -n "$SWCFG" ]; then
   expect_sw 'thrusters.module3.isp = -1: must be > 0 (s)'                      --set thrusters.module3.isp=-1
   expect_sw 'bodies.debris.pos = 1,0,0: must be 0,0,0 in a sweeper scene'      --set bodies.debris.pos=1,0,0
   expect_sw 'bodies.debris.shape = sphere: must be one of cylinder|box'        --set bodies.debris.shape=sphere
-  expect_sw 'bodies.sweeper.inertia = 0,1,1: all three > 0, or 0,0,0'         --set bodies.sweeper.inertia=0,1,1
+  expect_sw 'bodies.sweeper.inertia = 0,1,1: must be 0,0,0 (the stack'"'"'s inertia comes from its bars and modules)' --set bodies.sweeper.inertia=0,1,1
   expect_sw 'outputs.columns: the sweeper controller writes flexode-sweeper'"'"'s columns' --set 'outputs.columns=t;debris.x'
   expect_sw 'frame.kind = inertial: the sweeper controller works in the LVLH frame' --set frame.kind=inertial
 fi
