@@ -109,8 +109,11 @@ static int load_section(fx_scene *sc, const config_setting_t *g, const char *fil
     const char *sec = config_setting_name(g);
     const fx_scene_kind *k = fx_scene_kind_find(sec);
     if (!k && strcmp(sec, "render")) {
-        fx_errf(err, FX_EINPUT, "%s: unknown section (bodies, appendages, tethers, thrusters, frame, contact, run, "
-                "outputs, render, scene)%s", sec, strcmp(sec, "case") ? "" : "; a flexode-tow run.cfg? rerun it with flexode-tow --config");
+        fx_errf(err, FX_EINPUT, "%s: unknown section (bodies, appendages, tethers, thrusters, membranes, compliant, "
+                "controllers, frame, contact, run, outputs, render, scene)%s", sec,
+                !strcmp(sec, "case")    ? "; a flexode-tow run.cfg? rerun it with flexode-tow --config"
+                : !strcmp(sec, "model") ? "; a flexode-sweeper run.cfg? rerun it with flexode-sweeper --config"
+                                        : "");
         return file_err(err, file, g, FX_EINPUT);
     }
     if (!config_setting_is_group(g)) {

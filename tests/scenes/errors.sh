@@ -57,6 +57,7 @@ expect2 'bodies.tug.mass = 0: must be > 0 (kg)'                    'TUG=mass = 0
 expect2 'tethers.main.a = "nobody": no such body'                 'TETHER=model = "spring"; a = "nobody"; b = "tug";'
 expect2 'tethers.main.stiffness: unknown key of a tether'          'TETHER=a = "debris"; b = "tug"; stiffness = 5.0;'
 expect2 'ropes: unknown section'                                   'EXTRA=ropes = { r = { l0 = 1.0; }; };'
+expect2 'a flexode-sweeper run.cfg? rerun it with flexode-sweeper --config' 'EXTRA=model = "3d";'
 expect2 'tethers.main.model = rope: must be one of spring|lumped|modal' 'TETHER=model = "rope"; a = "debris"; b = "tug";'
 expect2 'bodies.tug.inertia = 1,2: expected three numbers'        'TUG=inertia = [1.0, 2.0];'
 expect2 'appendages.p.span = 0,2,0: must be a unit vector'         'PANEL=host = "debris"; span = [0.0, 2.0, 0.0];'
