@@ -174,28 +174,67 @@ int fx_config_assign(fx_config *c, const char *a, const char *origin, fx_err *er
     return fx_config_set(c, key, eq + 1, origin, err);
 }
 
-/* A libconfig leaf as --set text. */
-static int leaf_text(const config_setting_t *s, char *buf, size_t n)
+/* A number setting as --set text (the same digits for every reader, so a
+ * run.cfg reproduces the values): %d, %lld, %.17g. */
+static int num_text(const config_setting_t *s, char *buf, size_t n)
 {
     switch (config_setting_type(s)) {
-    case CONFIG_TYPE_BOOL: return -1; /* no key is a boolean: true is not 1 */
     case CONFIG_TYPE_INT: snprintf(buf, n, "%d", config_setting_get_int(s)); return 0;
     case CONFIG_TYPE_INT64: snprintf(buf, n, "%lld", config_setting_get_int64(s)); return 0;
     case CONFIG_TYPE_FLOAT: snprintf(buf, n, "%.17g", config_setting_get_float(s)); return 0;
-    case CONFIG_TYPE_STRING: snprintf(buf, n, "%s", config_setting_get_string(s)); return 0;
-    case CONFIG_TYPE_ARRAY:
-    case CONFIG_TYPE_LIST: {
+    default: return -1;
+    }
+}
+
+static const char *kind_name(int t)
+{
+    return t == CONFIG_TYPE_BOOL ? "a boolean" : t == CONFIG_TYPE_STRING ? "a string"
+         : t == CONFIG_TYPE_GROUP ? "a group" : t == CONFIG_TYPE_ARRAY || t == CONFIG_TYPE_LIST ? "a list" : "a number";
+}
+
+int fx_config_leaf_text(const struct config_setting_t *s, const fx_param_def *d, const char *key, char *buf,
+                        size_t n, fx_err *err)
+{
+    int t = config_setting_type(s);
+    const char *want = !d ? "a number, a string or a list of numbers"
+                     : d->type == FX_T_STRING ? "a string" : d->type == FX_T_VEC3 ? "a list of three numbers"
+                     : d->type == FX_T_INT ? "an integer" : "a number";
+    int is_num = t == CONFIG_TYPE_INT || t == CONFIG_TYPE_INT64 || t == CONFIG_TYPE_FLOAT;
+    int is_list = t == CONFIG_TYPE_ARRAY || t == CONFIG_TYPE_LIST;
+    /* a string where a number belongs: only "inf" (how run.cfg writes it) */
+    int ok = !d ? is_num || is_list || t == CONFIG_TYPE_STRING
+           : d->type == FX_T_STRING ? t == CONFIG_TYPE_STRING
+           : d->type == FX_T_VEC3   ? is_list
+           : is_num || (t == CONFIG_TYPE_STRING && (d->flags & FX_P_INF) && !strcmp(config_setting_get_string(s), "inf"));
+    if (ok && is_list) {
         size_t off = 0;
         buf[0] = 0;
         for (int k = 0; k < config_setting_length(s); k++) {
+            const config_setting_t *e = config_setting_get_elem(s, (unsigned)k);
             char one[40];
-            if (leaf_text(config_setting_get_elem(s, (unsigned)k), one, sizeof one)) return -1;
+            if (num_text(e, one, sizeof one))
+                return fx_errf(err, FX_EINPUT, "%s[%d]: %s in a list where numbers belong", key, k,
+                               kind_name(config_setting_type(e)));
             off += (size_t)snprintf(buf + off, off < n ? n - off : 0, "%s%s", k ? "," : "", one);
         }
-        return off < n ? 0 : -1;
+        if (off >= n) return fx_errf(err, FX_EINPUT, "%s = [...]: too long (%zu characters)", key, off);
+        return FX_OK;
     }
-    default: return -1;
+    if (ok && is_num) return num_text(s, buf, n) ? FX_EINPUT : FX_OK;
+    if (ok) {
+        const char *v = config_setting_get_string(s);
+        size_t len = strlen(v);
+        if (len >= n) return fx_errf(err, FX_EINPUT, "%s = \"%s\": too long (%zu characters)", key, v, len);
+        memcpy(buf, v, len + 1);
+        return FX_OK;
     }
+    char num[64] = "a number";
+    if (is_num) num_text(s, num, sizeof num);
+    const char *got = t == CONFIG_TYPE_BOOL ? (config_setting_get_bool(s) ? "true" : "false")
+                    : t == CONFIG_TYPE_STRING ? config_setting_get_string(s)
+                    : t == CONFIG_TYPE_GROUP ? "{...}" : is_list ? "[...]" : num;
+    const char *q = t == CONFIG_TYPE_STRING ? "\"" : "";
+    return fx_errf(err, FX_EINPUT, "%s = %s%s%s: %s where %s belongs", key, q, got, q, kind_name(t), want);
 }
 
 static int load_group(fx_config *c, const config_setting_t *g, const char *prefix,
@@ -214,29 +253,16 @@ static int load_group(fx_config *c, const config_setting_t *g, const char *prefi
         if (only && strcmp(key, only) != 0) continue;
         char text[256];
         const fx_param_def *d = fx_config_def(c, key);
-        int line = config_setting_source_line(s), t = config_setting_type(s);
+        int line = config_setting_source_line(s);
         if (!d) return fx_errf(err, FX_EINPUT, "%s (line %d): %s: unknown key (see --help-keys)", path, line, key);
-        const char *want = d->type == FX_T_STRING ? "a string" : d->type == FX_T_VEC3 ? "a list of three numbers"
-                         : d->type == FX_T_INT ? "an integer" : "a number";
-        /* a string where a number belongs: only "inf" (how run.cfg writes it) */
-        int ok = d->type == FX_T_STRING ? t == CONFIG_TYPE_STRING
-               : d->type == FX_T_VEC3   ? t == CONFIG_TYPE_ARRAY || t == CONFIG_TYPE_LIST
-               : t == CONFIG_TYPE_INT || t == CONFIG_TYPE_INT64 || t == CONFIG_TYPE_FLOAT ||
-                     (t == CONFIG_TYPE_STRING && (d->flags & FX_P_INF) && !strcmp(config_setting_get_string(s), "inf"));
-        if (!ok || leaf_text(s, text, sizeof text)) {
-            char num[64] = "a number";
-            if (t == CONFIG_TYPE_INT || t == CONFIG_TYPE_INT64 || t == CONFIG_TYPE_FLOAT) leaf_text(s, num, sizeof num);
-            const char *got = t == CONFIG_TYPE_BOOL ? (config_setting_get_bool(s) ? "true" : "false")
-                            : t == CONFIG_TYPE_STRING ? config_setting_get_string(s)
-                            : t == CONFIG_TYPE_GROUP ? "{...}" : t == CONFIG_TYPE_ARRAY || t == CONFIG_TYPE_LIST ? "[...]"
-                            : num;
-            const char *kind = t == CONFIG_TYPE_BOOL ? "a boolean" : t == CONFIG_TYPE_STRING ? "a string"
-                             : t == CONFIG_TYPE_ARRAY || t == CONFIG_TYPE_LIST ? "a list" : "a number";
-            return fx_errf(err, FX_EINPUT, "%s (line %d): %s = %s%s%s: %s where %s belongs", path, line, key,
-                           t == CONFIG_TYPE_STRING ? "\"" : "", got, t == CONFIG_TYPE_STRING ? "\"" : "", kind, want);
+        int rc = fx_config_leaf_text(s, d, key, text, sizeof text, err);
+        if (rc) {
+            char inner[sizeof err->msg];
+            snprintf(inner, sizeof inner, "%s", err->msg);
+            return fx_errf(err, rc, "%s (line %d): %s", path, line, inner);
         }
         if (!only && strcmp(key, "case") == 0) continue; /* applied first by the caller */
-        int rc = fx_config_set(c, key, text, "config", err);
+        rc = fx_config_set(c, key, text, "config", err);
         if (rc) {
             char inner[sizeof err->msg];
             snprintf(inner, sizeof inner, "%s", err->msg);

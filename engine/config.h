@@ -71,6 +71,18 @@ int fx_param_parse(const fx_param_def *d, const char *text, fx_value *out, fx_er
 /* One value in libconfig syntax, doubles with 17 significant digits. */
 void fx_param_format(const fx_param_def *d, const fx_value *v, char *buf, size_t n);
 
+/* One libconfig setting (a scalar or a list of numbers) as --set text, for
+ * every reader of libconfig files (config files, scenes, campaigns), so they
+ * all take the same types and write the same digits. d is the key's row, or
+ * NULL when the reader does not know the key's type (it is checked later):
+ * then a number, a string or a list of numbers. A boolean, a group, a string
+ * where a number belongs ("inf" aside, for FX_P_INF keys), a number where a
+ * string belongs, or text longer than n: FX_EINPUT with one line
+ * "key = value: a boolean where a number belongs" (the caller adds where). */
+struct config_setting_t;
+int fx_config_leaf_text(const struct config_setting_t *s, const fx_param_def *d, const char *key, char *buf,
+                        size_t n, fx_err *err);
+
 /* Prints the key table (for --help-keys) to a FILE*. */
 void fx_config_print_keys(const fx_config *c, void *file);
 

@@ -15,33 +15,6 @@
 #include <stdio.h>
 #include <string.h>
 
-/* A scalar libconfig setting as --set text. */
-static int leaf_text(const config_setting_t *s, char *buf, size_t n)
-{
-    switch (config_setting_type(s)) {
-    case CONFIG_TYPE_INT: snprintf(buf, n, "%d", config_setting_get_int(s)); return 0;
-    case CONFIG_TYPE_INT64: snprintf(buf, n, "%lld", config_setting_get_int64(s)); return 0;
-    case CONFIG_TYPE_FLOAT: snprintf(buf, n, "%.17g", config_setting_get_float(s)); return 0;
-    case CONFIG_TYPE_BOOL: snprintf(buf, n, "%d", config_setting_get_bool(s)); return 0;
-    case CONFIG_TYPE_STRING: snprintf(buf, n, "%s", config_setting_get_string(s)); return 0;
-    default: return -1;
-    }
-}
-
-/* A vector [x, y, z] as "x,y,z"; other arrays fail. */
-static int vec_text(const config_setting_t *s, char *buf, size_t n)
-{
-    size_t off = 0;
-    buf[0] = 0;
-    for (int k = 0; k < config_setting_length(s); k++) {
-        char one[48];
-        const config_setting_t *e = config_setting_get_elem(s, (unsigned)k);
-        if (config_setting_is_aggregate(e) || leaf_text(e, one, sizeof one)) return -1;
-        off += (size_t)snprintf(buf + off, off < n ? n - off : 0, "%s%s", k ? "," : "", one);
-    }
-    return off < n ? 0 : -1;
-}
-
 static int file_err(fx_err *err, const char *file, const config_setting_t *s, int rc)
 {
     char inner[sizeof err->msg];
@@ -78,15 +51,12 @@ static int load_key(fx_scene *sc, const fx_scene_kind *k, void *elem, const char
     if (k && !key) return fx_errf(err, FX_EINPUT, "%s: unknown key of a %s (see --help-keys)", path, k->what);
     if (key && key->kind == FX_SK_LIST) return load_list(key, elem, path, s, err);
     char text[256];
-    int bad = config_setting_is_group(s) ? -1
-              : config_setting_is_aggregate(s) ? vec_text(s, text, sizeof text)
-                                               : leaf_text(s, text, sizeof text);
-    if (bad) return fx_errf(err, FX_EINPUT, "%s: unsupported value (a number, a string or [x, y, z])", path);
-    fx_param_def want = key ? key->d : (fx_param_def){0};
-    if (key && (want.type == FX_T_STRING) != (config_setting_type(s) == CONFIG_TYPE_STRING) &&
-        !(want.type == FX_T_DOUBLE && !strcmp(text, "inf")))
-        return fx_errf(err, FX_EINPUT, "%s = %s: must be %s", path, text,
-                       want.type == FX_T_STRING ? "a string in quotes" : "a number (or a list of numbers)");
+    /* render.* keys: their rows in fx_scene_render_defs (the path is the key) */
+    const fx_param_def *d = key ? &key->d : NULL;
+    for (int i = 0; !k && fx_scene_render_defs[i].key; i++)
+        if (!strcmp(fx_scene_render_defs[i].key, path)) d = &fx_scene_render_defs[i];
+    int rc = fx_config_leaf_text(s, d, path, text, sizeof text, err);
+    if (rc) return rc;
     if (key) return fx_scene_key_set(key, elem, path, text, err);
     return fx_scene_set(sc, path, text, "config", err); /* render.* */
 }

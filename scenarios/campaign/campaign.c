@@ -57,30 +57,6 @@ static const char *const owned[][2] = {
 
 /* ---- the file ---- */
 
-static int leaf_text(const config_setting_t *s, char *buf, size_t n)
-{
-    switch (config_setting_type(s)) {
-    case CONFIG_TYPE_INT: snprintf(buf, n, "%d", config_setting_get_int(s)); return 0;
-    case CONFIG_TYPE_INT64: snprintf(buf, n, "%lld", config_setting_get_int64(s)); return 0;
-    case CONFIG_TYPE_FLOAT: snprintf(buf, n, "%.17g", config_setting_get_float(s)); return 0;
-    case CONFIG_TYPE_BOOL: snprintf(buf, n, "%d", config_setting_get_bool(s)); return 0;
-    case CONFIG_TYPE_STRING: snprintf(buf, n, "%s", config_setting_get_string(s)); return 0;
-    case CONFIG_TYPE_ARRAY:
-    case CONFIG_TYPE_LIST: {
-        size_t off = 0;
-        buf[0] = 0;
-        for (int k = 0; k < config_setting_length(s); k++) {
-            char one[40];
-            const config_setting_t *e = config_setting_get_elem(s, (unsigned)k);
-            if (config_setting_is_aggregate(e) || leaf_text(e, one, sizeof one)) return -1;
-            off += (size_t)snprintf(buf + off, off < n ? n - off : 0, "%s%s", k ? "," : "", one);
-        }
-        return off < n ? 0 : -1;
-    }
-    default: return -1;
-    }
-}
-
 static int push_set(fx_camp_input *in, const char *key, const char *val, fx_err *err)
 {
     if (in->nsweeper_sets >= FX_CAMP_MAX_SETS) return fx_errf(err, FX_EINPUT, "sweeper: more than %d keys", FX_CAMP_MAX_SETS);
@@ -106,8 +82,15 @@ static int walk(fx_camp_input *in, fx_config *cfg, const config_setting_t *g, co
             if ((rc = walk(in, cfg, s, key, where, path, err))) return rc;
             continue;
         }
-        if (leaf_text(s, text, sizeof text))
-            return fx_errf(err, FX_EINPUT, "%s (line %d): %s%s: unsupported value", path, line, where, key);
+        /* the campaign's and the targets' keys by their rows; the sweeper's
+         * are typed when flexode-sweeper's table reads them (NULL row here) */
+        char shown[260];
+        snprintf(shown, sizeof shown, "%s%s", where, key);
+        if ((rc = fx_config_leaf_text(s, cfg ? fx_config_def(cfg, key) : NULL, shown, text, sizeof text, err))) {
+            char inner[sizeof err->msg];
+            snprintf(inner, sizeof inner, "%s", err->msg);
+            return fx_errf(err, rc, "%s (line %d): %s", path, line, inner);
+        }
         rc = cfg ? fx_config_set(cfg, key, text, "config", err) : push_set(in, key, text, err);
         if (rc) {
             char inner[sizeof err->msg];
@@ -178,8 +161,8 @@ static int read_file(fx_camp_input *in, const char *path, fx_err *err)
             rc = walk(in, &in->cfg, s, name, "", path, err);
         } else {
             char text[256];
-            if (leaf_text(s, text, sizeof text)) rc = fx_errf(err, FX_EINPUT, "%s: %s: unsupported value", path, name);
-            else if ((rc = fx_config_set(&in->cfg, name, text, "config", err))) {
+            if ((rc = fx_config_leaf_text(s, fx_config_def(&in->cfg, name), name, text, sizeof text, err)) ||
+                (rc = fx_config_set(&in->cfg, name, text, "config", err))) {
                 char inner[sizeof err->msg];
                 snprintf(inner, sizeof inner, "%s", err->msg);
                 rc = fx_errf(err, rc, "%s (line %d): %s", path, config_setting_source_line(s), inner);

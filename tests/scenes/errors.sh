@@ -61,7 +61,9 @@ expect2 'appendages.p.host = "ghost": no such body'               'PANEL=host = 
 expect2 'thrusters.push.t_off = 5: must be after t_on = 10'       'THRUST=body = "tug"; t_on = 10.0; t_off = 5.0;'
 expect2 'tethers.main.segments = 0: must be between 1 and 2000'   'TETHER=a = "debris"; b = "tug"; segments = 0;'
 expect2 'tethers.tug: the name is already taken'                  'XTETHER=tug = { a = "debris"; b = "tug"; };'
-expect2 'tethers.main.ct = stiff: must be a number'               'TETHER=a = "debris"; b = "tug"; ct = "stiff";'
+expect2 'tethers.main.ct = "stiff": a string where a number belongs'  'TETHER=a = "debris"; b = "tug"; ct = "stiff";'
+expect2 'bodies.tug.collide = true: a boolean where an integer belongs'  'TUG=mass = 500.0; collide = true;'
+expect2 'tethers.main.model = 5: a number where a string belongs'  'TETHER=a = "debris"; b = "tug"; model = 5;'
 expect2 'bodies.tug.mass = nan: not a number'                      -- --set bodies.tug.mass=nan
 expect2 'outputs.columns: main.tensionx: a tether has no channel tensionx' 'EXTRA=outputs = { columns = ["t", "main.tensionx"]; };'
 expect2 'outputs.results: x=main.foo: main has no result foo'     'EXTRA=outputs = { results = ["x=main.foo"]; };'
