@@ -39,7 +39,7 @@ test-asan: deps
 
 # libFuzzer harnesses (tests/fuzz) under ASan + UBSan, FUZZ_SECONDS each (needs clang).
 FUZZ_SECONDS ?= 25
-FUZZ_TARGETS = fuzz_config fuzz_spec fuzz_expr fuzz_png
+FUZZ_TARGETS = fuzz_config fuzz_spec fuzz_expr fuzz_png fuzz_scene
 test-fuzz: deps
 	@CC=clang cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFX_FUZZ=ON -DFX_FUZZ_SECONDS=$(FUZZ_SECONDS) > build-fuzz.cmake.log 2>&1 || { cat build-fuzz.cmake.log; exit 1; }
 	@cmake --build build-fuzz -j$(JOBS) --target $(FUZZ_TARGETS)

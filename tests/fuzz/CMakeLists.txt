@@ -23,8 +23,12 @@ set(fuzz_config_FLAGS -detect_leaks=0)
 set(fuzz_spec_FLAGS -detect_leaks=0)
 set(fuzz_png_LIBS fx_png)
 set(fuzz_png_SEEDS ${FUZZ_DIR}/seeds/png)
+# the scene reader: the shipped scenes, and --set lines (tests/fuzz/seeds/scene)
+set(fuzz_scene_LIBS fx_engine)
+set(fuzz_scene_SEEDS ${SRC}/scenarios/scenes ${FUZZ_DIR}/seeds/scene)
+set(fuzz_scene_FLAGS -detect_leaks=0)
 
-foreach(h fuzz_config fuzz_spec fuzz_expr fuzz_png)
+foreach(h fuzz_config fuzz_spec fuzz_expr fuzz_png fuzz_scene)
   add_executable(${h}_replay ${h}.c replay_main.c)
   target_link_libraries(${h}_replay PRIVATE ${${h}_LIBS})
   target_include_directories(${h}_replay PRIVATE ${FUZZ_DIR})
@@ -37,8 +41,12 @@ foreach(h fuzz_config fuzz_spec fuzz_expr fuzz_png)
     target_include_directories(${h} PRIVATE ${FUZZ_DIR})
     target_link_options(${h} PRIVATE -fsanitize=fuzzer)
     set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/${h})
+    set(copy_seeds "")
+    foreach(sd ${${h}_SEEDS})
+      string(APPEND copy_seeds "cp -r '${sd}/.' '${corpus}/' && ")
+    endforeach()
     add_test(NAME ${h}_run COMMAND sh -c
-      "mkdir -p '${corpus}' && cp -r ${${h}_SEEDS}/. '${corpus}/' && \
+      "mkdir -p '${corpus}' && ${copy_seeds}\
        LSAN_OPTIONS=suppressions=${SRC}/tests/lsan.supp exec '$<TARGET_FILE:${h}>' -max_total_time=${FX_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 ${${h}_FLAGS} \
          -print_final_stats=1 -artifact_prefix='${CMAKE_CURRENT_BINARY_DIR}/${h}-' '${corpus}' '${FUZZ_DIR}/regress/${h}'")
     set_tests_properties(${h}_run PROPERTIES LABELS fuzz TIMEOUT 300)
