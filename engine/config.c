@@ -274,7 +274,7 @@ static int load_group(fx_config *c, const config_setting_t *g, const char *prefi
 
 /* libconfig says "duplicate setting name" without the name: find it on the
  * line (the name given twice there, else the line's first name). */
-static void duplicate_name(const char *path, int line, char *out, size_t n)
+void fx_config_duplicate_name(const char *path, int line, char *out, size_t n)
 {
     FILE *f = fopen(path, "r");
     char buf[4096], names[32][96];
@@ -318,7 +318,7 @@ int fx_config_load(fx_config *c, const char *path, const char *only, fx_err *err
             rc = fx_errf(err, FX_EINPUT, "--config %s: cannot read the file (%s)", path, strerror(errno ? errno : EIO));
         else if (why && strstr(why, "duplicate")) {
             char name[96];
-            duplicate_name(path, config_error_line(&cf), name, sizeof name);
+            fx_config_duplicate_name(path, config_error_line(&cf), name, sizeof name);
             rc = fx_errf(err, FX_EINPUT, "--config %s: line %d: %s: duplicate key (each key may appear once)", path,
                          config_error_line(&cf), name[0] ? name : "?");
         } else

@@ -83,6 +83,10 @@ struct config_setting_t;
 int fx_config_leaf_text(const struct config_setting_t *s, const fx_param_def *d, const char *key, char *buf,
                         size_t n, fx_err *err);
 
+/* libconfig's "duplicate setting name" names no key: the name given twice
+ * on that line of the file (else the line's first name; "" if none). */
+void fx_config_duplicate_name(const char *path, int line, char *out, size_t n);
+
 /* Prints the key table (for --help-keys) to a FILE*. */
 void fx_config_print_keys(const fx_config *c, void *file);
 

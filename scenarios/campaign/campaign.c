@@ -133,6 +133,12 @@ static int read_file(fx_camp_input *in, const char *path, fx_err *err)
         rc = config_error_type(&c) == CONFIG_ERR_FILE_IO
                  ? fx_errf(err, FX_EINPUT, "%s: cannot read the campaign file (%s)", path, strerror(errno ? errno : ENOENT))
                  : fx_errf(err, FX_EINPUT, "%s: line %d: %s", path, config_error_line(&c), config_error_text(&c));
+        if (config_error_type(&c) != CONFIG_ERR_FILE_IO && strstr(config_error_text(&c), "duplicate")) {
+            char name[96];
+            fx_config_duplicate_name(path, config_error_line(&c), name, sizeof name);
+            rc = fx_errf(err, FX_EINPUT, "%s: line %d: %s: duplicate key (each key may appear once)", path,
+                         config_error_line(&c), name[0] ? name : "?");
+        }
         config_destroy(&c);
         return rc;
     }

@@ -31,6 +31,34 @@ printf 'targets = ( { name = "x"; mass = 1000.0; alt_p = 700e3; i_deg = 500.0; }
 printf 'targets = ( { name = "x"; mass = -1.0; alt_p = 700e3; i_deg = 98.0; } );\n' > m_mass.cfg
 printf 'targets = ( { name = "x"; mass = 1.0; alt_p = 700e3; i_deg = 98.0; colour = 1; } );\n' > m_unknown.cfg
 printf 'sweeper = { fuel = true; };\n' > m_bool.cfg
+# flexode-run scenes (the scene parser: engine/scene_file.c, engine/scene.c)
+SB='bodies = { tug = { mass = 5.0; }; debris = { mass = 10.0; }; };'
+printf '%s tethers = { main = { a = "debris"; b = "tug"; l0 = true; }; };\n' "$SB" > r_bool.cfg
+printf 'bodies = { tug = { mass = 5.0; collide = true; }; };\n' > r_collide.cfg
+printf '%s tethers = { main = { a = "debris"; b = "tug"; ct = "stiff"; }; };\n' "$SB" > r_str.cfg
+printf '%s tethers = { main = { a = "debris"; b = "tug"; model = 5; }; };\n' "$SB" > r_num_str.cfg
+printf 'bodies = { tug = {\n  mass = 5.0;\n  mass = 6.0;\n}; };\n' > r_dupkey.cfg
+printf 'bodies = { tug = { mass = 5.0; }; };\nbodies = { tug2 = { mass = 6.0; }; };\n' > r_dupsec.cfg
+printf 'bodies = { tug = { mass = 5.0; }; };\ntethers = { tug = { a = "tug"; b = "tug"; }; };\n' > r_dupelem.cfg
+printf '%s tethers = { main = { a = "debris"; b = "ghost"; }; };\n' "$SB" > r_ref.cfg
+printf '%s thrusters = { push = { body = "nobody"; force = [1.0, 0.0, 0.0]; }; };\n' "$SB" > r_thref.cfg
+printf '%s appendages = { p = { host = "nohost"; }; };\n' "$SB" > r_host.cfg
+printf 'bodies = { tug = { mass = 1e300; }; };\n' > r_oob.cfg
+printf 'bodies = { tug = { mass = 5.0; }; }; run = { dt = -1.0; };\n' > r_dt.cfg
+printf '%s tethers = { main = { a = "debris"; b = "tug"; segments = 100000; }; };\n' "$SB" > r_seg.cfg
+printf 'bodies = { tug = { mass = 5.0; shape = "cube\001x"; }; };\n' > r_ctrl.cfg
+printf 'bodies = { tug = { mass = 5.0; shape = "%s"; }; };\n' "$(head -c 10000 /dev/zero | tr '\0' a)" > r_long.cfg
+printf 'bodies = { tug = { mass = 5.0; dims = 1.0; }; };\n' > r_vec_scalar.cfg
+printf 'bodies = { tug = { mass = 5.0; }; }; ropes = { r = { l0 = 1.0; }; };\n' > r_section.cfg
+printf 'bodies = { tug = { mass = 5.0 \n' > r_syntax.cfg
+# campaigns: booleans and strings where numbers belong (one shared conversion, engine/config.c)
+CLEO=$ROOT/scenarios/campaigns/leo_upper_stages.cfg
+if [ -f "$CLEO" ]; then
+  sed 's/mass = 1000.0; altitude = 800e3/mass = true; altitude = 800e3/' "$CLEO" > c_tbool.cfg
+  sed 's/^fuel = 200.0;/fuel = true;/' "$CLEO" > c_fbool.cfg
+  sed 's/phasing_revs = 15;/phasing_revs = "15";/' "$CLEO" > c_revs_str.cfg
+  sed 's/^fuel = 200.0;/fuel = 200.0; sweeper = { membrane = { nodes = true; }; };/' "$CLEO" > c_swbool.cfg
+fi
 base="scenario = \"$TOW\"; collect = [\"max_abs_q\"];"
 printf '%s grid = ( { key = "tether.ct"; scale = "linear"; from = "abc"; to = 2.0; n = 2; } );\n' "$base" > s_from.cfg
 printf '%s duration = -1.0; grid = ( { key = "tether.ct"; values = [1000.0]; } );\n' "$base" > s_dur.cfg
@@ -175,14 +203,52 @@ if [ -x "$CAMP" ] && [ -f "$LEO" ]; then
   expect camp_config_dir "cfgdir|is a directory"              "$CAMP" cfgdir --out o
   expect camp_fuel_huge  "fuel|1e308|physical range"          "$CAMP" "$LEO" --set fuel=1e308 --out o
   expect camp_duration   "run.duration|1e+308|physical range" "$CAMP" "$LEO" --duration 1e308 --out o
+  expect camp_target_bool "targets.1.mass|true|a boolean where a number" "$CAMP" c_tbool.cfg --out o
+  expect camp_fuel_bool  "fuel|true|a boolean where a number"  "$CAMP" c_fbool.cfg --out o
+  expect camp_revs_str   'campaign.phasing_revs|"15"|a string where an integer' "$CAMP" c_revs_str.cfg --out o
+  expect camp_sweeper_bool "sweeper.membrane.nodes|true|a boolean" "$CAMP" c_swbool.cfg --out o
 fi
 
-# ---- flexode-run (beside flexode-tow; the scene parser's own errors: tests/scenes. Not yet: a directory as the scene file says "No such file or directory") ----
+# ---- flexode-run (beside flexode-tow): the scene parser (more scene errors: tests/scenes/errors.sh) ----
 RUN=$(dirname "$TOW")/flexode-run
 SCENE=$ROOT/scenarios/scenes/tow_case1.cfg
 if [ -x "$RUN" ] && [ -f "$SCENE" ]; then
   expect run_out_option  "--out|--quiet|missing value"        "$RUN" "$SCENE" --out --quiet
   expect run_duration    "run.duration|1e308"                 "$RUN" "$SCENE" --duration 1e308 --out o
+  expect run_bool        "tethers.main.l0 = true|a boolean where a number belongs" "$RUN" r_bool.cfg --out o
+  expect run_collide_bool "bodies.tug.collide = true|a boolean where an integer" "$RUN" r_collide.cfg --out o
+  expect run_string_num  'tethers.main.ct = "stiff"|a string where a number' "$RUN" r_str.cfg --out o
+  expect run_num_string  "tethers.main.model = 5|a number where a string" "$RUN" r_num_str.cfg --out o
+  expect run_dup_key     "r_dupkey.cfg:3|mass|duplicate"      "$RUN" r_dupkey.cfg --out o
+  expect run_dup_section "r_dupsec.cfg:2|bodies|duplicate"    "$RUN" r_dupsec.cfg --out o
+  expect run_dup_element "tethers.tug|already taken"          "$RUN" r_dupelem.cfg --out o
+  expect run_ref_tether  'tethers.main.b = "ghost"|no such body' "$RUN" r_ref.cfg --out o
+  expect run_ref_thrust  'thrusters.push.body = "nobody"|no such body' "$RUN" r_thref.cfg --out o
+  expect run_ref_host    'appendages.p.host = "nohost"|no such body' "$RUN" r_host.cfg --out o
+  expect run_mass_huge   "bodies.tug.mass|e+300|physical range" "$RUN" r_oob.cfg --out o
+  expect run_dt_neg      "run.dt = -1|must be > 0"            "$RUN" r_dt.cfg --out o
+  expect run_segments    "tethers.main.segments = 100000|between 1 and 2000" "$RUN" r_seg.cfg --out o
+  expect run_ctrl_value  'bodies.tug.shape = cube\x01x|must be one of' "$RUN" r_ctrl.cfg --out o
+  expect run_long_value  "bodies.tug.shape|bytes cut|too long (10000 characters)" "$RUN" r_long.cfg --out o
+  expect run_vec_scalar  "bodies.tug.dims = 1|a number where a list of three numbers" "$RUN" r_vec_scalar.cfg --out o
+  expect run_section     "ropes|unknown section"              "$RUN" r_section.cfg --out o
+  expect run_syntax      "r_syntax.cfg:|syntax error"         "$RUN" r_syntax.cfg --out o
+  expect run_scene_dir   "cfgdir|is a directory, not a scene file" "$RUN" cfgdir --out o
+  expect run_scene_miss  "missing.cfg|No such file"           "$RUN" missing.cfg --out o
+  expect run_no_scene    "no scene file|usage"                "$RUN" --out o
+  expect run_set_unknown "bodies.ghost.mass|no body named ghost" "$RUN" "$SCENE" --set bodies.ghost.mass=1 --out o
+  expect run_set_section "nosuch.x.y|unknown section"         "$RUN" "$SCENE" --set nosuch.x.y=1 --out o
+  expect run_set_key     "bodies.tug.colour|unknown key of a body" "$RUN" "$SCENE" --set bodies.tug.colour=1 --out o
+  expect run_set_bad     "bodies.tug.mass = abc|expected a number" "$RUN" "$SCENE" --set bodies.tug.mass=abc --out o
+  expect run_set_bool    "bodies.tug.mass = true|expected a number" "$RUN" "$SCENE" --set bodies.tug.mass=true --out o
+  expect run_set_range   "tethers.main.ct = -5|must be > 0"   "$RUN" "$SCENE" --set tethers.main.ct=-5 --out o
+  expect run_set_newline 'bodies.tug.shape = a\nb|must be one of' "$RUN" "$SCENE" --set "bodies.tug.shape=a
+b" --out o
+  expect run_set_long    "bodies.tug.mass|too long|10000"     "$RUN" "$SCENE" --set "bodies.tug.mass=$VAL10K" --out o
+  expect run_set_longkey "bytes cut|path too long"            "$RUN" "$SCENE" --set "$KEY10K=1" --out o
+  expect run_set_option  "--set|--frames|missing value"       "$RUN" "$SCENE" --set --frames --out o
+  expect run_dur_option  "--duration|--out|missing value"     "$RUN" "$SCENE" --duration --out o
+  expect run_set_no_eq   "bodies.tug.mass|expected path=value" "$RUN" "$SCENE" --set bodies.tug.mass --out o
 fi
 
 # ---- flexode-imgdiff ----
