@@ -6,23 +6,7 @@
 set -u
 BIN="$1"
 SWEEPER="${2:-}"
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-pass=0; fail=0
-ok()  { pass=$((pass + 1)); echo "ok   $*"; }
-bad() { fail=$((fail + 1)); echo "FAIL $*"; }
-expect2() {
-  local want="$1"; shift
-  local out="$T/out-$pass-$fail"
-  "$BIN" --quiet --duration 1 --out "$out" "$@" > "$T/stdout" 2> "$T/stderr"
-  local rc=$? lines
-  lines=$(wc -l < "$T/stderr")
-  if [ $rc -eq 2 ] && [ "$lines" -eq 1 ] && grep -q -- "$want" "$T/stderr" && [ ! -e "$out" ]; then
-    ok "exit 2: $* -> $(cat "$T/stderr")"
-  else
-    bad "expected exit 2 naming '$want' for: $* (rc $rc, $lines lines: $(cat "$T/stderr"), out exists: $([ -e "$out" ] && echo yes || echo no))"
-  fi
-}
+source "$(dirname "$0")/../cli_lib.sh"
 expect2 "tug.shaper = zz: must be one of"          --set tug.shaper=zz
 expect2 "tug.shaper_freq = -1: must be >= 0"        --set tug.shaper=zv --set tug.shaper_freq=-1
 expect2 "tug.ramp_time = -1: must be >= 0"          --set tug.shaper=ramp --set tug.ramp_time=-1
@@ -68,5 +52,4 @@ if [ -n "$SWEEPER" ]; then
   "$SWEEPER" --quiet --set burn.shaper=ramp --set burn.shaper_zeta=1.5 --out "$T/sw" > /dev/null 2> "$T/stderr"; rc=$?
   [ $rc -eq 2 ] && grep -q "burn.shaper_zeta = 1.5" "$T/stderr" && ok "sweeper: burn.shaper_zeta = 1.5 rejected" || bad "sweeper zeta check (rc $rc)"
 fi
-echo "$pass passed, $fail failed"
-[ $fail -eq 0 ]
+report

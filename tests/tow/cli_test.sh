@@ -5,29 +5,11 @@
 # the CSV, determinism, and run.cfg reproducing a run.
 set -u
 BIN="$1"
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-pass=0; fail=0
-ok()  { pass=$((pass + 1)); echo "ok   $*"; }
-bad() { fail=$((fail + 1)); echo "FAIL $*"; }
-
+source "$(dirname "$0")/../cli_lib.sh"
 "$BIN" --help > "$T/help" 2>&1 && grep -q -- "--case" "$T/help" && ok "--help exits 0 and lists --case" || bad "--help"
 "$BIN" --version > "$T/ver" 2>&1 && grep -q "flexode-tow" "$T/ver" && ok "--version" || bad "--version"
 "$BIN" --help-keys | grep -q "tether.ct" && ok "--help-keys lists tether.ct" || bad "--help-keys"
-
 # bad input: exit 2, exactly one line on stderr that contains the expected words, no output dir
-expect2() {
-  local want="$1"; shift
-  local out="$T/out-$pass-$fail"
-  "$BIN" --quiet --duration 1 --out "$out" "$@" > "$T/stdout" 2> "$T/stderr"
-  local rc=$? lines
-  lines=$(wc -l < "$T/stderr")
-  if [ $rc -eq 2 ] && [ "$lines" -eq 1 ] && grep -q -- "$want" "$T/stderr" && [ ! -e "$out" ]; then
-    ok "exit 2: $* -> $(cat "$T/stderr")"
-  else
-    bad "expected exit 2 naming '$want' for: $* (rc $rc, $lines lines: $(cat "$T/stderr"), out exists: $([ -e "$out" ] && echo yes || echo no))"
-  fi
-}
 expect2 "tether.foo: unknown key"      --set tether.foo=1
 expect2 "tether.ct = abc"              --set tether.ct=abc
 expect2 "tug.mass = -5: must be > 0"   --set tug.mass=-5
@@ -83,5 +65,4 @@ done
 head -1 "$T/d1/timeseries.csv" | grep -q "^t,x,y,z,tug_x,tug_y,tug_z,tension,length,phi_deg" && ok "timeseries header" || bad "header"
 grep -q "panel_break" "$T/d1/events.csv" && ok "events.csv logs panel_break" || bad "events"
 
-echo "$pass passed, $fail failed"
-[ $fail -eq 0 ]
+report
