@@ -13,7 +13,7 @@ add_test(NAME sweep_unit COMMAND test_sweep_unit)
 set_tests_properties(sweep_unit PROPERTIES LABELS "sweep;unit" TIMEOUT 60)
 
 set(SW_ARGS $<TARGET_FILE:flexode-sweep> $<TARGET_FILE:sweep_fake_scenario>)
-foreach(t grid resume failing montecarlo spec_errors)
+foreach(t grid resume failing montecarlo spec_errors large)
   add_test(NAME sweep_${t}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.sh ${SW_ARGS} ${CMAKE_CURRENT_BINARY_DIR}/work_${t})
   set_tests_properties(sweep_${t} PROPERTIES LABELS "sweep" TIMEOUT 180 SKIP_RETURN_CODE 77)

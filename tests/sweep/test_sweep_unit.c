@@ -10,6 +10,16 @@
 #include "check.h"
 #include "sweep.h"
 
+/* point i's value of column c (one buffer: use it before the next call) */
+static const char *pv(const sw_plan *p, int i, int c)
+{
+    static char v[4][SW_VAL_MAX];
+    static int k;
+    k = (k + 1) % 4;
+    sw_plan_value(p, i, c, v[k], sizeof v[k]);
+    return v[k];
+}
+
 static const double Z95 = 1.959964; /* two-sided 95 % normal quantile */
 
 static void test_wilson(void)
@@ -107,7 +117,15 @@ static void test_ranges(void)
     rc = sw_plan_build(&p, &s, &err);
     CHECK(rc == 0 && p.npoints == 30, "full grid 3 x 5 x 2 = 30 points");
     /* row-major, last axis fastest: point 1 is (a0, b0, c1), point 2 is (a0, b1, c0) */
-    CHECK(!strcmp(p.val[1 * 3 + 2], "x") && !strcmp(p.val[2 * 3 + 1], "0.25"), "last axis varies fastest");
+    CHECK(!strcmp(pv(&p, 1, 2), "x") && !strcmp(pv(&p, 2, 1), "0.25"), "last axis varies fastest");
+    /* every point against the nested loops of the definition (a outer, c inner) */
+    int i = 0, order = 1;
+    for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 5; b++)
+            for (int c = 0; c < 2; c++, i++)
+                order &= !strcmp(pv(&p, i, 0), s.axes[0].val[a]) && !strcmp(pv(&p, i, 1), s.axes[1].val[b]) &&
+                         !strcmp(pv(&p, i, 2), s.axes[2].val[c]);
+    CHECK(order && i == p.npoints, "points in row-major order, each from its index");
     char **argv;
     sw_plan_argv(&p, 1, "/tmp/pt", &argv, &err);
     CHECK(!strcmp(argv[6], "c=x,0,0"), "template applied: %s", argv[6]);
@@ -138,11 +156,57 @@ static void test_draws(void)
     for (int d = 0; d < 50; d++) {
         double u = 2.0 + 2.0 * gsl_rng_uniform(r), n = 1.0 + gsl_ran_gaussian(r, 0.1);
         double l = gsl_ran_lognormal(r, log(5.0), 0.2);
-        same &= strtod(p.val[d * 3], NULL) == u && strtod(p.val[d * 3 + 1], NULL) == n
-                && strtod(p.val[d * 3 + 2], NULL) == l;
+        same &= strtod(pv(&p, d, 0), NULL) == u && strtod(pv(&p, d, 1), NULL) == n
+                && strtod(pv(&p, d, 2), NULL) == l;
     }
     CHECK(same, "draws equal gsl_rng_mt19937(7) in order u, n, l per draw");
     gsl_rng_free(r);
+    sw_plan_free(&p);
+    sw_spec_free(&s);
+}
+
+/* plan.tsv holds axes and draws only: written and read back, every point of a
+ * grid x Monte Carlo plan has the same values, and the file is as small as its
+ * axes (the 2 x 3 grid x 4 draws here: 2 axis lines, 4 draw lines). */
+static void test_plan_file(void)
+{
+    sw_spec s;
+    sw_plan p, q;
+    fx_err err;
+    int rc = load(&s, "scenario = \"/bin/true\"; collect = [\"f\"];\n"
+                      "grid = ({ key = \"a\"; values = [1.0, 2.0]; }, { key = \"b\"; scale = \"linear\"; from = 0; to = 1; n = 3; });\n"
+                      "montecarlo = { seed = 3; draws = 4; keys = ({ key = \"u\"; dist = \"uniform\"; min = 0.0; max = 1.0; }); };", &err);
+    CHECK(rc == 0, "grid x mc spec loads: %s", rc ? err.msg : "");
+    if (rc) return;
+    rc = sw_plan_build(&p, &s, &err);
+    CHECK(rc == 0 && p.npoints == 24, "2 x 3 grid x 4 draws = 24 points");
+    char dir[] = "/tmp/flexode-plan-XXXXXX";
+    if (rc || !mkdtemp(dir)) return;
+    rc = sw_plan_write(&p, dir, &err);
+    CHECK(rc == 0, "plan.tsv written: %s", rc ? err.msg : "");
+    rc = rc ? rc : sw_plan_read(&q, dir, &err);
+    CHECK(rc == 0, "plan.tsv read back: %s", rc ? err.msg : "");
+    if (rc) return;
+    int same = q.npoints == p.npoints && q.ncols == p.ncols, shared = 1;
+    for (int i = 0; same && i < p.npoints; i++)
+        for (int c = 0; c < p.ncols; c++) same &= !strcmp(pv(&p, i, c), pv(&q, i, c));
+    /* common random numbers: draw d is the same at every grid point */
+    for (int i = 0; i < p.npoints; i++) shared &= !strcmp(pv(&p, i, 2), pv(&p, i % 4, 2));
+    CHECK(same, "every point's values survive plan.tsv");
+    CHECK(shared, "each draw shared by all grid points");
+    CHECK(sw_plan_write(&q, dir, &err) == 0, "rewriting the read plan gives the same file (resume)");
+    char path[64];
+    snprintf(path, sizeof path, "%s/plan.tsv", dir);
+    size_t n = 0;
+    char *text = sw_read_file(path, &n);
+    int lines = 0;
+    for (size_t k = 0; text && k < n; k++) lines += text[k] == '\n';
+    /* magic, scenario, 3 col, points, 2 axis, 4 draw lines (no args: no duration in the spec) */
+    CHECK(lines == 1 + 1 + 3 + 1 + 2 + 4, "plan.tsv lists axes and draws, not points (%d lines)", lines);
+    free(text);
+    remove(path);
+    rmdir(dir);
+    sw_plan_free(&q);
     sw_plan_free(&p);
     sw_spec_free(&s);
 }
@@ -186,6 +250,7 @@ int main(void)
     test_expr();
     test_ranges();
     test_draws();
+    test_plan_file();
     test_errors();
     return fx_check_report();
 }

@@ -6,9 +6,11 @@
 #include "sweep.h"
 
 #include <cjson/cJSON.h>
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 void sw_wilson(int k, int n, double z, double *lo, double *hi)
 {
@@ -24,6 +26,7 @@ void sw_wilson(int k, int n, double z, double *lo, double *hi)
 typedef struct table {
     double *colnum, *outcome;
     int *fail, *status;
+    unsigned char *seen; /* bit i: point i has a directory (the others are pending, nothing to read) */
     int counts[4]; /* by SW_* */
     int nfail, nknown;
 } table;
@@ -36,7 +39,8 @@ static int table_alloc(table *t, const sw_plan *p)
     t->outcome = calloc(n, sizeof *t->outcome);
     t->fail = calloc(n, sizeof *t->fail);
     t->status = calloc(n, sizeof *t->status);
-    return t->colnum && t->outcome && t->fail && t->status ? FX_OK : FX_ENOMEM;
+    t->seen = calloc(n / 8 + 1, 1);
+    return t->colnum && t->outcome && t->fail && t->status && t->seen ? FX_OK : FX_ENOMEM;
 }
 
 static void table_free(table *t)
@@ -45,6 +49,7 @@ static void table_free(table *t)
     free(t->outcome);
     free(t->fail);
     free(t->status);
+    free(t->seen);
 }
 
 /* One collected output as CSV text: number, empty (null or missing), string, or JSON. */
@@ -80,11 +85,12 @@ static int point_row(const sw_spec *s, const sw_plan *p, const sw_expr *fx, cons
     char pdir[SW_PATH_MAX], cell[512];
     sw_result r;
     sw_point_dir(pdir, sizeof pdir, dir, i);
-    if (sw_result_read(pdir, &r) != 0) memset(&r, 0, sizeof r);
+    if (!(t->seen[i / 8] & (1u << (i % 8))) || sw_result_read(pdir, &r) != 0) memset(&r, 0, sizeof r);
     cJSON *sum = r.status == SW_OK ? point_summary(dir, i) : NULL;
     int rc = sw_buf_printf(b, "%d", i);
     for (int c = 0; !rc && c < p->ncols; c++) {
-        const char *v = p->val[(size_t)i * p->ncols + c];
+        char v[SW_VAL_MAX];
+        sw_plan_value(p, i, c, v, sizeof v);
         char *end;
         double x = strtod(v, &end);
         t->colnum[(size_t)i * p->ncols + c] = (end != v && !*end) ? x : NAN;
@@ -117,21 +123,40 @@ static int point_row(const sw_spec *s, const sw_plan *p, const sw_expr *fx, cons
     return rc ? rc : sw_buf_printf(b, "\n");
 }
 
+/* points.csv row by row through a file (tmp + rename, as sw_write_atomic):
+ * the memory of one row, whatever the number of points. */
 static int write_csv(const sw_spec *s, const sw_plan *p, const sw_expr *fx, const char *dir, table *t, fx_err *err)
 {
+    char path[SW_PATH_MAX], tmp[SW_PATH_MAX + 32];
+    snprintf(path, sizeof path, "%s/points.csv", dir);
+    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
+    sw_count_done(dir, 0, 0, t->seen, p->npoints);
+    FILE *f = fopen(tmp, "wb");
+    if (!f) return fx_errf(err, FX_EIO, "%s: cannot write: %s", tmp, strerror(errno));
     sw_buf b = {0};
-    int rc = sw_buf_printf(&b, "point");
+    int rc = sw_buf_printf(&b, "point"), bad = 0;
     for (int c = 0; !rc && c < p->ncols; c++)
         if (!(rc = sw_buf_printf(&b, ","))) rc = sw_buf_csv(&b, p->colkey[c]);
     for (int k = 0; !rc && k < s->ncollect; k++)
         if (!(rc = sw_buf_printf(&b, ","))) rc = sw_buf_csv(&b, s->collect[k]);
     if (!rc) rc = sw_buf_printf(&b, ",fail,status,exit,signal,wall_s,message\n");
-    for (int i = 0; !rc && i < p->npoints; i++) rc = point_row(s, p, fx, dir, i, t, &b);
-    char path[SW_PATH_MAX];
-    snprintf(path, sizeof path, "%s/points.csv", dir);
-    if (!rc) rc = sw_write_atomic(path, b.s, b.n, err);
+    for (int i = 0; !rc && !bad; i++) {
+        if (b.n >= 1 << 16 || i == p->npoints) { /* in blocks of 64 kB */
+            bad = fwrite(b.s, 1, b.n, f) != b.n;
+            b.n = 0;
+            if (i == p->npoints) break;
+        }
+        rc = point_row(s, p, fx, dir, i, t, &b);
+    }
     sw_buf_free(&b);
-    return rc;
+    bad |= fflush(f) != 0;
+    bad |= fclose(f) != 0;
+    if (rc || bad || rename(tmp, path) != 0) {
+        int e = errno;
+        remove(tmp);
+        return rc ? rc : fx_errf(err, FX_EIO, "%s: cannot write: %s", path, strerror(e));
+    }
+    return FX_OK;
 }
 
 static cJSON *keys_json(const sw_spec *s)
@@ -193,7 +218,11 @@ static void outcome_json(cJSON *j, const sw_spec *s, const sw_plan *p, const tab
     cJSON_AddNumberToObject(o, "mean", sum / n);
     cJSON *w = cJSON_AddObjectToObject(o, "max_at");
     cJSON_AddNumberToObject(w, "point", worst);
-    for (int c = 0; c < p->ncols; c++) cJSON_AddStringToObject(w, p->colkey[c], p->val[(size_t)worst * p->ncols + c]);
+    for (int c = 0; c < p->ncols; c++) {
+        char v[SW_VAL_MAX];
+        sw_plan_value(p, worst, c, v, sizeof v);
+        cJSON_AddStringToObject(w, p->colkey[c], v);
+    }
 }
 
 static int write_summary(const sw_spec *s, const sw_plan *p, const char *dir, const table *t, fx_err *err)

@@ -13,6 +13,8 @@
 #include "sweep.h"
 
 #include <cjson/cJSON.h>
+#include <dirent.h>
+#include <limits.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
@@ -267,15 +269,24 @@ static void stop_children(runner *r, int sig)
         if (r->slots[k].pid > 0) kill(r->slots[k].pid, sig);
 }
 
-static int count_todo(const char *dir, int first, int last)
+int sw_count_done(const char *dir, int first, int last, unsigned char *seen, int npoints)
 {
+    char path[SW_PATH_MAX];
+    snprintf(path, sizeof path, "%s/points", dir);
+    DIR *d = opendir(path);
+    struct dirent *e;
     int n = 0;
-    for (int i = first; i < last; i++) {
-        char path[SW_PATH_MAX];
-        sw_point_dir(path, sizeof path, dir, i);
-        strncat(path, "/result.json", sizeof path - strlen(path) - 1);
-        n += access(path, F_OK) != 0;
+    while (d && (e = readdir(d))) {
+        char *end;
+        if (e->d_name[0] < '0' || e->d_name[0] > '9') continue;
+        long i = strtol(e->d_name, &end, 10);
+        if (*end || i < 0 || i > INT_MAX) continue;
+        if (seen && i < npoints) seen[i / 8] |= (unsigned char)(1u << (i % 8));
+        if (i < first || i >= last) continue;
+        snprintf(path, sizeof path, "%s/points/%s/result.json", dir, e->d_name);
+        n += access(path, F_OK) == 0;
     }
+    if (d) closedir(d);
     return n;
 }
 
@@ -331,7 +342,7 @@ int sw_run_local(const sw_plan *p, const char *dir, const sw_run_opts *o, fx_err
     runner r = {.plan = p, .dir = dir, .o = o};
     r.slots = calloc((size_t)o->jobs, sizeof *r.slots);
     if (!r.slots) return FX_ENOMEM;
-    r.todo = count_todo(dir, o->first, o->last);
+    r.todo = o->last - o->first - sw_count_done(dir, o->first, o->last, NULL, 0);
     r.t0 = r.last_print = sw_now();
     if (!o->quiet)
         fprintf(stderr, "flexode-sweep: %d points to run (%d already done), %d at a time\n", r.todo,

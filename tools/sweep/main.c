@@ -15,6 +15,8 @@
 /* s: a short run is enough for the scenario to check every key and value and
  * to write its summary.json (a few steps at the tow's 1 ms step). */
 #define SW_CHECK_DURATION "0.01"
+/* An interrupted sweep of more points than this is not collected (docs/sweep.md, "Large grids"). */
+#define SW_COLLECT_INTERRUPTED_MAX 1000000
 
 static const char USAGE[] =
     "usage: flexode-sweep SPEC.cfg --out DIR [--jobs N] [--scenario EXE] [--no-check] [--quiet]\n"
@@ -143,7 +145,9 @@ static int check_point(const sw_spec *s, const sw_plan *p, int i, const char *tm
     if (rc) return rc;
     for (int c = 0; c < p->ncols; c++) {
         size_t l = strlen(what);
-        snprintf(what + l, sizeof what - l, " %s=%s", p->colkey[c], p->val[(size_t)i * p->ncols + c]);
+        char v[SW_VAL_MAX];
+        sw_plan_value(p, i, c, v, sizeof v);
+        snprintf(what + l, sizeof what - l, " %s=%s", p->colkey[c], v);
     }
     if (r.status == SW_OK) return check_collect(s, pdir, err);
     if (r.status == SW_FAILED && r.code == 2)
@@ -266,7 +270,13 @@ static int cmd_sweep(const cli *c, fx_err *err)
     if (!c->no_check && (rc = check_spec(&s, &p, c->quiet, err))) goto out_plan;
     if ((rc = prepare_dir(c, &p, dir, sizeof dir, err))) goto out_plan;
     rc = run_backend(c, &p, dir, err);
-    if (rc >= 0 && (!c->slurm || c->wait)) { /* 0, or 128+signal: collect what there is */
+    if (rc > 128 && p.npoints > SW_COLLECT_INTERRUPTED_MAX) {
+        /* a large sweep interrupted: points.csv would list millions of pending
+         * points (a 10^7 grid: 600 MB, a minute); the markers are what resume needs */
+        if (!c->quiet)
+            fprintf(stderr, "flexode-sweep: interrupted; %d points: points.csv not written (more than %d points; "
+                    "rerun to resume, or flexode-sweep %s --collect)\n", p.npoints, SW_COLLECT_INTERRUPTED_MAX, dir);
+    } else if (rc >= 0 && (!c->slurm || c->wait)) { /* 0, or 128+signal: collect what there is */
         int rc2 = sw_collect(&s, &p, dir, c->quiet, err);
         rc = rc2 ? rc2 : rc;
     }

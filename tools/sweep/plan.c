@@ -3,27 +3,56 @@
  * The plan is frozen on disk before anything runs: a Slurm array task or a
  * resumed sweep runs exactly what plan.tsv says, and a rerun whose spec gives
  * a different plan is refused rather than mixed with the old points.
- * plan.tsv, one record a line, tab-separated:
- *   flexode-sweep-plan 1
+ * The points are never listed: plan.tsv holds the axes and the draws, and
+ * point i's values follow from i (sw_plan_value), so the plan of a 10^7-point
+ * grid is as small as its axes. plan.tsv, one record a line, tab-separated:
+ *   flexode-sweep-plan 2
  *   scenario <abs path>          arg <word>   (the fixed argument vector, in order)
- *   col <key> <template>         point <i> <value of col 0> <value of col 1> ... */
+ *   col <key> <template>         (the axes' keys, then the Monte Carlo keys)
+ *   points <npoints> <naxes> <ndraws>
+ *   axis <a> <value 0> <value 1> ...      draw <d> <key 0's number> <key 1's> ... */
 #include "sweep.h"
 
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 
-#define PLAN_MAGIC "flexode-sweep-plan\t1\n"
+#define PLAN_MAGIC "flexode-sweep-plan\t2\n"
 
-static int plan_alloc(sw_plan *p, int npoints, int ncols)
+/* ncols columns, axes of n[a] values (naxes), ndraws x nmc draws */
+static int plan_alloc(sw_plan *p, int naxes, const int *n, int nmc, int ndraws)
 {
-    p->npoints = npoints;
-    p->ncols = ncols;
-    p->colkey = calloc((size_t)ncols, sizeof *p->colkey);
-    p->coltmpl = calloc((size_t)ncols, sizeof *p->coltmpl);
-    p->val = calloc((size_t)npoints * (size_t)ncols, sizeof *p->val);
-    return p->colkey && p->coltmpl && p->val ? FX_OK : FX_ENOMEM;
+    p->naxes = naxes;
+    p->nmc = nmc;
+    p->ndraws = ndraws;
+    p->ncols = naxes + nmc;
+    size_t total = 0;
+    p->axn = calloc((size_t)naxes + 1, sizeof *p->axn);
+    p->axoff = calloc((size_t)naxes + 1, sizeof *p->axoff);
+    if (!p->axn || !p->axoff) return FX_ENOMEM;
+    for (int a = 0; a < naxes; a++) {
+        p->axn[a] = n[a];
+        p->axoff[a] = (int)total;
+        total += (size_t)n[a];
+    }
+    p->colkey = calloc((size_t)p->ncols + 1, sizeof *p->colkey);
+    p->coltmpl = calloc((size_t)p->ncols + 1, sizeof *p->coltmpl);
+    p->axval = calloc(total + 1, sizeof *p->axval);
+    p->draw = calloc((size_t)ndraws * (size_t)nmc + 1, sizeof *p->draw);
+    return p->colkey && p->coltmpl && p->axval && p->draw ? FX_OK : FX_ENOMEM;
+}
+
+void sw_plan_value(const sw_plan *p, int i, int c, char *out, size_t n)
+{
+    int g = i / p->ndraws, d = i % p->ndraws;
+    if (c >= p->naxes) { /* a drawn number, as the plan wrote it */
+        sw_fmt_double(out, n, p->draw[(size_t)d * p->nmc + (c - p->naxes)]);
+        return;
+    }
+    for (int a = p->naxes - 1; a > c; a--) g /= p->axn[a]; /* row-major: the last axis varies fastest */
+    snprintf(out, n, "%s", p->axval[p->axoff[c] + g % p->axn[c]]);
 }
 
 static int push_arg(sw_plan *p, const char *a)
@@ -60,18 +89,18 @@ static double draw(gsl_rng *r, const sw_mc_key *k)
     }
 }
 
-/* Fills the Monte Carlo columns of every point: draw d is shared by all grid points. */
-static int fill_draws(sw_plan *p, const sw_spec *s, int ngrid)
+/* The draws: draw d is shared by all grid points. */
+static int fill_draws(sw_plan *p, const sw_spec *s)
 {
     gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
     if (!r) return FX_ENOMEM;
     gsl_rng_set(r, s->seed);
-    for (int d = 0; d < s->draws; d++)
+    for (int d = 0; d < p->ndraws; d++)
         for (int k = 0; k < s->nmc; k++) {
+            /* through the text plan.tsv holds, so a plan read back gives the same numbers */
             char v[SW_VAL_MAX];
             sw_fmt_double(v, sizeof v, draw(r, &s->mc[k]));
-            for (int g = 0; g < ngrid; g++)
-                memcpy(p->val[(size_t)(g * s->draws + d) * p->ncols + s->naxes + k], v, sizeof v);
+            p->draw[(size_t)d * s->nmc + k] = strtod(v, NULL);
         }
     gsl_rng_free(r);
     return FX_OK;
@@ -80,9 +109,22 @@ static int fill_draws(sw_plan *p, const sw_spec *s, int ngrid)
 int sw_plan_build(sw_plan *p, const sw_spec *s, fx_err *err)
 {
     memset(p, 0, sizeof *p);
-    int ngrid = 1, nd = s->nmc ? s->draws : 1;
-    for (int a = 0; a < s->naxes; a++) ngrid *= s->axes[a].n;
-    int rc = plan_alloc(p, ngrid * nd, s->naxes + s->nmc);
+    int nd = s->nmc ? s->draws : 1, rc = FX_OK;
+    long long npoints = nd;
+    int *n = calloc((size_t)s->naxes + 1, sizeof *n);
+    if (!n) return FX_ENOMEM;
+    for (int a = 0; a < s->naxes; a++) {
+        n[a] = s->axes[a].n;
+        npoints *= s->axes[a].n;
+        if (npoints > INT_MAX) {
+            free(n);
+            return fx_errf(err, FX_EINPUT, "%s: grid: more than %d points (at %s, %d values)", s->path, INT_MAX,
+                           s->axes[a].key, s->axes[a].n);
+        }
+    }
+    rc = plan_alloc(p, s->naxes, n, s->nmc, nd);
+    free(n);
+    p->npoints = (int)npoints;
     if (!rc) rc = fixed_args(p, s);
     if (rc) goto fail;
     snprintf(p->scenario, sizeof p->scenario, "%s", s->scenario);
@@ -92,16 +134,16 @@ int sw_plan_build(sw_plan *p, const sw_spec *s, fx_err *err)
         snprintf(p->colkey[c], SW_KEY_MAX, "%s", k);
         snprintf(p->coltmpl[c], SW_VAL_MAX, "%s", t);
     }
-    for (int g = 0; g < ngrid; g++) /* row-major: the last axis varies fastest */
-        for (int a = s->naxes - 1, rest = g; a >= 0; rest /= s->axes[a].n, a--) {
-            const char *v = s->axes[a].val[rest % s->axes[a].n];
+    for (int a = 0; a < s->naxes; a++)
+        for (int j = 0; j < s->axes[a].n; j++) {
+            const char *v = s->axes[a].val[j];
             if (strpbrk(v, "\t\n")) {
                 rc = fx_errf(err, FX_EINPUT, "%s: %s = \"%s\": a value may not hold tabs or newlines", s->path, s->axes[a].key, v);
                 goto fail;
             }
-            for (int d = 0; d < nd; d++) snprintf(p->val[(size_t)(g * nd + d) * p->ncols + a], SW_VAL_MAX, "%s", v);
+            snprintf(p->axval[p->axoff[a] + j], SW_VAL_MAX, "%s", v);
         }
-    if (s->nmc && (rc = fill_draws(p, s, ngrid))) goto fail;
+    if (s->nmc && (rc = fill_draws(p, s))) goto fail;
     return FX_OK;
 fail:
     sw_plan_free(p);
@@ -113,9 +155,19 @@ static int plan_text(const sw_plan *p, sw_buf *b)
     int rc = sw_buf_printf(b, PLAN_MAGIC "scenario\t%s\n", p->scenario);
     for (int i = 0; !rc && i < p->nargs; i++) rc = sw_buf_printf(b, "arg\t%s\n", p->args[i]);
     for (int c = 0; !rc && c < p->ncols; c++) rc = sw_buf_printf(b, "col\t%s\t%s\n", p->colkey[c], p->coltmpl[c]);
-    for (int i = 0; !rc && i < p->npoints; i++) {
-        rc = sw_buf_printf(b, "point\t%d", i);
-        for (int c = 0; !rc && c < p->ncols; c++) rc = sw_buf_printf(b, "\t%s", p->val[(size_t)i * p->ncols + c]);
+    if (!rc) rc = sw_buf_printf(b, "points\t%d\t%d\t%d\n", p->npoints, p->naxes, p->ndraws);
+    for (int a = 0; !rc && a < p->naxes; a++) {
+        rc = sw_buf_printf(b, "axis\t%d", a);
+        for (int j = 0; !rc && j < p->axn[a]; j++) rc = sw_buf_printf(b, "\t%s", p->axval[p->axoff[a] + j]);
+        if (!rc) rc = sw_buf_printf(b, "\n");
+    }
+    for (int d = 0; !rc && p->nmc && d < p->ndraws; d++) {
+        rc = sw_buf_printf(b, "draw\t%d", d);
+        for (int k = 0; !rc && k < p->nmc; k++) {
+            char v[SW_VAL_MAX];
+            sw_fmt_double(v, sizeof v, p->draw[(size_t)d * p->nmc + k]);
+            rc = sw_buf_printf(b, "\t%s", v);
+        }
         if (!rc) rc = sw_buf_printf(b, "\n");
     }
     return rc;
@@ -155,40 +207,22 @@ static int split_tabs(char *line, char **f, int max)
     return n;
 }
 
-static int plan_line(sw_plan *p, char *line, int *col, int *pt)
+/* The next line of *text (NUL-terminated in place), or NULL at the end. */
+static char *next_line(char **text)
 {
-    char *f[3];
-    if (strncmp(line, "point\t", 6) == 0) {
-        char *end, *t = line + 6;
-        long i = strtol(t, &end, 10);
-        if (i != *pt || *end != '\t' || *pt >= p->npoints) return -1;
-        for (int c = 0; c < p->ncols; c++) {
-            t = end + 1;
-            end = c + 1 < p->ncols ? strchr(t, '\t') : t + strlen(t);
-            if (!end) return -1;
-            snprintf(p->val[(size_t)i * p->ncols + c], SW_VAL_MAX, "%.*s", (int)(end - t), t);
-        }
-        (*pt)++;
-        return 0;
-    }
-    int n = split_tabs(line, f, 3);
-    if (n == 2 && strcmp(f[0], "scenario") == 0) snprintf(p->scenario, sizeof p->scenario, "%s", f[1]);
-    else if (n == 2 && strcmp(f[0], "arg") == 0) return push_arg(p, f[1]) ? -1 : 0;
-    else if (n == 3 && strcmp(f[0], "col") == 0 && *col < p->ncols) {
-        snprintf(p->colkey[*col], SW_KEY_MAX, "%s", f[1]);
-        snprintf(p->coltmpl[(*col)++], SW_VAL_MAX, "%s", f[2]);
-    } else if (n > 1 || line[0]) return -1;
-    return 0;
+    if (!**text) return NULL;
+    char *l = *text, *nl = strchr(l, '\n');
+    if (nl) { *nl = '\0'; *text = nl + 1; }
+    else *text = l + strlen(l);
+    return l;
 }
 
-/* Counts cols and points first, so the arrays are sized once. */
-static void plan_count(const char *text, int *ncols, int *npoints)
+/* "axis a v0 v1 ..." or "draw d x0 x1 ...": count values of a line. */
+static int count_fields(const char *l)
 {
-    *ncols = *npoints = 0;
-    for (const char *l = text; l && *l; l = strchr(l, '\n'), l = l ? l + 1 : NULL) {
-        *ncols += strncmp(l, "col\t", 4) == 0;
-        *npoints += strncmp(l, "point\t", 6) == 0;
-    }
+    int n = 1;
+    for (; *l; l++) n += *l == '\t';
+    return n;
 }
 
 int sw_plan_read(sw_plan *p, const char *dir, fx_err *err)
@@ -198,23 +232,80 @@ int sw_plan_read(sw_plan *p, const char *dir, fx_err *err)
     memset(p, 0, sizeof *p);
     char *text = sw_read_file(path, NULL);
     if (!text) return fx_errf(err, FX_EINPUT, "%s: cannot read (not a sweep directory?)", path);
-    int rc = strncmp(text, PLAN_MAGIC, strlen(PLAN_MAGIC)) ? FX_EINPUT : FX_OK;
-    int ncols, npoints, col = 0, pt = 0, lineno = 1;
-    plan_count(text, &ncols, &npoints);
-    if (!rc) rc = plan_alloc(p, npoints, ncols);
-    char *line = text + strlen(PLAN_MAGIC);
-    while (!rc && *line) {
-        char *nl = strchr(line, '\n');
-        if (nl) *nl = '\0';
+    int rc = strncmp(text, PLAN_MAGIC, strlen(PLAN_MAGIC)) ? FX_EINPUT : FX_OK, lineno = 1;
+    char *t = text + (rc ? 0 : strlen(PLAN_MAGIC)), *l, *f[3];
+    char *cols = NULL, *axes = NULL;
+    int ncols = 0, npoints = -1, naxes = -1, ndraws = -1;
+    /* the header: scenario, args, cols, then "points" */
+    while (!rc && (l = next_line(&t))) {
         lineno++;
-        if (plan_line(p, line, &col, &pt) != 0) rc = FX_EINPUT;
-        line = nl ? nl + 1 : line + strlen(line);
+        if (!strncmp(l, "points\t", 7)) {
+            if (sscanf(l + 7, "%d\t%d\t%d", &npoints, &naxes, &ndraws) != 3) rc = FX_EINPUT;
+            break;
+        }
+        int n = split_tabs(l, f, 3);
+        if (n == 2 && !strcmp(f[0], "scenario")) snprintf(p->scenario, sizeof p->scenario, "%s", f[1]);
+        else if (n == 2 && !strcmp(f[0], "arg")) rc = push_arg(p, f[1]) ? FX_EINPUT : FX_OK;
+        else if (n == 3 && !strcmp(f[0], "col")) {
+            if (!cols) cols = l;
+            f[1][-1] = f[2][-1] = '\t'; /* keep the line whole: read again below */
+            ncols++;
+        } else rc = FX_EINPUT;
     }
+    if (!rc && (npoints < 1 || naxes < 0 || naxes > ncols || ndraws < 1 || (naxes == ncols && ndraws != 1))) rc = FX_EINPUT;
+    /* the axes' lengths, then the arrays sized once */
+    int *n = rc ? NULL : calloc((size_t)naxes + 1, sizeof *n);
+    if (!rc && !n) rc = FX_ENOMEM;
+    axes = t;
+    long long total = ndraws;
+    for (int a = 0; !rc && a < naxes; a++) {
+        char *nl = strchr(t, '\n');
+        if (strncmp(t, "axis\t", 5) != 0) { rc = FX_EINPUT; break; }
+        if (nl) *nl = '\0';
+        n[a] = count_fields(t) - 2;
+        total *= n[a];
+        if (nl) *nl = '\n';
+        t = nl ? nl + 1 : t + strlen(t);
+        if (n[a] < 1 || total > npoints) rc = FX_EINPUT;
+    }
+    if (!rc && total != npoints) rc = FX_EINPUT;
+    if (!rc) rc = plan_alloc(p, naxes, n, ncols - naxes, ndraws);
+    free(n);
+    if (!rc) p->npoints = npoints;
+    l = cols; /* the col lines, consecutive, each ended by a NUL now */
+    for (int c = 0; !rc && c < ncols; c++) {
+        char *next = l + strlen(l) + 1;
+        split_tabs(l, f, 3);
+        snprintf(p->colkey[c], SW_KEY_MAX, "%s", f[1]);
+        snprintf(p->coltmpl[c], SW_VAL_MAX, "%s", f[2]);
+        l = next;
+    }
+    t = axes;
+    for (int a = 0; !rc && a < naxes && (l = next_line(&t)); a++) {
+        lineno++;
+        char *v = strchr(l + 5, '\t');
+        for (int j = 0; v && j < p->axn[a]; j++) {
+            char *e = strchr(v + 1, '\t');
+            snprintf(p->axval[p->axoff[a] + j], SW_VAL_MAX, "%.*s", (int)(e ? e - v - 1 : (long)strlen(v + 1)), v + 1);
+            v = e;
+        }
+        if (atoi(l + 5) != a) rc = FX_EINPUT;
+    }
+    for (int d = 0; !rc && p->nmc && d < ndraws; d++) {
+        lineno++;
+        char *end;
+        if (!(l = next_line(&t)) || strncmp(l, "draw\t", 5) || strtol(l + 5, &end, 10) != d || count_fields(l) != p->nmc + 2) {
+            rc = FX_EINPUT;
+            break;
+        }
+        for (int k = 0; k < p->nmc; k++) p->draw[(size_t)d * p->nmc + k] = strtod(end + 1, &end);
+    }
+    if (!rc && (next_line(&t) || !p->scenario[0])) rc = FX_EINPUT;
     free(text);
-    if (!rc && (col != ncols || pt != npoints || !p->scenario[0])) rc = FX_EINPUT;
     if (rc) {
         sw_plan_free(p);
-        return fx_errf(err, rc, "%s:%d: not a flexode-sweep plan", path, lineno);
+        return fx_errf(err, rc, "%s:%d: not a flexode-sweep plan (version 2; a sweep directory of an older "
+                       "flexode-sweep is rerun into a new --out)", path, lineno);
     }
     return FX_OK;
 }
@@ -223,7 +314,10 @@ void sw_plan_free(sw_plan *p)
 {
     free(p->colkey);
     free(p->coltmpl);
-    free(p->val);
+    free(p->axn);
+    free(p->axoff);
+    free(p->axval);
+    free(p->draw);
     sw_argv_free(p->args);
     memset(p, 0, sizeof *p);
 }
@@ -236,8 +330,9 @@ int sw_plan_argv(const sw_plan *p, int i, const char *pdir, char ***argv, fx_err
     v[k++] = sw_strdup(p->scenario);
     for (int a = 0; a < p->nargs; a++) v[k++] = sw_strdup(p->args[a]);
     for (int c = 0; c < p->ncols; c++) {
-        char kv[SW_KEY_MAX + SW_VAL_MAX * 2 + 2], val[SW_VAL_MAX * 2];
-        if (sw_apply_tmpl(val, sizeof val, p->coltmpl[c], p->val[(size_t)i * p->ncols + c]) != 0) {
+        char kv[SW_KEY_MAX + SW_VAL_MAX * 2 + 2], val[SW_VAL_MAX * 2], raw[SW_VAL_MAX];
+        sw_plan_value(p, i, c, raw, sizeof raw);
+        if (sw_apply_tmpl(val, sizeof val, p->coltmpl[c], raw) != 0) {
             sw_argv_free(v);
             return fx_errf(err, FX_EINPUT, "%s: value too long", p->colkey[c]);
         }

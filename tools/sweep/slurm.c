@@ -74,14 +74,7 @@ static int write_script(const char *path, const sw_plan *p, const char *dir, con
 
 static int count_done(const sw_plan *p, const char *dir)
 {
-    int n = 0;
-    for (int i = 0; i < p->npoints; i++) {
-        char pdir[SW_PATH_MAX];
-        sw_result r;
-        sw_point_dir(pdir, sizeof pdir, dir, i);
-        n += sw_result_read(pdir, &r) == 0;
-    }
-    return n;
+    return sw_count_done(dir, 0, p->npoints, NULL, 0);
 }
 
 /* Polls squeue until the job has left the queue; progress from the markers.

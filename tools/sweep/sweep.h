@@ -73,12 +73,20 @@ void sw_spec_free(sw_spec *s);
 
 /* ---- the plan: every point's swept values ---- */
 
+/* The plan holds the axes' values and the draws, never the points: point i's
+ * values are computed from its index (sw_plan_value), so a 10^7-point grid
+ * takes the memory (and plan.tsv the bytes) of its axes and draws only, and
+ * its first point starts at once (docs/sweep.md, "Large grids"). */
 typedef struct sw_plan {
     int npoints;
     int ncols;                   /* naxes + nmc */
     char (*colkey)[SW_KEY_MAX];  /* ncols scenario keys */
     char (*coltmpl)[SW_VAL_MAX]; /* ncols templates ("" = value as is) */
-    char (*val)[SW_VAL_MAX];     /* npoints x ncols value strings */
+    int naxes, nmc, ndraws;      /* ndraws: 1 without Monte Carlo */
+    int *axn;                    /* naxes: values per axis */
+    int *axoff;                  /* naxes: where each axis starts in axval */
+    char (*axval)[SW_VAL_MAX];   /* the axes' values, one after the other */
+    double *draw;                /* ndraws x nmc drawn numbers */
     char scenario[SW_PATH_MAX];
     int nargs;                   /* fixed argument vector before the swept --set */
     char **args;
@@ -86,12 +94,14 @@ typedef struct sw_plan {
 
 /* Full grid (last axis fastest) x draws; draws from gsl_rng_mt19937(seed) in
  * the order draw 0 key 0, draw 0 key 1, ... and shared by every grid point
- * (common random numbers). */
+ * (common random numbers). Point i = grid point i / ndraws, draw i % ndraws. */
 int sw_plan_build(sw_plan *p, const sw_spec *s, fx_err *err);
 /* DIR/plan.tsv, atomically; if one exists it must be identical (resume). */
 int sw_plan_write(const sw_plan *p, const char *dir, fx_err *err);
 int sw_plan_read(sw_plan *p, const char *dir, fx_err *err);
 void sw_plan_free(sw_plan *p);
+/* The value of column c at point i (as passed to --set, before the template). */
+void sw_plan_value(const sw_plan *p, int i, int c, char *out, size_t n);
 /* argv (NULL-terminated, malloc'd strings in *argv) that runs point i. */
 int sw_plan_argv(const sw_plan *p, int i, const char *pdir, char ***argv, fx_err *err);
 void sw_argv_free(char **argv);
@@ -112,6 +122,11 @@ typedef struct sw_result {
 int sw_point_run_once(const sw_plan *p, int i, const char *pdir, char *const *extra, sw_result *r, fx_err *err);
 /* DIR/points/NNNNNN */
 void sw_point_dir(char *out, size_t n, const char *dir, int i);
+/* Points of [first, last) with a marker, from one listing of DIR/points (not
+ * one lookup per point: a 10^7-point sweep starts at once). When seen is not
+ * NULL, bit i of it is set for every point i in [0, npoints) that has a
+ * directory (npoints / 8 bytes, zeroed by the caller). */
+int sw_count_done(const char *dir, int first, int last, unsigned char *seen, int npoints);
 int sw_result_read(const char *pdir, sw_result *r);   /* 0 done, -1 not done */
 int sw_result_write(const char *pdir, int i, const sw_result *r, fx_err *err);
 const char *sw_status_name(int status);

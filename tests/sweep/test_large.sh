@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# A 10^7-point grid (issue 12): the plan is streamed — point i's values come
+# from its index, plan.tsv holds the axes only — so the sweep starts its first
+# point at once in bounded memory, and is interrupted cleanly.
+# Before (the whole plan materialized): 3 GB resident and a 513 MB plan.tsv,
+# no point started after 60 s. Oracles: the sweep's own peak RSS (VmHWM from
+# /proc, read while its first points run) under a generous 64 MB bound
+# (measured: 8 MB); plan.tsv under 1 MB (the two axes: 11 000 values, 206 kB);
+# SIGTERM: exit 143, no process of the sweep's group left, every marker a point
+# the fixture's log saw end; a rerun resumes without rerunning a done point.
+# Speed is not asserted: the 120 s wait only guards against a hang.
+source "$(dirname "$0")/lib.sh" "$@"
+cat > big.cfg <<CFG
+scenario = "$FAKE";
+set = ["sleep=0.05"];
+grid = ( { key = "x"; scale = "linear"; from = 1.0; to = 2.0; n = 10000; },
+         { key = "y"; scale = "linear"; from = 1.0; to = 2.0; n = 1000; } );
+collect = ["f"];
+CFG
+# wait_log PATTERN COUNT: until the fixture's log has COUNT lines matching (at most 120 s)
+wait_log() {
+  for _ in $(seq 1200); do
+    [ "$(grep -c "$1" log 2> /dev/null)" -ge "$2" ] && return 0
+    sleep 0.1
+  done
+  return 1
+}
+hwm_kb() { awk '/^VmHWM/ { print $2 }' "/proc/$1/status" 2> /dev/null; }
+
+setsid env FLEXODE_FAKE_LOG=$PWD/log "$SWEEP" big.cfg --out big --jobs 1 2> err1 &
+pid=$!
+check "the first point starts (fixture log: start 0)" wait_log '^start 0$' 1
+wait_log '^end [0-9]' 3
+hwm=$(hwm_kb $pid)
+echo "peak RSS of flexode-sweep with 3 points done: ${hwm:-?} kB"
+check "peak RSS ${hwm:-?} kB < 64 MB for 10^7 points" [ "${hwm:-999999999}" -lt 65536 ]
+size=$(stat -c %s big/plan.tsv 2> /dev/null || echo 999999999)
+check "plan.tsv is $size bytes (< 1 MB: the axes, not the points)" [ "$size" -lt 1000000 ]
+check "plan.tsv says 10000000 points" grep -q "^points	10000000	2	1$" big/plan.tsv
+kill -TERM $pid
+wait $pid
+rc=$?
+check "exit 143 after SIGTERM (got $rc)" [ $rc -eq 143 ]
+check "no process of the sweep's group left" bash -c "! pgrep -g $pid > /dev/null"
+check "no temporary files left" bash -c "[ -z \"\$(find big -name '*.tmp*')\" ]"
+ls big/points/*/result.json 2> /dev/null | sed 's|.*/0*\([0-9][0-9]*\)/result.json|\1|' | sort > done1
+awk '$1 == "end" && $2 != "check" { print $2 }' log | sort > ended1
+check "interrupted after a few points ($(wc -l < done1) done)" [ "$(wc -l < done1)" -ge 3 -a "$(wc -l < done1)" -lt 10000000 ]
+check "every marker is a point that ran to its end" [ -z "$(comm -23 done1 ended1)" ]
+# resume: the rerun starts at the first point not done and runs no done point again
+lines=$(wc -l < log)
+setsid env FLEXODE_FAKE_LOG=$PWD/log "$SWEEP" big.cfg --out big --jobs 1 --no-check 2> err2 &
+pid=$!
+wait_log '^end [0-9]' $(($(grep -c '^end [0-9]' log) + 2))
+kill -TERM $pid
+wait $pid
+rc=$?
+check "the rerun exits 143 after SIGTERM (got $rc)" [ $rc -eq 143 ]
+tail -n +$((lines + 1)) log | awk '$1 == "start" { print $2 }' | sort > rerun
+check "the rerun ran no done point again" [ -z "$(comm -12 done1 rerun)" ]
+first_new=$(tail -n +$((lines + 1)) log | awk '$1 == "start" { print $2; exit }')
+check "the rerun started at the first point not done (${first_new:-none})" \
+  [ "${first_new:-x}" = "$(seq 0 $(wc -l < done1) | sort | comm -23 - done1 | sort -n | head -1)" ]
+# the values passed to point 0 (its cmd.sh): both axes' first values
+check "cmd.sh of point 0 sets x=1 and y=1" grep -q "'x=1' '--set' 'y=1'" big/points/000000/cmd.sh
+report
