@@ -2,12 +2,15 @@
  * (tools/sweep/spec.c): sw_spec_load on the input as a spec file, without
  * the executable check. A spec that loads has its failure criterion parsed
  * again (it must parse) and, when the grid is small, its plan built (it must
- * have the points the spec's axes promise). An error is one line.
+ * have the points the spec's axes promise), written to plan.tsv and read
+ * back: every point's values the same, and writing the read plan again is
+ * accepted as the same sweep (what resume relies on). An error is one line.
  * Specs asking for more than 4096 values on an axis or draws are skipped: the
- * spec loader holds every value in memory (up to its 1e7-point limit, over a
- * gigabyte), so their cost is allocation, not parsing (README: the plan is not
- * streamed yet). */
+ * spec loader holds every axis value in memory (128 bytes each), so their cost
+ * is allocation, not parsing (the plan itself streams its points from the
+ * axes, docs/sweep.md "Large grids"). */
 #include <libconfig.h>
+#include <sys/stat.h>
 #include "fuzz_util.h"
 #include "sweep.h"
 
@@ -59,6 +62,32 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t n)
         sw_plan p;
         if (sw_plan_build(&p, &s, &err) == FX_OK) {
             FUZZ_CHECK(p.npoints == pts);
+            static char dir[128];
+            if (!dir[0]) {
+                snprintf(dir, sizeof dir, "%s/flexode-fuzz-plan-%ld", access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp",
+                         (long)getpid());
+                mkdir(dir, 0777);
+            }
+            char plan[160];
+            snprintf(plan, sizeof plan, "%s/plan.tsv", dir);
+            remove(plan);
+            rc = sw_plan_write(&p, dir, &err);
+            if (rc == FX_OK) { /* a value too long for a line fails as I/O, never as a crash */
+                sw_plan q;
+                rc = sw_plan_read(&q, dir, &err);
+                if (rc) fprintf(stderr, "plan.tsv does not read back: %s\n", err.msg);
+                FUZZ_CHECK(rc == FX_OK && "a written plan reads back");
+                FUZZ_CHECK(q.npoints == p.npoints && q.ncols == p.ncols);
+                for (int i = 0; i < p.npoints; i++)
+                    for (int c = 0; c < p.ncols; c++) {
+                        char a[SW_VAL_MAX], b[SW_VAL_MAX];
+                        sw_plan_value(&p, i, c, a, sizeof a);
+                        sw_plan_value(&q, i, c, b, sizeof b);
+                        FUZZ_CHECK(!strcmp(a, b) && "every point's value survives plan.tsv");
+                    }
+                FUZZ_CHECK(sw_plan_write(&q, dir, &err) == FX_OK && "the read plan is the same sweep");
+                sw_plan_free(&q);
+            }
             sw_plan_free(&p);
         }
     }
