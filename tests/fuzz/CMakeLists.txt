@@ -12,7 +12,7 @@ set(SRC ${PROJECT_SOURCE_DIR})
 set(fuzz_config_LIBS fx_scen)
 set(fuzz_config_SEEDS ${FUZZ_DIR}/seeds/config)
 set(fuzz_spec_LIBS fx_sweep)
-set(fuzz_spec_SEEDS ${SRC}/scenarios/sweeps)
+set(fuzz_spec_SEEDS ${SRC}/scenarios/sweeps ${FUZZ_DIR}/seeds/plan)
 set(fuzz_expr_LIBS fx_sweep)
 set(fuzz_expr_SEEDS ${FUZZ_DIR}/seeds/expr)
 # libconfig 1.5 leaks on a file that ends inside a string (tests/lsan.supp):

@@ -8,7 +8,8 @@
  * Specs asking for more than 4096 values on an axis or draws are skipped: the
  * spec loader holds every axis value in memory (128 bytes each), so their cost
  * is allocation, not parsing (the plan itself streams its points from the
- * axes, docs/sweep.md "Large grids"). */
+ * axes, docs/sweep.md "Large grids"). The same bytes are also read as a
+ * plan.tsv (plan_file below). */
 #include <libconfig.h>
 #include <sys/stat.h>
 #include "fuzz_util.h"
@@ -30,8 +31,45 @@ static int too_big(const config_setting_t *g)
     return 0;
 }
 
+static char dir[128];
+
+static void plan_dir(void)
+{
+    if (dir[0]) return;
+    snprintf(dir, sizeof dir, "%s/flexode-fuzz-plan-%ld", access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp",
+             (long)getpid());
+    mkdir(dir, 0777);
+}
+
+/* The same bytes as a sweep directory's plan.tsv (a resumed sweep, --collect
+ * and the Slurm tasks read it): an error is one line; a plan that reads gives
+ * a value for every column of its first and last points (no round trip is
+ * asked: a hand-edited plan need not be written back byte for byte). */
+static void plan_file(const uint8_t *data, size_t n)
+{
+    plan_dir();
+    char plan[160];
+    snprintf(plan, sizeof plan, "%s/plan.tsv", dir);
+    FILE *f = fopen(plan, "wb");
+    if (!f || (n && fwrite(data, 1, n, f) != n) || fclose(f)) abort();
+    sw_plan p;
+    fx_err err = {{0}};
+    if (sw_plan_read(&p, dir, &err) != FX_OK) {
+        for (const char *c = err.msg; *c; c++) FUZZ_CHECK((unsigned char)*c >= 0x20 && *c != 0x7f);
+        return;
+    }
+    FUZZ_CHECK(p.npoints >= 1);
+    for (int c = 0; c < p.ncols; c++) {
+        char v[SW_VAL_MAX];
+        sw_plan_value(&p, 0, c, v, sizeof v);
+        sw_plan_value(&p, p.npoints - 1, c, v, sizeof v);
+    }
+    sw_plan_free(&p);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t n)
 {
+    plan_file(data, n);
     {
         char *text = fuzz_str(data, n);
         config_t cf;
@@ -62,12 +100,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t n)
         sw_plan p;
         if (sw_plan_build(&p, &s, &err) == FX_OK) {
             FUZZ_CHECK(p.npoints == pts);
-            static char dir[128];
-            if (!dir[0]) {
-                snprintf(dir, sizeof dir, "%s/flexode-fuzz-plan-%ld", access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp",
-                         (long)getpid());
-                mkdir(dir, 0777);
-            }
+            plan_dir();
             char plan[160];
             snprintf(plan, sizeof plan, "%s/plan.tsv", dir);
             remove(plan);

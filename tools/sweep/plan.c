@@ -275,7 +275,10 @@ int sw_plan_read(sw_plan *p, const char *dir, fx_err *err)
     l = cols; /* the col lines, consecutive, each ended by a NUL now */
     for (int c = 0; !rc && c < ncols; c++) {
         char *next = l + strlen(l) + 1;
-        split_tabs(l, f, 3);
+        if (split_tabs(l, f, 3) != 3 || strcmp(f[0], "col")) { /* the col lines must be consecutive */
+            rc = FX_EINPUT;
+            break;
+        }
         snprintf(p->colkey[c], SW_KEY_MAX, "%s", f[1]);
         snprintf(p->coltmpl[c], SW_VAL_MAX, "%s", f[2]);
         l = next;
