@@ -66,6 +66,7 @@ printf '%s grid = ( { key = "tether.ct"; values = [1000.0]; } ); fail_if = "max_
 printf '%s grdi = 1;\n' "$base" > s_unknown.cfg
 printf '%s grid = ( { key = "tether.ct"; from = 1.0; to = 2.0; n = 3; } );\n' "$base" > s_noscale.cfg
 printf '%s grid = ( { key = "tether.ct"; values = [1000.0]; } );\n' "$base" > s_ok.cfg
+printf '%s set = ["tug.mass=1\n2"]; grid = ( { key = "tether.ct"; values = [1000.0]; } );\n' "$base" > s_setnl.cfg
 printf 'not a png\n' > notpng.png
 head -c 300 /dev/zero | tr '\0' a > long300
 LONG_NAME=$(cat long300)
@@ -194,6 +195,7 @@ expect sweep_jobs0      "--jobs = 0|integer >= 1"            "$SWEEP" s_ok.cfg -
 expect sweep_unknown_op "--bogus|unknown option"             "$SWEEP" s_ok.cfg --out o --bogus
 expect sweep_out_long   "--out|File name too long"           "$SWEEP" s_ok.cfg --out "n1/n2/$LONG_NAME"
 expect sweep_no_out     "--out|missing"                      "$SWEEP" s_ok.cfg
+expect sweep_set_newline 'tug.mass=1\n2|tabs or newlines'    "$SWEEP" s_setnl.cfg --out o
 
 # ---- flexode-campaign (beside flexode-tow) ----
 CAMP=$(dirname "$TOW")/flexode-campaign

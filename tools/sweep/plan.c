@@ -127,10 +127,25 @@ int sw_plan_build(sw_plan *p, const sw_spec *s, fx_err *err)
     p->npoints = (int)npoints;
     if (!rc) rc = fixed_args(p, s);
     if (rc) goto fail;
+    /* plan.tsv is one record a line, tab-separated: no text of it may hold either
+     * (a spec string may span lines), or the frozen plan would not read back */
+    for (int i = 0; i < p->nargs; i++)
+        if (strpbrk(p->args[i], "\t\n")) {
+            rc = fx_errf(err, FX_EINPUT, "%s: \"%s\": an argument or set value may not hold tabs or newlines", s->path, p->args[i]);
+            goto fail;
+        }
+    if (strpbrk(s->scenario, "\t\n")) {
+        rc = fx_errf(err, FX_EINPUT, "%s: scenario = \"%s\": the path may not hold tabs or newlines", s->path, s->scenario);
+        goto fail;
+    }
     snprintf(p->scenario, sizeof p->scenario, "%s", s->scenario);
     for (int c = 0; c < p->ncols; c++) {
         const char *k = c < s->naxes ? s->axes[c].key : s->mc[c - s->naxes].key;
         const char *t = c < s->naxes ? s->axes[c].tmpl : s->mc[c - s->naxes].tmpl;
+        if (strpbrk(k, "\t\n") || strpbrk(t, "\t\n")) {
+            rc = fx_errf(err, FX_EINPUT, "%s: key \"%s\" (template \"%s\"): may not hold tabs or newlines", s->path, k, t);
+            goto fail;
+        }
         snprintf(p->colkey[c], SW_KEY_MAX, "%s", k);
         snprintf(p->coltmpl[c], SW_VAL_MAX, "%s", t);
     }
