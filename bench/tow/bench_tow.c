@@ -38,7 +38,11 @@ static double cpu_now(void)
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-__attribute__((noinline)) static double floor_run(double h, double T, double ct)
+/* nb > 0: the floor with the same bodies as flexode steps: at each time tb[j]
+ * (flexode's panel break times at this step) a free 50 kg box spinning at
+ * 0.05 rad/s joins the world, as flexode's broken-off panel does (an ODE
+ * body of its own, an island of its own, stepped to the end). */
+__attribute__((noinline)) static double floor_run(double h, double T, double ct, const double *tb, int nb)
 {
     dWorldID w = dWorldCreate();
     dWorldSetGravity(w, 0, 0, 0);
@@ -52,8 +56,17 @@ __attribute__((noinline)) static double floor_run(double h, double T, double ct)
     dBodySetPosition(tug, 51, 0, 0.3);
     dBodySetAngularVel(deb, 0.05, 0, 0);
     long n = (long)(T / h + 0.5);
+    int added = 0;
     double t0 = cpu_now();
     for (long k = 0; k < n; k++) {
+        while (added < nb && k * h >= tb[added]) {
+            dBodyID pb = dBodyCreate(w);
+            dMassSetBoxTotal(&m, 50, 1, 5, 0.02);
+            dBodySetMass(pb, &m);
+            dBodySetPosition(pb, 0, added ? -3.5 : 3.5, 0);
+            dBodySetAngularVel(pb, 0.05, 0, 0);
+            added++;
+        }
         dVector3 A;
         dBodyGetRelPointPos(deb, 1, 0, 0.3, A);
         const dReal *B = dBodyGetPosition(tug);
@@ -74,6 +87,9 @@ __attribute__((noinline)) static double floor_run(double h, double T, double ct)
 static int out_sample(fx_run *r, void *data) { return fx_scene_out_sample((fx_scene_out *)data, r); }
 
 /* Wall seconds of the run loop; all_in: with flexode-tow's recorders into dir. */
+static double g_tb[FX_MAX_PANELS]; /* the last flexode run's panel break times, ascending */
+static int g_nb;
+
 __attribute__((noinline)) static double flexode_run(double h, double T, int all_in, const char *dir, long *nsamples)
 {
     fx_config cfg;
@@ -103,41 +119,31 @@ __attribute__((noinline)) static double flexode_run(double h, double T, int all_
         *nsamples = out.ts.nrows;
     }
     double el = cpu_now() - t0;
+    g_nb = 0;
+    for (int i = 0; i < tow.npanels; i++) {
+        double t = fx_modal_break_time(tow.panels, i);
+        if (isnan(t)) continue;
+        int j = g_nb++;
+        for (; j > 0 && g_tb[j - 1] > t; j--) g_tb[j] = g_tb[j - 1];
+        g_tb[j] = t;
+    }
     fx_tow_free(&tow);
     fx_config_free(&cfg);
     return el;
 }
 
-int main(int argc, char **argv)
+/* One run each, separate functions so that callgrind's inclusive cost of
+ * each is the instructions of that run (bench/run.sh). */
+__attribute__((noinline)) static double floor_two(double h, double T) { return floor_run(h, T, 1558, NULL, 0); }
+__attribute__((noinline)) static double floor_same(double h, double T) { return floor_run(h, T, 1558, g_tb, g_nb); }
+__attribute__((noinline)) static double tow_bare(double h, double T) { return flexode_run(h, T, 0, NULL, NULL); }
+__attribute__((noinline)) static double tow_all_in(double h, double T, const char *dir, long *ns)
 {
-    double T = argc > 1 ? atof(argv[1]) : 200;
-    int once = argc > 2 && !strcmp(argv[2], "--once");
-    dInitODE2(0);
-    if (once) {
-        double a = floor_run(0.002, T, 1558), b = flexode_run(0.002, T, 0, NULL, NULL);
-        printf("once: %ld steps each (floor %.3f s, flexode %.3f s)\n", (long)(T / 0.002 + 0.5), a, b);
-        dCloseODE();
-        return 0;
-    }
-    char dir[] = "/tmp/bench-tow-XXXXXX";
-    if (!mkdtemp(dir)) { perror("mkdtemp"); return 1; }
-    printf("# flexode-tow case 2, %.0f s simulated; %d interleaved rounds, best of each (process CPU time)\n", T, ROUNDS);
-    printf("| step h (s) | floor: bare ODE (steps/s) | flexode, no recording (steps/s) | ratio | flexode all in (steps/s) | ratio | cost per sample (us) | real-time factor, all in |\n");
-    printf("| --- | --- | --- | --- | --- | --- | --- | --- |\n");
-    const double hs[] = {0.001, 0.002};
-    for (int i = 0; i < 2; i++) {
-        double h = hs[i], fl = INFINITY, fx = INFINITY, fa = INFINITY;
-        long ns = 0;
-        for (int r = 0; r < ROUNDS; r++) {
-            double a = floor_run(h, T, 1558), b = flexode_run(h, T, 0, NULL, NULL), c = flexode_run(h, T, 1, dir, &ns);
-            if (a < fl) fl = a;
-            if (b < fx) fx = b;
-            if (c < fa) fa = c;
-        }
-        double steps = T / h;
-        printf("| %.3f | %.0f | %.0f | %.2f | %.0f | %.2f | %.2f | %.0f |\n", h, steps / fl, steps / fx, fx / fl,
-               steps / fa, fa / fl, 1e6 * (fa - fx) / ns, T / fa);
-    }
+    return flexode_run(h, T, 1, dir, ns);
+}
+
+static void cleanup(const char *dir)
+{
     const char *files[] = {"run.cfg", "timeseries.csv", "events.csv"};
     for (int i = 0; i < 3; i++) {
         char p[64];
@@ -145,6 +151,61 @@ int main(int argc, char **argv)
         unlink(p);
     }
     rmdir(dir);
+}
+
+int main(int argc, char **argv)
+{
+    double T = argc > 1 ? atof(argv[1]) : 200;
+    int once = argc > 2 && !strcmp(argv[2], "--once");
+    const char *phase = argc > 4 && !strcmp(argv[3], "--phase") ? argv[4] : NULL;
+    dInitODE2(0);
+    char dir[] = "/tmp/bench-tow-XXXXXX";
+    if (!mkdtemp(dir)) { perror("mkdtemp"); return 1; }
+    if (phase) { /* one run of one of them, for a sampling profiler */
+        long ns = 0;
+        double h = 0.002, c;
+        if (!strcmp(phase, "floor")) c = floor_two(h, T);
+        else if (!strcmp(phase, "floor-same")) { tow_bare(h, T); c = floor_same(h, T); }
+        else c = !strcmp(phase, "bare") ? tow_bare(h, T) : tow_all_in(h, T, dir, &ns);
+        printf("%s: %ld steps, %.3f s CPU\n", phase, (long)(T / h + 0.5), c);
+        cleanup(dir);
+        dCloseODE();
+        return 0;
+    }
+    if (once) { /* callgrind: the inclusive cost of each function is one run's instructions */
+        long ns = 0;
+        double b = tow_bare(0.002, T), c = tow_all_in(0.002, T, dir, &ns), a = floor_two(0.002, T),
+               a2 = floor_same(0.002, T);
+        printf("once: %ld steps each, %ld samples all in, %d panels broken (floor %.3f s, floor with the same bodies "
+               "%.3f s, flexode %.3f s, all in %.3f s)\n", (long)(T / 0.002 + 0.5), ns, g_nb, a, a2, b, c);
+        cleanup(dir);
+        dCloseODE();
+        return 0;
+    }
+    printf("# flexode-tow case 2, %.0f s simulated; %d interleaved rounds, best of each (process CPU time)\n", T, ROUNDS);
+    printf("# floor: the bare ODE loop of the tug and the debris; floor+: the same with a free ODE body joining at each of "
+           "flexode's panel break times (flexode steps the broken-off panels as ODE bodies)\n");
+    printf("| step h (s) | floor (steps/s) | floor+ (steps/s) | flexode, no recording (steps/s) | ratio to floor | to floor+ "
+           "| flexode all in (steps/s) | ratio to floor | to floor+ | cost per sample (us) | real-time factor, all in |\n");
+    printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+    const double hs[] = {0.001, 0.002};
+    for (int i = 0; i < 2; i++) {
+        double h = hs[i], fl = INFINITY, fp = INFINITY, fx = INFINITY, fa = INFINITY;
+        long ns = 0;
+        tow_bare(h, T); /* warm-up, and the break times at this step for floor+ */
+        int nb = g_nb;
+        for (int r = 0; r < ROUNDS; r++) {
+            double a = floor_two(h, T), a2 = floor_same(h, T), b = tow_bare(h, T), c = tow_all_in(h, T, dir, &ns);
+            if (a < fl) fl = a;
+            if (a2 < fp) fp = a2;
+            if (b < fx) fx = b;
+            if (c < fa) fa = c;
+        }
+        double steps = T / h;
+        printf("| %.3f | %.0f | %.0f (%d added) | %.0f | %.2f | %.2f | %.0f | %.2f | %.2f | %.2f | %.0f |\n", h, steps / fl,
+               steps / fp, nb, steps / fx, fx / fl, fx / fp, steps / fa, fa / fl, fa / fp, 1e6 * (fa - fx) / ns, T / fa);
+    }
+    cleanup(dir);
     dCloseODE();
     return 0;
 }
