@@ -40,6 +40,7 @@ typedef struct panel {
     double wdir[3];         /* width direction span x bend */
     double rho[3];          /* m, root from the host CoM (host axes), refreshed with the mass */
     double B[FX_MAX_MODES][6]; /* coupling column of each mode with (A, alpha), host axes */
+    double rho_n, tau_n;    /* rho . n, tau . n: constant while attached (refresh_host_mass) */
     int attached;
     double t_break;
     fx_body *free_body;
@@ -135,6 +136,8 @@ static void refresh_host_mass(fx_modal *md)
         panel *p = &md->pn[i];
         if (!p->attached) continue;
         fx_v3_sub(p->rho, p->p.root_g, com);
+        p->rho_n = fx_v3_dot(p->p.bend_b, p->rho);
+        p->tau_n = fx_v3_dot(p->p.bend_b, p->p.span_b);
         for (int j = 0; j < p->p.modes; j++) {
             mode_column(p, j, p->B[j]);
             for (int a = 0; a < 6; a++)
@@ -253,7 +256,7 @@ static void host_rhs(const fx_modal *md, const host_state *hs, const sums *sm, c
         /* 2 [rho x (w x n) W' + tau x (w x n) X' + n x (w x n) P2] by a x (b x c) =
          * b (a.c) - c (a.b), with tau . n = 0 and n . n = 1 */
         double nw = fx_v3_dot(n, w);
-        fx_v3_axpy(bw, 2 * (s->Wd * fx_v3_dot(p->rho, n) + s->P2), w);
+        fx_v3_axpy(bw, 2 * (s->Wd * p->rho_n + s->P2), w);
         fx_v3_axpy(bw, -2 * (s->Wd * fx_v3_dot(p->rho, w) + s->Xd * fx_v3_dot(p->p.span_b, w) + s->P2 * nw), n);
         /* dI y = tr y - n (v.y) - v (n.y) - Q2 n (n.y), v = rho W + tau X */
         double v[3];
@@ -287,8 +290,8 @@ static void mode_rhs(const panel *p, const double w[3], double *r)
 {
     const double *n = p->p.bend_b, *tau = p->p.span_b;
     double nw = fx_v3_dot(n, w), w2 = fx_v3_dot(w, w);
-    double a_L = nw * fx_v3_dot(w, p->rho) - w2 * fx_v3_dot(n, p->rho);
-    double a_S = nw * fx_v3_dot(w, tau) - w2 * fx_v3_dot(n, tau);
+    double a_L = nw * fx_v3_dot(w, p->rho) - w2 * p->rho_n;
+    double a_S = nw * fx_v3_dot(w, tau) - w2 * p->tau_n;
     double soft = nw * nw - w2;
     for (int j = 0; j < p->p.modes; j++) {
         double b = a_L * p->L[j] + a_S * p->S[j] + p->M[j] * p->q[j] * soft;
@@ -410,6 +413,11 @@ static int modal_apply(fx_elem *e, fx_world *w)
     fx_v3_add(tb, tb, t1);
     fx_m3_mul(tw, hs.R, tb);
     dBodyAddTorque(md->host->id, tw[0] - Tw[0], tw[1] - Tw[1], tw[2] - Tw[2]);
+    /* with every panel broken off there is no elastic momentum: the force
+     * would be -0.0, and adding it changes no accumulator (a rigid host) */
+    int any = 0;
+    for (int i = 0; i < md->np; i++) any |= md->pn[i].attached;
+    if (!any) return FX_OK;
     momentum_force(md, &hs, sm, x + 3, w->h, f);
     dBodyAddForce(md->host->id, f[0], f[1], f[2]);
     return FX_OK;
