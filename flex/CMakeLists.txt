@@ -42,6 +42,13 @@ endforeach()
 # The membrane's edge and node loops vectorize only at -O3, its sqrt only
 # without errno (never read; results unchanged to the bit): docs/sweeper.md, benchmark.
 set_source_files_properties(membrane.c PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+# The step's own code in every tow (the coupled modal solve, the spring
+# tether, the world's force and state passes): -O3 unrolls the short fixed
+# loops, -fno-math-errno makes sqrt one instruction. Neither changes a result
+# (no FMA contraction on the x86-64 baseline, no reassociation): the tow's
+# outputs stay byte-identical (bench/tow, README "Benchmarks").
+set_source_files_properties(modal.c tether.c ${PROJECT_SOURCE_DIR}/engine/world.c
+                            PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 
 # The name the other folders link: the core plus the application layer, as before.
 add_library(fx_flex INTERFACE)
