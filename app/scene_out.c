@@ -215,6 +215,19 @@ int fx_scene_out_open(fx_scene_out *o, const fx_scene *sc, const fx_built *b, co
         names[i] = o->names[i];
     }
     o->ncols = n;
+    for (int i = 0; i < sc->ntethers; i++) {
+        o->tether_ab[i][0] = fx_scene_body_index(sc, sc->tethers[i].a);
+        o->tether_ab[i][1] = fx_scene_body_index(sc, sc->tethers[i].b);
+    }
+    /* the tilt's maximum is a result only without outputs.results or when one names a body */
+    o->need_tilt = sc->outputs.nresults == 0;
+    for (int i = 0; i < sc->outputs.nresults && !o->need_tilt; i++) {
+        char alias[FX_SCENE_STR];
+        int form, nr = 0;
+        fx_ref refs[FX_SCENE_MAX_PANELS + FX_SCENE_MAX_TETHERS];
+        if (parse_result(sc, sc->outputs.results[i], alias, &form, refs, &nr, NULL)) o->need_tilt = 1;
+        for (int k = 0; k < nr; k++) o->need_tilt |= refs[k].kind == FX_CH_BODY;
+    }
     char path[1200];
     if ((rc = fx_series_open(&o->ts, fx_path(path, sizeof path, dir, "timeseries.csv"), names, n, err))) return rc;
     for (int i = 0; i < n; i++) /* a broken panel's q and tip are nan, by design */
@@ -230,11 +243,26 @@ static double body_tilt(const fx_body *b)
     return acos(c) * 180.0 / M_PI;
 }
 
-static double chan_value(const fx_scene_out *o, const fx_chan *c, const fx_run *r, const double p[3])
+/* What one sample reads more than once: each body's position and velocity
+ * (x, y, z; vx, vy, vz; a tether's distance), computed on first use. */
+typedef struct sample_cache {
+    unsigned char have_x[FX_SCENE_MAX_BODIES], have_v[FX_SCENE_MAX_BODIES];
+    double x[FX_SCENE_MAX_BODIES][3], v[FX_SCENE_MAX_BODIES][3];
+} sample_cache;
+
+static const double *body_x(const fx_scene_out *o, sample_cache *k, int i)
+{
+    static const double zero[3] = {0, 0, 0};
+    if (!k->have_x[i]) {
+        fx_body_point_w(o->b->bodies[i], zero, k->x[i]);
+        k->have_x[i] = 1;
+    }
+    return k->x[i];
+}
+
+static double chan_value(const fx_scene_out *o, const fx_chan *c, const fx_run *r, const double p[3], sample_cache *k)
 {
     const fx_built *b = o->b;
-    const double zero[3] = {0, 0, 0};
-    double v[3];
     switch (c->kind) {
     case FX_CH_WORLD: {
         const double w[] = {r->w->t, r->energy, r->work, p[0], p[1], p[2]};
@@ -242,8 +270,15 @@ static double chan_value(const fx_scene_out *o, const fx_chan *c, const fx_run *
     }
     case FX_CH_BODY: {
         const fx_body *bd = b->bodies[c->elem];
-        if (c->chan < 3) { fx_body_point_w(bd, zero, v); return v[c->chan]; }
-        if (c->chan < 6) { fx_body_point_vel_w(bd, zero, v); return v[c->chan - 3]; }
+        if (c->chan < 3) return body_x(o, k, c->elem)[c->chan];
+        if (c->chan < 6) {
+            if (!k->have_v[c->elem]) {
+                static const double zero[3] = {0, 0, 0};
+                fx_body_point_vel_w(bd, zero, k->v[c->elem]);
+                k->have_v[c->elem] = 1;
+            }
+            return k->v[c->elem][c->chan - 3];
+        }
         if (c->chan < 9) return dBodyGetAngularVel(bd->id)[c->chan - 6];
         return body_tilt(bd);
     }
@@ -255,16 +290,14 @@ static double chan_value(const fx_scene_out *o, const fx_chan *c, const fx_run *
     }
     case FX_CH_TETHER: {
         const fx_tether *t = (const fx_tether *)b->tethers[c->elem];
-        const fx_scene_tether *st = &o->sc->tethers[c->elem];
         switch (c->chan) {
         case 0: return t->tension_b;
         case 1: return t->tension_a;
         case 2: return t->length;
         case 3: return fx_built_tether_phi(o->sc, b, c->elem) * 180.0 / M_PI;
         case 4: {
-            double A[3], B[3], d[3];
-            fx_body_point_w(b->bodies[fx_scene_body_index(o->sc, st->a)], zero, A);
-            fx_body_point_w(b->bodies[fx_scene_body_index(o->sc, st->b)], zero, B);
+            const double *A = body_x(o, k, o->tether_ab[c->elem][0]), *B = body_x(o, k, o->tether_ab[c->elem][1]);
+            double d[3];
             fx_v3_sub(d, B, A);
             return fx_v3_norm(d);
         }
@@ -297,7 +330,7 @@ static void track(fx_scene_out *o, const fx_run *r)
             o->tension_n[i]++;
         }
     }
-    for (int i = 0; i < sc->nbodies; i++) {
+    for (int i = 0; i < sc->nbodies && o->need_tilt; i++) {
         double a = body_tilt(o->b->bodies[i]);
         if (a > o->tilt_max[i]) o->tilt_max[i] = a;
     }
@@ -307,7 +340,10 @@ int fx_scene_out_sample(fx_scene_out *o, fx_run *r)
 {
     double row[FX_SCENE_MAX_COLS], p[3];
     fx_world_momentum(r->w, p);
-    for (int i = 0; i < o->ncols; i++) row[i] = chan_value(o, &o->cols[i], r, p);
+    sample_cache k;
+    memset(k.have_x, 0, sizeof k.have_x);
+    memset(k.have_v, 0, sizeof k.have_v);
+    for (int i = 0; i < o->ncols; i++) row[i] = chan_value(o, &o->cols[i], r, p, &k);
     track(o, r);
     fx_err err;
     int rc = fx_series_add(&o->ts, row, &err);

@@ -49,6 +49,9 @@ struct fx_scene_out {
     double tension_max[FX_SCENE_MAX_TETHERS], tension_sum[FX_SCENE_MAX_TETHERS];
     int tension_n[FX_SCENE_MAX_TETHERS];
     double tilt_max[FX_SCENE_MAX_BODIES];
+    /* resolved at open: each tether's end bodies, whether a result needs the tilt */
+    int tether_ab[FX_SCENE_MAX_TETHERS][2];
+    int need_tilt;
     /* set by the caller before open */
     const fx_config *params;   /* summary "parameters": a front-end's flat keys; NULL: the scene */
     fx_scene_plots_fn plots;   /* NULL: default plots per element kind */
