@@ -10,14 +10,25 @@ echo "== tow: flexode vs the bare-ODE floor, with and without recording (wall cl
 uptime
 "$B/bin/bench-tow" 200
 if command -v valgrind > /dev/null; then
-  echo "== tow: instructions per step (callgrind, 2 s simulated at 2 ms)"
+  # one run of each under callgrind (bench-tow T --once; about 2 minutes at
+  # T = 200): the inclusive instructions of floor_two, floor_same, tow_bare
+  # and tow_all_in are those of the floor, floor+, flexode without and with
+  # recording; per step over the same T, the recording's per sample.
+  T=200
+  echo "== tow: instructions (callgrind, case 2, $T s simulated at 2 ms)"
   out=$(mktemp)
-  valgrind --tool=callgrind --callgrind-out-file="$out" "$B/bin/bench-tow" 2 --once > /dev/null 2>&1
-  callgrind_annotate --inclusive=yes "$out" 2>/dev/null | awk '
-    /bench_tow.c:floor_run.*\[/ {gsub(",","",$1); fl=$1}
-    /engine\/world.c:fx_world_step \[/ {gsub(",","",$1); fx=$1}
-    /flex\/modal.c:modal_apply \[/ {gsub(",","",$1); md=$1}
-    END { if (fl && fx) printf "floor %.0f instructions/step, flexode %.0f instructions/step (modal solve %.0f), ratio %.2f\n", fl/1000, fx/1000, md/1000, fx/fl }'
+  line=$(valgrind --tool=callgrind --callgrind-out-file="$out" "$B/bin/bench-tow" $T --once 2> /dev/null)
+  echo "$line"
+  ns=$(echo "$line" | sed -n 's/.*, \([0-9]*\) samples all in.*/\1/p')
+  callgrind_annotate --inclusive=yes "$out" 2>/dev/null | awk -v n=$((T * 500)) -v ns="$ns" '
+    /bench_tow.c:floor_two \[/ {gsub(",","",$1); fl=$1}
+    /bench_tow.c:floor_same \[/ {gsub(",","",$1); fp=$1}
+    /bench_tow.c:tow_bare \[/ {gsub(",","",$1); fx=$1}
+    /bench_tow.c:tow_all_in \[/ {gsub(",","",$1); fa=$1}
+    /flex\/modal.c:modal_apply \[/ {gsub(",","",$1); if ($1 + 0 > md) md = $1 + 0}
+    END { if (fl && fp && fx && fa) {
+      printf "per step: floor %.0f, floor+ %.0f, flexode %.0f (modal solve %.0f), all in %.0f instructions\n", fl/n, fp/n, fx/n, md/(2*n), fa/n
+      printf "ratios: flexode %.2f / %.2f, all in %.2f / %.2f (to floor / floor+); per sample %.0f instructions\n", fx/fl, fx/fp, fa/fl, fa/fp, (fa-fx)/ns } }'
   rm -f "$out"
 fi
 echo "== tether: the lumped chain vs the plain-C floor and the ODE-body chain (CPU, one run)"
