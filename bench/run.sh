@@ -13,7 +13,9 @@ if command -v valgrind > /dev/null; then
   # one run of each under callgrind (bench-tow T --once; about 2 minutes at
   # T = 200): the inclusive instructions of floor_two, floor_same, tow_bare
   # and tow_all_in are those of the floor, floor+, flexode without and with
-  # recording; per step over the same T, the recording's per sample.
+  # recording; per step over the same T, the recording's per sample. (The
+  # modal solve alone: bench-tow T --once --phase bare under callgrind, the
+  # inclusive cost of modal_apply; docs/performance.md.)
   T=200
   echo "== tow: instructions (callgrind, case 2, $T s simulated at 2 ms)"
   out=$(mktemp)
@@ -25,9 +27,8 @@ if command -v valgrind > /dev/null; then
     /bench_tow.c:floor_same \[/ {gsub(",","",$1); fp=$1}
     /bench_tow.c:tow_bare \[/ {gsub(",","",$1); fx=$1}
     /bench_tow.c:tow_all_in \[/ {gsub(",","",$1); fa=$1}
-    /flex\/modal.c:modal_apply \[/ {gsub(",","",$1); if ($1 + 0 > md) md = $1 + 0}
     END { if (fl && fp && fx && fa) {
-      printf "per step: floor %.0f, floor+ %.0f, flexode %.0f (modal solve %.0f), all in %.0f instructions\n", fl/n, fp/n, fx/n, md/(2*n), fa/n
+      printf "per step: floor %.0f, floor+ %.0f, flexode %.0f, all in %.0f instructions\n", fl/n, fp/n, fx/n, fa/n
       printf "ratios: flexode %.2f / %.2f, all in %.2f / %.2f (to floor / floor+); per sample %.0f instructions\n", fx/fl, fx/fp, fa/fl, fa/fp, (fa-fx)/ns } }'
   rm -f "$out"
 fi

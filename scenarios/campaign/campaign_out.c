@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "campaign_run.h"
+#include "numfmt.h"
 #include "orbit.h"
 #include "plot.h"
 #include "record.h"
@@ -26,10 +27,14 @@ static const char *const cols[] = {
     "debris_perigee_before_km", "debris_perigee_after_km", "debris_apogee_after_km", "sweeper_perigee_after_km",
     "sweeper_apogee_after_km", "dv_recovery", "fuel_recovery", "recovered", "fuel_after"};
 
+/* The shortest decimal that parses back to v (engine/numfmt.h), as the
+ * time series have it; empty when not finite (a leg not attempted). */
 static void num(FILE *f, double v)
 {
-    if (isfinite(v)) fprintf(f, ",%.10g", v);
-    else fprintf(f, ",");
+    char b[FX_NUMFMT_MAX + 1];
+    b[0] = ',';
+    int n = isfinite(v) ? fx_fmt_double(b + 1, v) : 0;
+    fwrite(b, 1, (size_t)n + 1, f);
 }
 
 static int write_csv(const fx_campaign *c, const char *path, fx_err *err)
