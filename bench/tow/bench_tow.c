@@ -3,19 +3,23 @@
  * floor: a bare ODE loop stepping the same two bodies (tug; debris with the
  *   panels' mass and rigid inertia) joined by the same spring, at the same step,
  *   force by hand with dBodyAddForceAtRelPos, nothing else.
+ * floor+: the same loop with a free ODE body joining at each of flexode's
+ *   panel break times at that step (flexode steps a broken-off panel as an
+ *   ODE body of its own; docs/performance.md).
  * flexode, no recording: fx_tow_build (case 2) stepped by fx_run_loop without
  *   samples.
  * flexode, all in: the same with what flexode-tow records every run.sample_dt
  *   (0.02 s): the energy audit, timeseries.csv, events.csv (fx_tow_out, into a
  *   temporary directory, files closed inside the timing; the plots drawn at
  *   the end are not in it).
- * The three run interleaved, ROUNDS times, in one process; each figure is its
+ * The four run interleaved, ROUNDS times, in one process; each figure is its
  * best round, and the ratios are of those (the machine is shared: the ratios
  * within a run are what to compare; times are CPU seconds of the process).
- * The cost per sample is (all in - no
- * recording) / samples.
- * Usage: bench-tow [seconds simulated, 200] [--once: one floor and one
- * no-recording run at 2 ms, for callgrind (bench/run.sh)] */
+ * The cost per sample is (all in - no recording) / samples.
+ * Usage: bench-tow [seconds simulated, 200] [--once: one run of each at 2 ms,
+ * for callgrind (bench/run.sh: the inclusive cost of floor_two, floor_same,
+ * tow_bare, tow_all_in)] [--once --phase floor|floor-same|bare|all: one run
+ * of that one, for a profiler] */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <stdlib.h>
