@@ -20,13 +20,33 @@ static int shape_code(const char *s)
     if (!strcmp(s, "box")) return FX_SHAPE_BOX;
     if (!strcmp(s, "sphere")) return FX_SHAPE_SPHERE;
     if (!strcmp(s, "cylinder")) return FX_SHAPE_CYLINDER;
+    if (!strcmp(s, "capsule")) return FX_SHAPE_CAPSULE;
     return FX_SHAPE_NONE;
+}
+
+/* inertia_from_shape: the shape as a uniform solid of the body's mass, about
+ * its centre, from ODE's own formulas (the ones its geoms' masses use);
+ * cylinder and capsule along z (direction 3), as their geoms. */
+static void shape_inertia(const fx_scene_body *sb, double I[9])
+{
+    dMass m;
+    const double *d = sb->dims;
+    dMassSetZero(&m);
+    switch (shape_code(sb->shape)) {
+    case FX_SHAPE_BOX: dMassSetBoxTotal(&m, sb->mass, d[0], d[1], d[2]); break;
+    case FX_SHAPE_SPHERE: dMassSetSphereTotal(&m, sb->mass, d[0]); break;
+    case FX_SHAPE_CYLINDER: dMassSetCylinderTotal(&m, sb->mass, 3, d[0], d[1]); break;
+    default: dMassSetCapsuleTotal(&m, sb->mass, 3, d[0], d[1]); break;
+    }
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++) I[3 * r + c] = m.I[4 * r + c]; /* dMatrix3: rows of 4 */
 }
 
 /* Full inertia matrix (row-major) from principal moments and products. */
 static void inertia9(const fx_scene_body *sb, double I[9])
 {
     memset(I, 0, 9 * sizeof *I);
+    if (sb->inertia_from_shape) { shape_inertia(sb, I); return; }
     I[0] = sb->inertia[0]; I[4] = sb->inertia[1]; I[8] = sb->inertia[2];
     I[1] = I[3] = sb->inertia_off[0];
     I[2] = I[6] = sb->inertia_off[1];

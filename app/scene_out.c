@@ -72,7 +72,69 @@ static int resolve_chan(const fx_scene *sc, const char *spec, fx_chan *c, fx_err
     return FX_OK;
 }
 
-/* Default columns: t, each element's main channels, the energy audit and momentum. */
+/* ---- an element's `channels` list (bodies, appendages, tethers) ---- */
+
+static const char *const *kind_channels(int kind)
+{
+    return kind == FX_CH_BODY ? body_ch : kind == FX_CH_TETHER ? tether_ch : NULL;
+}
+
+/* One entry of element name's channels list: a channel of its kind ("none"
+ * alone), each once, and only while outputs.columns is empty (the columns
+ * are then the elements' lists). FX_EINPUT naming the entry. */
+static int check_channel(const fx_scene *sc, const char *sec, const char *name, int kind, int modes,
+                         const char (*ch)[FX_SCENE_STR], int n, int j, fx_err *err)
+{
+    const char *c = ch[j];
+    char valid[160] = "";
+    const char *const *tab = kind_channels(kind);
+    for (int i = 0; tab && tab[i]; i++) {
+        size_t l = strlen(valid);
+        snprintf(valid + l, sizeof valid - l, "%s%s", i ? ", " : "", tab[i]);
+    }
+    if (!tab) snprintf(valid, sizeof valid, "q1 .. q%d, tip", modes);
+    int q, ok;
+    char tail, canon[16];
+    if (tab) ok = lookup(tab, c) >= 0;
+    else { /* q<k> as written by the default (q1, not q01) */
+        ok = !strcmp(c, "tip") || (sscanf(c, "q%d%c", &q, &tail) == 1 && q >= 1 && q <= modes);
+        if (ok && strcmp(c, "tip")) { snprintf(canon, sizeof canon, "q%d", q); ok = !strcmp(c, canon); }
+    }
+    if (sc->outputs.ncolumns)
+        return fx_errf(err, FX_EINPUT, "%s.%s.channels = %s: outputs.columns is given and lists every column (use one or the other)",
+                       sec, name, c);
+    if (!strcmp(c, "none")) {
+        if (n == 1) return FX_OK;
+        return fx_errf(err, FX_EINPUT, "%s.%s.channels = none: \"none\" must be the only entry", sec, name);
+    }
+    if (!ok)
+        return fx_errf(err, FX_EINPUT, "%s.%s.channels = %s: no such channel of a %s (%s, or \"none\")", sec, name, c,
+                       kind == FX_CH_BODY ? "body" : kind == FX_CH_TETHER ? "tether" : "panel", valid);
+    for (int i = 0; i < j; i++)
+        if (!strcmp(ch[i], c)) return fx_errf(err, FX_EINPUT, "%s.%s.channels = %s: listed twice", sec, name, c);
+    return FX_OK;
+}
+
+static int check_elem_channels(const fx_scene *sc, fx_err *err)
+{
+    int rc;
+    for (int i = 0; i < sc->nbodies; i++)
+        for (int j = 0; j < sc->bodies[i].nchannels; j++)
+            if ((rc = check_channel(sc, "bodies", sc->bodies[i].name, FX_CH_BODY, 0, sc->bodies[i].channels,
+                                    sc->bodies[i].nchannels, j, err))) return rc;
+    for (int i = 0; i < sc->npanels; i++)
+        for (int j = 0; j < sc->panels[i].nchannels; j++)
+            if ((rc = check_channel(sc, "appendages", sc->panels[i].name, FX_CH_PANEL, sc->panels[i].modes,
+                                    sc->panels[i].channels, sc->panels[i].nchannels, j, err))) return rc;
+    for (int i = 0; i < sc->ntethers; i++)
+        for (int j = 0; j < sc->tethers[i].nchannels; j++)
+            if ((rc = check_channel(sc, "tethers", sc->tethers[i].name, FX_CH_TETHER, 0, sc->tethers[i].channels,
+                                    sc->tethers[i].nchannels, j, err))) return rc;
+    return FX_OK;
+}
+
+/* Default columns: t, each element's main channels (or its `channels`
+ * list), the energy audit and momentum. */
 static int default_columns(const fx_scene *sc, char out[][FX_SCENE_STR], int max, int *n, fx_err *err)
 {
     static const char *const bch[] = {"x", "y", "z", "wx", "wy", "wz", "tilt_deg"};
@@ -80,21 +142,29 @@ static int default_columns(const fx_scene *sc, char out[][FX_SCENE_STR], int max
     char tmp[FX_SCENE_MAX_COLS * 2][FX_SCENE_STR];
     int k = 0;
 #define PUT(...) snprintf(tmp[k < 2 * max - 1 ? k++ : k], FX_SCENE_STR, __VA_ARGS__)
+#define LISTED(e) for (int j = 0; j < (e).nchannels; j++) if (strcmp((e).channels[j], "none")) PUT("%s.%s", (e).name, (e).channels[j])
     PUT("t");
-    for (int i = 0; i < sc->nbodies; i++)
+    for (int i = 0; i < sc->nbodies; i++) {
+        if (sc->bodies[i].nchannels) { LISTED(sc->bodies[i]); continue; }
         for (int j = 0; j < 7; j++) PUT("%s.%s", sc->bodies[i].name, bch[j]);
+    }
     for (int i = 0; i < sc->npanels; i++) {
+        if (sc->panels[i].nchannels) { LISTED(sc->panels[i]); continue; }
         for (int j = 0; j < sc->panels[i].modes; j++) PUT("%s.q%d", sc->panels[i].name, j + 1);
         PUT("%s.tip", sc->panels[i].name);
     }
-    for (int i = 0; i < sc->ntethers; i++)
+    for (int i = 0; i < sc->ntethers; i++) {
+        if (sc->tethers[i].nchannels) { LISTED(sc->tethers[i]); continue; }
         for (int j = 0; j < 5; j++) PUT("%s.%s", sc->tethers[i].name, tch[j]);
+    }
     for (int i = 0; i < sc->nthrusters; i++)
         for (int j = 0; j < 3; j++) PUT("%s.%s", sc->thrusters[i].name, thruster_ch[j]);
     for (int j = 1; j < 6; j++) PUT("%s", world_ch[j]);
 #undef PUT
+#undef LISTED
     if (k > max)
-        return fx_errf(err, FX_EINPUT, "outputs.columns = []: the default has %d or more channels, more than %d: list them", k, max);
+        return fx_errf(err, FX_EINPUT, "outputs.columns = []: the default has %d or more channels, more than %d: list them "
+                       "(or choose fewer with the elements' channels)", k, max);
     for (int i = 0; i < k; i++) memcpy(out[i], tmp[i], FX_SCENE_STR);
     *n = k;
     return FX_OK;
@@ -174,6 +244,7 @@ int fx_scene_out_check(const fx_scene *sc, fx_err *err)
 {
     char cols[FX_SCENE_MAX_COLS][FX_SCENE_STR];
     int n = sc->outputs.ncolumns, rc;
+    if ((rc = check_elem_channels(sc, err))) return rc;
     if (n == 0 && (rc = default_columns(sc, cols, FX_SCENE_MAX_COLS, &n, err))) return rc;
     for (int i = 0; i < n; i++) {
         char alias[FX_SCENE_STR], chan[FX_SCENE_STR];
@@ -426,6 +497,7 @@ cJSON *fx_scene_json(const fx_scene *sc)
             const void *e = fx_scene_elem(sc, k, i);
             cJSON *o = named ? cJSON_AddObjectToObject(sec, (const char *)e) : sec;
             for (const fx_scene_key *key = k->keys; key->d.key; key++) {
+                if (fx_scene_key_skipped(key, e)) continue; /* an optional key at its default */
                 if (key->kind == FX_SK_LIST) {
                     const char(*items)[FX_SCENE_STR] = (const void *)((const char *)e + key->off);
                     int m = *(const int *)((const char *)e + key->count_off);

@@ -24,6 +24,10 @@ const fx_param_def fx_scene_render_defs[] = {FX_RENDER_KEYS, {0}};
 #define KL(k, field, count, max, help) \
     {{k, FX_T_STRING, "", 0, 0, 0, NULL, "", help}, offsetof(ST, field), FX_SK_LIST, offsetof(ST, count), max}
 #define KEND {{0}, 0, 0, 0, 0}
+/* an element's `channels` (app/scene_out.c checks the names), written only when set */
+#define KCH(help) \
+    {{"channels", FX_T_STRING, "", FX_SK_OPTIONAL, 0, 0, NULL, "", help}, offsetof(ST, channels), FX_SK_LIST, \
+     offsetof(ST, nchannels), FX_SCENE_MAX_CHANNELS}
 
 #define ST fx_scene_body
 static const fx_scene_key body_keys[] = {
@@ -37,9 +41,13 @@ static const fx_scene_key body_keys[] = {
     KV("rot", rot, "0,0,0", 0, "rad", "initial attitude: rotation vector (axis x angle), world"),
     KV("vel", vel, "0,0,0", 0, "m/s", "initial velocity of the centre of mass, world"),
     KV("omega", omega, "0,0,0", 0, "rad/s", "initial angular velocity, body axes"),
-    KS("shape", shape, "none", "none|box|sphere|cylinder", "drawing and (collide = 1) collision shape"),
-    KV("dims", dims, "1,1,1", FX_P_NONNEG, "m", "box: sides; sphere: radius, -, -; cylinder: radius, length (z), -"),
+    KS("shape", shape, "none", "none|box|sphere|cylinder|capsule", "drawing and (collide = 1) collision shape"),
+    KV("dims", dims, "1,1,1", FX_P_NONNEG, "m",
+       "box: sides; sphere: radius, -, -; cylinder: radius, length (z), -; capsule: radius, length of the cylinder part (z; total length + 2 radius), -"),
     KI("collide", collide, "0", 0, 1, "1: give it an ODE geom (contacts)"),
+    KEY(FX_T_INT, "inertia_from_shape", inertia_from_shape, "0", FX_SK_OPTIONAL, 0, 1, NULL, "",
+        "1: inertia of the shape as a uniform solid of `mass` about its centre (ODE dMassSet*Total); leave inertia and inertia_off out"),
+    KCH("timeseries.csv channels it records (x y z vx vy vz wx wy wz tilt_deg; \"none\": none); empty: x y z wx wy wz tilt_deg"),
     KEND,
 };
 #undef ST
@@ -58,6 +66,7 @@ static const fx_scene_key panel_keys[] = {
     KD("zeta", zeta, "0", FX_P_NONNEG, "", "structural damping ratio of every mode"),
     KD("width", width, "1", FX_P_POS, "m", "panel width (drawing; the free body after a break)"),
     KD("break_q", break_q, "inf", FX_P_POS | FX_P_INF, "m", "tip deflection that breaks it off; inf: never"),
+    KCH("timeseries.csv channels it records (q1 .. q<modes>, tip; \"none\": none); empty: every q and tip"),
     KEND,
 };
 #undef ST
@@ -78,6 +87,8 @@ static const fx_scene_key tether_keys[] = {
     KI("modes", modes, "5", 1, 50, "modal: string modes per plane"),
     KS("integrator", integrator, "auto", "auto|explicit|implicit|genalpha", "lumped: chain integrator (flex/tether_lumped.c)"),
     KD("zeta", zeta, "0", FX_P_NONNEG, "", "modal: string mode damping ratio"),
+    KCH("timeseries.csv channels it records (tension tension_a length phi_deg distance midspan slack; \"none\": none); "
+        "empty: tension length phi_deg distance midspan"),
     KEND,
 };
 #undef ST
@@ -258,6 +269,18 @@ int fx_scene_key_set(const fx_scene_key *key, void *elem, const char *path, cons
         return fx_errf(err, FX_EINPUT, "%s = %s: quotes, backslashes and newlines are not allowed", path, text);
     store(key, elem, &v);
     return FX_OK;
+}
+
+int fx_scene_key_skipped(const fx_scene_key *key, const void *elem)
+{
+    if (!(key->d.flags & FX_SK_OPTIONAL)) return 0;
+    if (key->kind == FX_SK_LIST) return *(const int *)((const char *)elem + key->count_off) == 0;
+    fx_value v = fx_scene_key_value(key, elem), d;
+    char a[200], b[200];
+    if (fx_param_parse(&key->d, key->d.def, &d, NULL)) return 0;
+    fx_param_format(&key->d, &v, a, sizeof a);
+    fx_param_format(&key->d, &d, b, sizeof b);
+    return !strcmp(a, b);
 }
 
 static void set_defaults(const fx_scene_kind *k, void *elem)
@@ -460,6 +483,22 @@ static int unit_vector(const char *sec, const char *el, const char *key, const d
     return FX_OK;
 }
 
+/* inertia_from_shape replaces inertia and inertia_off: both must be left at their defaults. */
+static int check_body_inertia(const fx_scene_body *b, int has_shape, fx_err *err)
+{
+    if (!b->inertia_from_shape) return FX_OK;
+    if (!has_shape)
+        return fx_errf(err, FX_EINPUT, "bodies.%s.inertia_from_shape = 1: needs a shape (box, sphere, cylinder or capsule)",
+                       b->name);
+    if (b->inertia[0] != 1 || b->inertia[1] != 1 || b->inertia[2] != 1)
+        return fx_errf(err, FX_EINPUT, "bodies.%s.inertia = %g,%g,%g: not used with inertia_from_shape = 1 (leave it out)",
+                       b->name, b->inertia[0], b->inertia[1], b->inertia[2]);
+    if (b->inertia_off[0] != 0 || b->inertia_off[1] != 0 || b->inertia_off[2] != 0)
+        return fx_errf(err, FX_EINPUT, "bodies.%s.inertia_off = %g,%g,%g: not used with inertia_from_shape = 1 (leave it out)",
+                       b->name, b->inertia_off[0], b->inertia_off[1], b->inertia_off[2]);
+    return FX_OK;
+}
+
 static int check_body(const fx_scene *sc, int i, fx_err *err)
 {
     const fx_scene_body *b = &sc->bodies[i];
@@ -469,14 +508,15 @@ static int check_body(const fx_scene *sc, int i, fx_err *err)
             return fx_errf(err, FX_EINPUT, "bodies.%s.at = \"%s\": %s", b->name, b->at,
                            j < 0 ? "no such body" : "must be a body listed before this one");
     }
-    int need = !strcmp(b->shape, "box") ? 3 : !strcmp(b->shape, "cylinder") ? 2 : !strcmp(b->shape, "sphere") ? 1 : 0;
+    int need = !strcmp(b->shape, "box") ? 3 : !strcmp(b->shape, "cylinder") || !strcmp(b->shape, "capsule") ? 2
+             : !strcmp(b->shape, "sphere") ? 1 : 0;
     for (int k = 0; k < need; k++)
         if (!(b->dims[k] > 0))
             return fx_errf(err, FX_EINPUT, "bodies.%s.dims = %g,%g,%g: a %s needs %d positive dimension%s", b->name,
                            b->dims[0], b->dims[1], b->dims[2], b->shape, need, need > 1 ? "s" : "");
     if (b->collide && !need)
-        return fx_errf(err, FX_EINPUT, "bodies.%s.collide = 1: needs a shape (box, sphere or cylinder)", b->name);
-    return FX_OK;
+        return fx_errf(err, FX_EINPUT, "bodies.%s.collide = 1: needs a shape (box, sphere, cylinder or capsule)", b->name);
+    return check_body_inertia(b, need, err);
 }
 
 static int check_panel(const fx_scene *sc, const fx_scene_panel *p, fx_err *err)

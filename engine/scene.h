@@ -33,6 +33,7 @@
 #define FX_SCENE_MAX_COLS 64      /* FX_SERIES_MAX_COLS */
 #define FX_SCENE_MAX_RESULTS 32
 #define FX_SCENE_MAX_RENDER 16
+#define FX_SCENE_MAX_CHANNELS 16 /* an element's `channels` list */
 
 /* A rigid body (ODE body). Points on it are given in its geometric frame;
  * the centre of mass sits at com in that frame. */
@@ -48,9 +49,12 @@ typedef struct fx_scene_body {
     double rot[3];         /* rad, initial attitude as a rotation vector (axis times angle), world */
     double vel[3];         /* m/s, velocity of the CoM, world */
     double omega[3];       /* rad/s, angular velocity, body axes */
-    char shape[FX_SCENE_STR]; /* none|box|sphere|cylinder */
-    double dims[3];        /* m: box sides; sphere radius; cylinder radius, length */
+    char shape[FX_SCENE_STR]; /* none|box|sphere|cylinder|capsule */
+    double dims[3];        /* m: box sides; sphere radius; cylinder radius, length; capsule radius, cylinder-part length */
     int collide;           /* 1: an ODE geom in the world's space */
+    int inertia_from_shape; /* 1: inertia of the shape as a uniform solid of `mass` (ODE dMassSet*Total) */
+    int nchannels;         /* timeseries.csv channels it records (none listed: the default set) */
+    char channels[FX_SCENE_MAX_CHANNELS][FX_SCENE_STR];
 } fx_scene_body;
 
 /* One cantilever panel of a modal appendage (docs/model.md §2). Every panel
@@ -69,6 +73,8 @@ typedef struct fx_scene_panel {
     double zeta;
     double width;          /* m */
     double break_q;        /* m, tip deflection that breaks it off; inf: never */
+    int nchannels;         /* timeseries.csv channels it records (none listed: the default set) */
+    char channels[FX_SCENE_MAX_CHANNELS][FX_SCENE_STR];
 } fx_scene_panel;
 
 /* A tether between point a_point of body a and b_point of body b (docs/model.md §3). */
@@ -81,6 +87,8 @@ typedef struct fx_scene_tether {
     int segments, modes;
     char integrator[FX_SCENE_STR]; /* auto|explicit|implicit|genalpha */
     double zeta;
+    int nchannels;         /* timeseries.csv channels it records (none listed: the default set) */
+    char channels[FX_SCENE_MAX_CHANNELS][FX_SCENE_STR];
 } fx_scene_tether;
 
 /* A force at a point of a body, world or body frame, on in [t_on, t_off). */
@@ -153,6 +161,10 @@ typedef struct fx_scene {
 
 /* ---- key tables ---- */
 enum { FX_SK_SCALAR = 0, FX_SK_LIST = 1 };
+/* In a row's d.flags: the key is written (run.cfg, summary parameters) only
+ * when its value is not the default, so a scene that does not use it writes
+ * the bytes it wrote before the key existed. */
+#define FX_SK_OPTIONAL (1u << 16)
 
 typedef struct fx_scene_key {
     fx_param_def d;   /* d.key is the short key: "ct" */
@@ -213,6 +225,8 @@ fx_config fx_scene_render_config(const fx_scene *sc);
 
 /* The key named name of a kind, or NULL; the field of a key as a value. */
 const fx_scene_key *fx_scene_key_find(const fx_scene_kind *k, const char *name);
+/* 1 when an FX_SK_OPTIONAL key holds its default (the writers skip it). */
+int fx_scene_key_skipped(const fx_scene_key *key, const void *elem);
 fx_value fx_scene_key_value(const fx_scene_key *key, const void *elem);
 /* Sets one key of one element from --set text; errors name path. */
 int fx_scene_key_set(const fx_scene_key *key, void *elem, const char *path, const char *text, fx_err *err);

@@ -158,6 +158,7 @@ int fx_scene_load(fx_scene *sc, const char *path, fx_err *err)
 
 static void write_key(FILE *f, const fx_scene_key *key, const void *elem, const char *indent)
 {
+    if (fx_scene_key_skipped(key, elem)) return; /* an optional key at its default */
     if (key->kind == FX_SK_LIST) {
         const char(*items)[FX_SCENE_STR] = (const void *)((const char *)elem + key->off);
         int n = *(const int *)((const char *)elem + key->count_off);

@@ -263,6 +263,27 @@ static void body_shape(piece *p, const fx_body *b, int idx)
         int cap[2][NS];
         for (int i = 0; i < NS; i++) { cap[0][i] = base + NS - 1 - i; cap[1][i] = base + NS + i; }
         for (int e = 0; e < 2; e++) { add_cell(p, cap[e], NS); cell_val(p, "body", idx); }
+    } else if (b->shape == FX_SHAPE_CAPSULE) {
+        /* rings from the top pole to the bottom one: the upper hemisphere
+         * moved up by half the cylinder length, the lower one down (the
+         * equator twice, once each side: the cylinder part between them) */
+        enum { NU = 16, NV = 8 };
+        double r = d[0], hl = 0.5 * d[1];
+        for (int k = 0; k <= NV + 1; k++) {
+            int j = k <= NV / 2 ? k : k - 1;
+            double th = M_PI * j / NV, z = r * cos(th) + (k <= NV / 2 ? hl : -hl);
+            for (int i = 0; i < NU; i++) {
+                double ph = 2 * M_PI * i / NU;
+                body_pt(p, b, r * sin(th) * cos(ph), r * sin(th) * sin(ph), z);
+            }
+        }
+        for (int k = 0; k <= NV; k++)
+            for (int i = 0; i < NU; i++) {
+                int q[4] = {base + k * NU + i, base + (k + 1) * NU + i, base + (k + 1) * NU + (i + 1) % NU,
+                            base + k * NU + (i + 1) % NU};
+                add_cell(p, q, 4);
+                cell_val(p, "body", idx);
+            }
     } else {
         body_pt(p, b, 0, 0, 0);
         if (push(&p->verts, base) || push(&p->vbody, idx)) p->oom = 1;

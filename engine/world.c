@@ -115,6 +115,7 @@ static dGeomID make_geom(fx_world *w, const fx_body_def *d)
     case FX_SHAPE_BOX: return dCreateBox(w->space, d->dims[0], d->dims[1], d->dims[2]);
     case FX_SHAPE_SPHERE: return dCreateSphere(w->space, d->dims[0]);
     case FX_SHAPE_CYLINDER: return dCreateCylinder(w->space, d->dims[0], d->dims[1]);
+    case FX_SHAPE_CAPSULE: return dCreateCapsule(w->space, d->dims[0], d->dims[1]);
     default: return NULL;
     }
 }

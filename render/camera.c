@@ -27,6 +27,7 @@ double rd_body_extent(const fx_body *b)
     case FX_SHAPE_BOX: return 0.5 * sqrt(b->dims[0] * b->dims[0] + b->dims[1] * b->dims[1] + b->dims[2] * b->dims[2]);
     case FX_SHAPE_SPHERE: return b->dims[0];
     case FX_SHAPE_CYLINDER: return sqrt(b->dims[0] * b->dims[0] + 0.25 * b->dims[1] * b->dims[1]);
+    case FX_SHAPE_CAPSULE: return b->dims[0] + 0.5 * b->dims[1];
     default: return 0.5;
     }
 }

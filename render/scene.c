@@ -198,6 +198,17 @@ static void draw_shape(const fx_renderer *r, int shape, const double dims[3], co
         break;
     case FX_SHAPE_SPHERE: glScaled(dims[0], dims[0], dims[0]); draw_sphere(r); break;
     case FX_SHAPE_CYLINDER: glScaled(dims[0], dims[0], 0.5 * dims[1]); draw_cylinder(); break;
+    case FX_SHAPE_CAPSULE: /* the cylinder part and a sphere of the same radius at each end */
+        for (int e = -1; e <= 1; e += 2) {
+            glPushMatrix();
+            glTranslated(0, 0, 0.5 * e * dims[1]);
+            glScaled(dims[0], dims[0], dims[0]);
+            draw_sphere(r);
+            glPopMatrix();
+        }
+        glScaled(dims[0], dims[0], 0.5 * dims[1]);
+        draw_cylinder();
+        break;
     default: glScaled(0.3, 0.3, 0.3); draw_sphere(r); break; /* a point mass: a small ball */
     }
     glPopMatrix();
@@ -220,11 +231,11 @@ static void draw_geom(const fx_renderer *r, dGeomID g, int aa)
     switch (dGeomGetClass(g)) {
     case dBoxClass: { dVector3 l; dGeomBoxGetLengths(g, l); dims[0] = l[0]; dims[1] = l[1]; dims[2] = l[2]; shape = FX_SHAPE_BOX; break; }
     case dSphereClass: dims[0] = dGeomSphereGetRadius(g); shape = FX_SHAPE_SPHERE; break;
-    case dCylinderClass: case dCapsuleClass: { /* a capsule drawn as its cylinder */
+    case dCylinderClass: case dCapsuleClass: {
         dReal rad, len;
         if (dGeomGetClass(g) == dCylinderClass) dGeomCylinderGetParams(g, &rad, &len);
         else dGeomCapsuleGetParams(g, &rad, &len);
-        dims[0] = rad; dims[1] = len; shape = FX_SHAPE_CYLINDER; break;
+        dims[0] = rad; dims[1] = len; shape = dGeomGetClass(g) == dCylinderClass ? FX_SHAPE_CYLINDER : FX_SHAPE_CAPSULE; break;
     }
     default: return;
     }

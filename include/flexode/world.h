@@ -26,7 +26,7 @@ typedef struct fx_elem fx_elem;
 typedef struct fx_draw fx_draw;
 
 /* ---- rigid bodies ---- */
-enum { FX_SHAPE_NONE = 0, FX_SHAPE_BOX, FX_SHAPE_SPHERE, FX_SHAPE_CYLINDER };
+enum { FX_SHAPE_NONE = 0, FX_SHAPE_BOX, FX_SHAPE_SPHERE, FX_SHAPE_CYLINDER, FX_SHAPE_CAPSULE };
 
 typedef struct fx_body_def {
     const char *name;
@@ -38,7 +38,8 @@ typedef struct fx_body_def {
     double vel_w[3];   /* m/s, velocity of the centre of mass, world frame */
     double omega_b[3]; /* rad/s, angular velocity, body frame */
     int shape;         /* FX_SHAPE_*: for drawing and (when collide) collision */
-    double dims[3];    /* box: full side lengths; sphere: radius; cylinder: radius, length (along z) */
+    double dims[3];    /* box: full side lengths; sphere: radius; cylinder: radius, length (along z);
+                          capsule: radius, length of its cylinder part (along z; ODE dCreateCapsule) */
     int collide;       /* 1: give it an ODE geom in the world's space */
 } fx_body_def;
 

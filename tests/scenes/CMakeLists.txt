@@ -23,5 +23,8 @@ add_test(NAME scene_docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.sh $
 set_tests_properties(scene_docs PROPERTIES LABELS unit TIMEOUT 60)
 
 fx_test(test_key_missing SOURCES test_key_missing.c LABEL unit)
+fx_test(test_capsule SOURCES test_capsule.c LABEL physics)
+add_test(NAME scene_channels COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/channels.sh $<TARGET_FILE:flexode-run>)
+set_tests_properties(scene_channels PROPERTIES LABELS cli TIMEOUT 120)
 
 fx_scale_timeouts()

@@ -14,6 +14,12 @@
 #    e = exp(-pi zeta / sqrt(1 - zeta^2)) = 0.7834 within 1 % (the contact
 #    cannot pull, which raises e a little; measured +0.5 % at h = 1e-4 s, -2.3 % at 5e-4 s), and
 #    the total momentum stays -2 kg m/s (100 x 0.1 - 60 x 0.2) to 1e-9 relative.
+#  - tests/scenes/collide_capsule.cfg: the same meeting with the left body a
+#    capsule (inertia from its shape) hitting end-on through its cap: the
+#    same restitution within 1 %, and contact starts when the gap its length
+#    leaves closes, 0.2 m / 0.3 m/s = 0.667 s (first sample with a changed
+#    velocity in (0.667, 0.687] s: one sample interval, 0.01 s, plus one);
+#    a capsule taken as a sphere of its radius would start at 1.333 s.
 #  - tests/scenes/hcw.cfg: a free body released 10 m above the reference point
 #    of an 800 km orbit (frame = lvlh, HCW) follows x0 (4 - 3 cos nt),
 #    6 x0 (sin nt - nt) (docs/model.md §5): both within 1e-4 relative at
@@ -55,6 +61,13 @@ near "collide: restitution vs exp(-pi zeta/sqrt(1-zeta^2))" "$e" 0.7834249089 0.
 px=$(awk -F, 'NR > 1 { v = $4 + 2; v = v < 0 ? -v : v; if (v > m) m = v } END { printf "%.3g", m }' "$T/col/timeseries.csv")
 awk -v p="$px" 'BEGIN { exit !(p < 2e-9) }' && { pass=$((pass+1)); echo "ok   collide: max |px - p0| = $px kg m/s (p0 = -2)"; } \
   || { fail=$((fail+1)); echo "FAIL collide: max |px - p0| = $px kg m/s (p0 = -2)"; }
+"$RUN" "$D/collide_capsule.cfg" --quiet --out "$T/cap" || fail=$((fail+1))
+e=$(tail -1 "$T/cap/timeseries.csv" | awk -F, '{ printf "%.10g", ($3 - $2) / 0.3 }')
+near "capsule: restitution vs exp(-pi zeta/sqrt(1-zeta^2))" "$e" 0.7834249089 0.01
+tc=$(awk -F, 'NR > 1 && ($2 - 0.1 > 1e-12 || 0.1 - $2 > 1e-12) { print $1; exit }' "$T/cap/timeseries.csv")
+awk -v t="${tc:-nan}" 'BEGIN { exit !(t > 0.2 / 0.3 && t <= 0.2 / 0.3 + 0.02) }' \
+  && { pass=$((pass+1)); echo "ok   capsule: contact starts at $tc s (gap 0.2 m / 0.3 m/s = 0.667 s)"; } \
+  || { fail=$((fail+1)); echo "FAIL capsule: contact starts at ${tc:-never} s, want (0.667, 0.687]"; }
 "$RUN" "$D/hcw.cfg" --quiet --out "$T/hcw" || fail=$((fail+1))
 hx=$(tail -1 "$T/hcw/timeseries.csv" | cut -d, -f2); hy=$(tail -1 "$T/hcw/timeseries.csv" | cut -d, -f3)
 nt=$(awk 'BEGIN { printf "%.15g", sqrt(3.986004418e14 / (6378137.0 + 800e3) ^ 3) * 1000 }')
