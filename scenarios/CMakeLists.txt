@@ -12,6 +12,8 @@ target_link_libraries(flexode-tow PRIVATE fx_scen)
 
 add_executable(flexode-run ${FX_APP_DIR}/run_main.c)
 target_link_libraries(flexode-run PRIVATE fx_scen)
+# the skeleton of a study that runs several worlds (flexode-fidelity)
+target_sources(fx_scen PRIVATE ${FX_APP_DIR}/app_study.c)
 
 foreach(extra fidelity sweeper campaign)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${extra}/CMakeLists.txt)

@@ -1,7 +1,10 @@
 /* scenarios/fidelity/fid_main.c — flexode-fidelity: does tether fidelity
  * change the verdict of a tow? Parse -> configure -> run every model (one
  * child process each, up to one per core; each writes only its own files, so
- * the outputs do not depend on the scheduling) -> compare -> report. */
+ * the outputs do not depend on the scheduling) -> compare -> report. It runs
+ * several worlds, so it uses the study skeleton (app/app_study.h), which
+ * keeps fx_app_main's order and conventions; the tow workload's world is
+ * built from the tow's scene by the scene builder (fx_tow_build). */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "app_study.h"
 #include "cli.h"
 #include "fid.h"
 #include "run.h"
@@ -43,30 +47,28 @@ static const char *scan_workload(const fx_cli *cli)
     return w;
 }
 
-static int configure(fx_cli *cli, fid_keys *keys, fx_config *cfg, int argc, char **argv, fx_err *err)
+static fid_keys keys; /* the tow's keys and fidelity's; parsed against case 2's defaults */
+static fid_study st;
+
+static int configure(fx_study *s, fx_err *err)
 {
-    cli->prog = "flexode-fidelity";
-    cli->purpose = "tether fidelity: spring vs lumped-mass vs string-mode tethers on one tow";
-    cli->usage_extra = usage_extra;
-    cli->aliases = aliases;
-    cli->out = "out/fidelity";
-    fid_keys_init(keys, "2");
-    int rc = fx_cli_parse(cli, argc, argv, keys->defs, err);
-    if (rc) return rc;
-    int is_free = !strcmp(scan_workload(cli), "free");
-    if (is_free) fid_keys_init(keys, "1");
-    if ((rc = fx_config_init(cfg, keys->defs, err))) return rc;
+    fx_cli *cli = &s->cli;
+    fx_config *cfg = &s->cfg;
+    int rc, is_free = !strcmp(scan_workload(cli), "free");
+    if (is_free) fid_keys_init(&keys, "1");
+    if ((rc = fx_config_init(cfg, keys.defs, err))) return rc;
     if (is_free && (rc = fx_config_set(cfg, "run.duration", "100", "default", err))) return rc;
     return fx_cli_config(cli, cfg, fx_tow_case_rows, err);
 }
 
-static int prepare_out(const char **dir, fx_err *err)
+static int prepare_out(fx_study *s, fx_err *err)
 {
     char path[1200];
-    int rc = fx_outdir_prepare(*dir, dir, err);
-    if (rc) return rc;
-    snprintf(path, sizeof path, "%s/runs", *dir);
-    if (mkdir(path, 0777) && errno != EEXIST) return fx_errf(err, FX_EINPUT, "--out %s: cannot create runs/ (%s)", *dir, strerror(errno));
+    const char *dir = s->cli.out;
+    st.cli = &s->cli;
+    st.dir = dir;
+    snprintf(path, sizeof path, "%s/runs", dir);
+    if (mkdir(path, 0777) && errno != EEXIST) return fx_errf(err, FX_EINPUT, "--out %s: cannot create runs/ (%s)", dir, strerror(errno));
     return FX_OK;
 }
 
@@ -107,57 +109,55 @@ static int jobs_of(const fx_config *cfg, int n)
     return j > n ? n : j;
 }
 
-static int study(fid_study *st, fx_config *cfg, const char *dir, fx_err *err)
+static int study(fx_study *s, fx_err *err)
 {
-    memset(st, 0, sizeof *st);
-    st->cfg = cfg;
-    st->dir = dir;
-    st->workload = strcmp(fx_cfg_s(cfg, "fidelity.workload"), "free") ? FID_TOW : FID_FREE;
-    int rc = fid_models(cfg, st->m, &st->n, err);
+    fx_config *cfg = &s->cfg;
+    memset(&st, 0, sizeof st);
+    st.cfg = cfg;
+    st.dir = s->cli.out;
+    st.workload = strcmp(fx_cfg_s(cfg, "fidelity.workload"), "free") ? FID_TOW : FID_FREE;
+    int rc = fid_models(cfg, st.m, &st.n, err);
     if (rc) return rc;
-    st->jobs = jobs_of(cfg, st->n);
+    st.jobs = jobs_of(cfg, st.n);
     /* one build up front, so bad combinations fail before anything is written */
     fid_scene sc;
-    rc = fid_scene_build(&sc, cfg, st->workload, err);
+    rc = fid_scene_build(&sc, cfg, st.workload, err);
     if (sc.tow.w) fid_scene_free(&sc);
     return rc;
 }
 
+static int run(fx_study *s, int *failed, fx_err *err)
+{
+    double t0 = fx_wall_now();
+    if (!s->cli.quiet) fprintf(stderr, "flexode-fidelity: %d models, %d at a time ...\n", st.n, st.jobs);
+    *failed = run_all(&st, &s->cfg);
+    st.wall_total = fx_wall_now() - t0;
+    if (*failed && !s->cli.quiet) fprintf(stderr, "flexode-fidelity: %d model run(s) failed (see report.md)\n", *failed);
+    return fid_report(&st, err);
+}
+
+static void done(const fx_study *s, const char *final_dir)
+{
+    (void)s;
+    fprintf(stderr, "flexode-fidelity: wrote %s/report.md in %.1f s\n", final_dir, st.wall_total);
+}
+
 int main(int argc, char **argv)
 {
-    static fx_cli cli;
-    static fid_keys keys;
-    static fid_study st;
-    fx_config cfg = {0};
-    fx_err err = {{0}};
-    dInitODE2(0);
-    int rc = configure(&cli, &keys, &cfg, argc, argv, &err);
-    if (rc == 1) { fx_config_free(&cfg); dCloseODE(); return 0; }
-    if (!rc) rc = study(&st, &cfg, cli.out, &err);
-    st.cli = &cli;
-    if (!rc) rc = prepare_out(&cli.out, &err);
-    st.dir = cli.out;
-    if (rc) {
-        fprintf(stderr, "flexode-fidelity: %s\n", err.msg);
-        fx_outdir_abort();
-        fx_config_free(&cfg);
-        dCloseODE();
-        return fx_exit_status(rc);
-    }
-    double t0 = fx_wall_now();
-    if (!cli.quiet) fprintf(stderr, "flexode-fidelity: %d models, %d at a time ...\n", st.n, st.jobs);
-    int failed = run_all(&st, &cfg);
-    st.wall_total = fx_wall_now() - t0;
-    if (failed && !cli.quiet) fprintf(stderr, "flexode-fidelity: %d model run(s) failed (see report.md)\n", failed);
-    rc = fid_report(&st, &err);
-    if (rc) fprintf(stderr, "flexode-fidelity: %s\n", err.msg);
-    if (fx_outdir_finish(&err)) {
-        fprintf(stderr, "flexode-fidelity: %s\n", err.msg);
-        if (!rc) rc = FX_EIO;
-    }
-    if (!rc && !cli.quiet) fprintf(stderr, "flexode-fidelity: wrote %s/report.md in %.1f s\n", fx_outdir_final(), st.wall_total);
-    fx_config_free(&cfg);
-    dCloseODE();
-    if (fx_signal_caught()) return fx_exit_status(FX_EINTR);
-    return rc ? (rc == FX_EINPUT ? 1 : fx_exit_status(rc)) : failed ? 1 : 0;
+    static fx_study s;
+    fid_keys_init(&keys, "2");
+    static const fx_study_def def = {
+        .prog = "flexode-fidelity",
+        .purpose = "tether fidelity: spring vs lumped-mass vs string-mode tethers on one tow",
+        .usage_extra = usage_extra,
+        .out_default = "out/fidelity",
+        .aliases = aliases,
+        .keys = keys.defs,
+        .configure = configure,
+        .check = study,
+        .prepare = prepare_out,
+        .run = run,
+        .done = done,
+    };
+    return fx_study_main(&def, &s, argc, argv);
 }
