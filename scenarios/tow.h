@@ -31,6 +31,12 @@ typedef struct fx_tow {
 /* The tow's flat keys as a scene (bodies debris and tug, panels panel1/2,
  * tether main, thruster thrust; the tow's columns and results as outputs). */
 int fx_tow_scene(fx_scene *sc, const fx_config *cfg, fx_err *err);
+/* Parts of that scene for a scene of one's own (flexode-fidelity's free
+ * tether): the thruster "thrust" on body "tug" from the tug.* keys (its
+ * shaper resolved into the thruster's keys), and the tether "main" from body
+ * "debris" at tether.attach to "tug" from the tether.* keys. */
+int fx_tow_scene_thrust(fx_scene *sc, const fx_config *cfg, fx_err *err);
+int fx_tow_scene_tether(fx_scene *sc, const fx_config *cfg, fx_err *err);
 /* Picks the tow's bodies and elements out of a world built from that scene. */
 int fx_tow_from_built(fx_tow *tow, const fx_scene *sc, const fx_built *b, const fx_config *cfg);
 
@@ -40,8 +46,6 @@ void fx_tow_free(fx_tow *tow);
 
 /* The tether.* keys as tether parameters (tether.integrator included). */
 fx_tether_params fx_tow_tether_params(const fx_config *cfg);
-/* The tug's thruster from tug.thrust, tug.burn_start and tug.burn_end. */
-int fx_tow_add_thrust(fx_tow *tow, const fx_config *cfg, fx_err *err);
 
 /* The tug's thrust shaper from the tug.shaper* keys (docs/shaping.md §3);
  * FX_EINPUT naming the key on bad input. *w_model: fx_tow_axial_freq(). */

@@ -121,20 +121,6 @@ int fx_tow_shaper(fx_shaper *sh, double *w_model, const fx_config *cfg, fx_err *
     return FX_OK;
 }
 
-int fx_tow_add_thrust(fx_tow *tow, const fx_config *cfg, fx_err *err)
-{
-    fx_thruster th = {.body = tow->tug, .frame = FX_FRAME_WORLD};
-    snprintf(th.name, sizeof th.name, "tug");
-    fx_cfg_v3(cfg, "tug.thrust", th.force);
-    th.t_on = fx_cfg_d(cfg, "tug.burn_start");
-    th.t_off = fx_cfg_d(cfg, "tug.burn_end");
-    int rc = fx_tow_shaper(&tow->shaper, &tow->shaper_w_model, cfg, err);
-    if (rc) return rc;
-    if (tow->shaper.kind != FX_SHAPER_NONE) th.shaper = &tow->shaper;
-    if (!(tow->thrust = fx_world_add_thruster(tow->w, &th))) return fx_errf(err, FX_ENOMEM, "out of memory");
-    return FX_OK;
-}
-
 fx_tether_params fx_tow_tether_params(const fx_config *cfg)
 {
     fx_tether_params tp = {
@@ -218,6 +204,12 @@ static int tow_tug(fx_scene *sc, const fx_config *cfg, fx_err *err)
     fx_v3_set(t->pos, fx_cfg_d(cfg, "tether.l0"), 0, 0);
     snprintf(t->shape, sizeof t->shape, "sphere");
     fx_v3_set(t->dims, r, 0, 0);
+    return fx_tow_scene_thrust(sc, cfg, err);
+}
+
+int fx_tow_scene_thrust(fx_scene *sc, const fx_config *cfg, fx_err *err)
+{
+    int rc = FX_OK;
     fx_scene_thruster *th = add(sc, "thrusters", "thrust", &rc, err);
     if (!th) return rc;
     snprintf(th->body, sizeof th->body, "tug");
@@ -240,7 +232,7 @@ static int tow_tug(fx_scene *sc, const fx_config *cfg, fx_err *err)
     return FX_OK;
 }
 
-static int tow_tether(fx_scene *sc, const fx_config *cfg, fx_err *err)
+int fx_tow_scene_tether(fx_scene *sc, const fx_config *cfg, fx_err *err)
 {
     int rc = FX_OK;
     fx_scene_tether *t = add(sc, "tethers", "main", &rc, err);
@@ -304,7 +296,7 @@ int fx_tow_scene(fx_scene *sc, const fx_config *cfg, fx_err *err)
     if (!tow_debris(sc, cfg, &rc, err)) return rc;
     if ((rc = tow_panels(sc, cfg, err))) return rc;
     if ((rc = tow_tug(sc, cfg, err))) return rc;
-    if ((rc = tow_tether(sc, cfg, err))) return rc;
+    if ((rc = fx_tow_scene_tether(sc, cfg, err))) return rc;
     sc->run.duration = fx_cfg_d(cfg, "run.duration");
     sc->run.dt = fx_cfg_d(cfg, "run.dt");
     sc->run.sample_dt = fx_cfg_d(cfg, "run.sample_dt");

@@ -49,7 +49,8 @@ typedef struct fid_scene {
 
 /* The free tether: a body of debris.mass at the origin, one of tug.mass at
  * (l0, 0, 0), both at rest, tug.thrust on the latter, the tether between their
- * centres with its interior displaced by free.bow sin(pi x / l0) in z. */
+ * centres with its interior displaced by free.bow sin(pi x / l0) in z. Built
+ * as a scene by the scene builder (app/scene_build.c), then bowed. */
 int fid_free_build(fx_tow *tow, const fx_config *cfg, fx_err *err);
 int fid_scene_build(fid_scene *s, const fx_config *cfg, int workload, fx_err *err);
 void fid_scene_free(fid_scene *s);

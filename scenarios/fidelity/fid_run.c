@@ -103,20 +103,51 @@ static void bow_shape(double s, double out[3], void *ctx)
     fx_v3_set(out, 0, 0, *(const double *)ctx * sin(M_PI * s));
 }
 
+/* A 0.5 m sphere of mass m at (x, 0, 0), at rest (drawing only: no contact). */
+static fx_scene_body *free_scene_body(fx_scene *sc, const char *name, double m, double x, fx_err *err)
+{
+    fx_scene_body *b = fx_scene_add(sc, "bodies", name, err);
+    if (!b) return NULL;
+    b->mass = m;
+    fx_v3_set(b->inertia, 0.4 * m * 0.25, 0.4 * m * 0.25, 0.4 * m * 0.25);
+    fx_v3_set(b->pos, x, 0, 0);
+    snprintf(b->shape, sizeof b->shape, "sphere");
+    fx_v3_set(b->dims, 0.5, 0, 0);
+    return b;
+}
+
+/* The free tether as a scene (bodies debris and tug, the tow's thruster and
+ * tether between the bodies' centres), built by the scene builder; then the
+ * bow, which no scene key describes. */
 int fid_free_build(fx_tow *tow, const fx_config *cfg, fx_err *err)
 {
     memset(tow, 0, sizeof *tow);
-    if (!(tow->w = fx_world_create(fx_cfg_d(cfg, "run.dt")))) return fx_errf(err, FX_ENOMEM, "out of memory");
-    double l0 = fx_cfg_d(cfg, "tether.l0"), o[3] = {0, 0, 0}, bow = fx_cfg_d(cfg, "free.bow");
-    if (!(tow->debris = free_body(tow->w, "debris", fx_cfg_d(cfg, "debris.mass"), 0, err))) return FX_EINPUT;
-    if (!(tow->tug = free_body(tow->w, "tug", fx_cfg_d(cfg, "tug.mass"), l0, err))) return FX_EINPUT;
-    int rc = fx_tow_add_thrust(tow, cfg, err);
+    if (fx_cfg_d(cfg, "tug.burn_end") <= fx_cfg_d(cfg, "tug.burn_start")) /* as the tow's scene (fx_tow_scene) */
+        return fx_errf(err, FX_EINPUT, "tug.burn_end = %g: must be after tug.burn_start = %g",
+                       fx_cfg_d(cfg, "tug.burn_end"), fx_cfg_d(cfg, "tug.burn_start"));
+    fx_scene *sc = malloc(sizeof *sc); /* tens of kB: off the stack */
+    if (!sc) return fx_errf(err, FX_ENOMEM, "out of memory");
+    fx_scene_init(sc);
+    double bow = fx_cfg_d(cfg, "free.bow");
+    fx_built b;
+    int rc = FX_EINPUT;
+    if (free_scene_body(sc, "debris", fx_cfg_d(cfg, "debris.mass"), 0, err) &&
+        free_scene_body(sc, "tug", fx_cfg_d(cfg, "tug.mass"), fx_cfg_d(cfg, "tether.l0"), err))
+        rc = fx_tow_scene_thrust(sc, cfg, err);
+    if (!rc) rc = fx_tow_scene_tether(sc, cfg, err);
+    if (!rc) {
+        fx_v3_set(sc->tethers[0].a_point, 0, 0, 0); /* centre to centre */
+        sc->run.dt = fx_cfg_d(cfg, "run.dt");
+        rc = fx_scene_validate(sc, err);
+    }
+    if (!rc) {
+        rc = fx_scene_build(sc, &b, err);
+        if (rc) tow->w = b.w;
+        else rc = fx_tow_from_built(tow, sc, &b, cfg);
+    }
+    free(sc);
     if (rc) return rc;
-    fx_tether_params tp = fx_tow_tether_params(cfg);
     const char *model = fx_cfg_s(cfg, "tether.model");
-    if (!(tow->tether = fx_tether_create(model, &tp, tow->debris, o, tow->tug, o, err))) return FX_EINPUT;
-    rc = fx_world_add_elem(tow->w, tow->tether, err);
-    if (rc) return rc;
     if (!strcmp(model, "lumped")) bow_lumped(tow->tether, bow);
     else if (!strcmp(model, "modal")) fx_modal_tether_project(tow->tether, bow_shape, &bow);
     return FX_OK;

@@ -35,4 +35,7 @@ check "deterministic across --jobs 1 and 2" "[ $same -eq 1 ]"
 check "run.cfg reproduces the study" "cmp -s $tmp/a/verdict.csv $tmp/c/verdict.csv"
 "$bin" --workload free --duration 10 --lumped 10 --modal 3 --quiet --out "$tmp/free"; rc=$?
 check "free workload: exit 0 and a report" "[ $rc -eq 0 ] && grep -q 'free tether' $tmp/free/report.md"
+out=$("$bin" --workload free --set tug.burn_start=5 --set tug.burn_end=2 --out "$tmp/bad" 2>&1); rc=$?
+check "free workload: a burn that ends before it starts: exit 2 naming the key, nothing written" \
+      "[ $rc -eq 2 ] && grep -q 'tug.burn_end = 2: must be after tug.burn_start = 5' <<<\"\$out\" && [ ! -e $tmp/bad ]"
 exit $fail
