@@ -43,7 +43,7 @@ static const fx_scene_key body_keys[] = {
     KV("omega", omega, "0,0,0", 0, "rad/s", "initial angular velocity, body axes"),
     KS("shape", shape, "none", "none|box|sphere|cylinder|capsule", "drawing and (collide = 1) collision shape"),
     KV("dims", dims, "1,1,1", FX_P_NONNEG, "m",
-       "box: sides; sphere: radius, -, -; cylinder: radius, length (z), -; capsule: radius, length of the cylinder part (z; total length + 2 radius), -"),
+       "box: sides; sphere: radius, -, -; cylinder: radius, length (z), -; capsule: radius, length of its cylinder part (z; the whole capsule is length + 2 radius long), -"),
     KI("collide", collide, "0", 0, 1, "1: give it an ODE geom (contacts)"),
     KEY(FX_T_INT, "inertia_from_shape", inertia_from_shape, "0", FX_SK_OPTIONAL, 0, 1, NULL, "",
         "1: inertia of the shape as a uniform solid of `mass` about its centre (ODE dMassSet*Total); leave inertia and inertia_off out"),
