@@ -11,5 +11,8 @@ fx_test(test_tether_limits SOURCES test_tether_limits.c ${FID_SPECTRUM} LABEL ph
 target_include_directories(test_tether_limits PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/fidelity)
 add_test(NAME fidelity_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:flexode-fidelity>)
 set_tests_properties(fidelity_cli PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME fidelity_same_world COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/same_world.sh $<TARGET_FILE:flexode-fidelity>
+         $<TARGET_FILE:flexode-tow>)
+set_tests_properties(fidelity_same_world PROPERTIES LABELS cli TIMEOUT 300)
 
 fx_scale_timeouts()
