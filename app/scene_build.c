@@ -24,30 +24,35 @@ static int shape_code(const char *s)
     return FX_SHAPE_NONE;
 }
 
-/* inertia_from_shape: the shape as a uniform solid of the body's mass, about
- * its centre, from ODE's own formulas (the ones its geoms' masses use);
- * cylinder and capsule along z (direction 3), as their geoms. */
-static void shape_inertia(const fx_scene_body *sb, double I[9])
+void fx_scene_solid_inertia(const char *shape, double m, const double d[3], double J[3])
 {
-    dMass m;
-    const double *d = sb->dims;
-    dMassSetZero(&m);
-    switch (shape_code(sb->shape)) {
-    case FX_SHAPE_BOX: dMassSetBoxTotal(&m, sb->mass, d[0], d[1], d[2]); break;
-    case FX_SHAPE_SPHERE: dMassSetSphereTotal(&m, sb->mass, d[0]); break;
-    case FX_SHAPE_CYLINDER: dMassSetCylinderTotal(&m, sb->mass, 3, d[0], d[1]); break;
-    default: dMassSetCapsuleTotal(&m, sb->mass, 3, d[0], d[1]); break;
+    if (!strcmp(shape, "cylinder")) { /* axis along body z */
+        J[0] = J[1] = m * (3 * d[0] * d[0] + d[1] * d[1]) / 12;
+        J[2] = 0.5 * m * d[0] * d[0];
+    } else if (!strcmp(shape, "sphere")) {
+        J[0] = J[1] = J[2] = 0.4 * m * d[0] * d[0];
+    } else if (!strcmp(shape, "capsule")) {
+        /* axis along body z: a cylinder of radius r, length L and two
+         * hemispheres of mass ms in all (tests/scenes/test_capsule.c derives it;
+         * ODE's dMassSetCapsuleTotal up to rounding) */
+        double r = d[0], L = d[1], mc = m * L / (L + 4.0 / 3.0 * r), ms = m - mc;
+        J[0] = J[1] = mc * (r * r / 4 + L * L / 12) + ms * (0.4 * r * r + L * L / 4 + 0.375 * L * r);
+        J[2] = (0.5 * mc + 0.4 * ms) * r * r;
+    } else {
+        J[0] = m * (d[1] * d[1] + d[2] * d[2]) / 12;
+        J[1] = m * (d[0] * d[0] + d[2] * d[2]) / 12;
+        J[2] = m * (d[0] * d[0] + d[1] * d[1]) / 12;
     }
-    for (int r = 0; r < 3; r++)
-        for (int c = 0; c < 3; c++) I[3 * r + c] = m.I[4 * r + c]; /* dMatrix3: rows of 4 */
 }
 
-/* Full inertia matrix (row-major) from principal moments and products. */
+/* Full inertia matrix (row-major) from principal moments and products
+ * (0,0,0: the solid shape's, fx_scene_validate has checked there is one). */
 static void inertia9(const fx_scene_body *sb, double I[9])
 {
     memset(I, 0, 9 * sizeof *I);
-    if (sb->inertia_from_shape) { shape_inertia(sb, I); return; }
-    I[0] = sb->inertia[0]; I[4] = sb->inertia[1]; I[8] = sb->inertia[2];
+    double J[3] = {sb->inertia[0], sb->inertia[1], sb->inertia[2]};
+    if (J[0] == 0 && J[1] == 0 && J[2] == 0) fx_scene_solid_inertia(sb->shape, sb->mass, sb->dims, J);
+    I[0] = J[0]; I[4] = J[1]; I[8] = J[2];
     I[1] = I[3] = sb->inertia_off[0];
     I[2] = I[6] = sb->inertia_off[1];
     I[5] = I[7] = sb->inertia_off[2];

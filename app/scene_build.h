@@ -27,6 +27,10 @@ typedef struct fx_built {
 int fx_scene_build(const fx_scene *sc, fx_built *b, fx_err *err);
 void fx_built_free(fx_built *b);
 
+/* Principal moments of a solid box (sides d), sphere (radius d[0]),
+ * cylinder (radius d[0], length d[1] along z) or capsule (radius d[0],
+ * cylinder part d[1] along z) of mass m. */
+void fx_scene_solid_inertia(const char *shape, double m, const double d[3], double J[3]);
 /* Index of a body by name, -1 if none. */
 int fx_scene_body_index(const fx_scene *sc, const char *name);
 /* Angle between tether i's chord (a point -> b point) and body a's x axis, rad. */

@@ -32,7 +32,7 @@ const fx_param_def fx_scene_render_defs[] = {FX_RENDER_KEYS, {0}};
 #define ST fx_scene_body
 static const fx_scene_key body_keys[] = {
     KD("mass", mass, "1", FX_P_POS, "kg", "mass"),
-    KV("inertia", inertia, "1,1,1", FX_P_POS, "kg m^2", "principal moments about the centre of mass, body axes"),
+    KV("inertia", inertia, "1,1,1", FX_P_NONNEG, "kg m^2", "principal moments about the centre of mass, body axes; 0,0,0: the solid shape's"),
     KV("inertia_off", inertia_off, "0,0,0", 0, "kg m^2", "products of inertia Ixy, Ixz, Iyz"),
     KV("com", com, "0,0,0", 0, "m", "centre of mass in the geometric frame"),
     KS("at", at, "", NULL, "place relative to a point of this body (listed before); empty: pos is absolute"),
@@ -45,8 +45,6 @@ static const fx_scene_key body_keys[] = {
     KV("dims", dims, "1,1,1", FX_P_NONNEG, "m",
        "box: sides; sphere: radius, -, -; cylinder: radius, length (z), -; capsule: radius, length of its cylinder part (z; the whole capsule is length + 2 radius long), -"),
     KI("collide", collide, "0", 0, 1, "1: give it an ODE geom (contacts)"),
-    KEY(FX_T_INT, "inertia_from_shape", inertia_from_shape, "0", FX_SK_OPTIONAL, 0, 1, NULL, "",
-        "1: inertia of the shape as a uniform solid of `mass` about its centre (ODE dMassSet*Total); leave inertia and inertia_off out"),
     KCH("timeseries.csv channels it records (x y z vx vy vz wx wy wz tilt_deg; \"none\": none); empty: x y z wx wy wz tilt_deg"),
     KEND,
 };
@@ -483,22 +481,6 @@ static int unit_vector(const char *sec, const char *el, const char *key, const d
     return FX_OK;
 }
 
-/* inertia_from_shape replaces inertia and inertia_off: both must be left at their defaults. */
-static int check_body_inertia(const fx_scene_body *b, int has_shape, fx_err *err)
-{
-    if (!b->inertia_from_shape) return FX_OK;
-    if (!has_shape)
-        return fx_errf(err, FX_EINPUT, "bodies.%s.inertia_from_shape = 1: needs a shape (box, sphere, cylinder or capsule)",
-                       b->name);
-    if (b->inertia[0] != 1 || b->inertia[1] != 1 || b->inertia[2] != 1)
-        return fx_errf(err, FX_EINPUT, "bodies.%s.inertia = %g,%g,%g: not used with inertia_from_shape = 1 (leave it out)",
-                       b->name, b->inertia[0], b->inertia[1], b->inertia[2]);
-    if (b->inertia_off[0] != 0 || b->inertia_off[1] != 0 || b->inertia_off[2] != 0)
-        return fx_errf(err, FX_EINPUT, "bodies.%s.inertia_off = %g,%g,%g: not used with inertia_from_shape = 1 (leave it out)",
-                       b->name, b->inertia_off[0], b->inertia_off[1], b->inertia_off[2]);
-    return FX_OK;
-}
-
 static int check_body(const fx_scene *sc, int i, fx_err *err)
 {
     const fx_scene_body *b = &sc->bodies[i];
@@ -516,7 +498,12 @@ static int check_body(const fx_scene *sc, int i, fx_err *err)
                            b->dims[0], b->dims[1], b->dims[2], b->shape, need, need > 1 ? "s" : "");
     if (b->collide && !need)
         return fx_errf(err, FX_EINPUT, "bodies.%s.collide = 1: needs a shape (box, sphere, cylinder or capsule)", b->name);
-    return check_body_inertia(b, need, err);
+    int zeros = (b->inertia[0] == 0) + (b->inertia[1] == 0) + (b->inertia[2] == 0);
+    if (zeros && (zeros < 3 || !need))
+        return fx_errf(err, FX_EINPUT, "bodies.%s.inertia = %g,%g,%g: %s", b->name, b->inertia[0], b->inertia[1],
+                       b->inertia[2], zeros < 3 ? "all three > 0, or 0,0,0 for the solid shape's"
+                                                : "0,0,0 (the solid shape's) needs a shape box, sphere, cylinder or capsule");
+    return FX_OK;
 }
 
 static int check_panel(const fx_scene *sc, const fx_scene_panel *p, fx_err *err)

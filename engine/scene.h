@@ -40,7 +40,8 @@
 typedef struct fx_scene_body {
     char name[FX_SCENE_NAME];
     double mass;           /* kg */
-    double inertia[3];     /* kg m^2, principal moments about the CoM, body axes */
+    double inertia[3];     /* kg m^2, principal moments about the CoM, body axes;
+                            * 0,0,0: the solid shape's */
     double inertia_off[3]; /* kg m^2, products Ixy, Ixz, Iyz */
     double com[3];         /* m, centre of mass in the geometric frame */
     char at[FX_SCENE_STR]; /* "" or a body listed earlier: pos is then relative to at_point on it */
@@ -52,7 +53,6 @@ typedef struct fx_scene_body {
     char shape[FX_SCENE_STR]; /* none|box|sphere|cylinder|capsule */
     double dims[3];        /* m: box sides; sphere radius; cylinder radius, length; capsule radius, cylinder-part length */
     int collide;           /* 1: an ODE geom in the world's space */
-    int inertia_from_shape; /* 1: inertia of the shape as a uniform solid of `mass` (ODE dMassSet*Total) */
     int nchannels;         /* timeseries.csv channels it records (none listed: the default set) */
     char channels[FX_SCENE_MAX_CHANNELS][FX_SCENE_STR];
 } fx_scene_body;

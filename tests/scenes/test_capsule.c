@@ -1,7 +1,7 @@
-/* tests/scenes/test_capsule.c — bodies with inertia_from_shape = 1 get the
- * inertia of their shape as a uniform solid (docs/scenes.md "Shapes"), and a
- * capsule that collides gets an ODE capsule geom of its dims. Oracles, the
- * closed forms of a uniform solid of mass m about its centre:
+/* tests/scenes/test_capsule.c — bodies with inertia = 0,0,0 get the inertia
+ * of their shape as a uniform solid (docs/scenes.md "Shapes"), and a capsule
+ * that collides gets an ODE capsule geom of its dims. Oracles, the closed
+ * forms of a uniform solid of mass m about its centre:
  *   sphere radius r:          I = 2/5 m r^2
  *   box a x b x c:            Ixx = m (b^2 + c^2) / 12 (and cyclic)
  *   cylinder r, length L (z): Izz = m r^2 / 2, Ixx = Iyy = m (3 r^2 + L^2) / 12
@@ -14,8 +14,9 @@
  *       parallel-axis theorem from its CoM (2/5 - 9/64) m_h r^2 to the
  *       capsule's centre at L/2 + 3r/8: 2/5 m_h r^2 + m_h (L^2/4 + 3/8 L r).
  * Products of inertia are zero for all four. Tolerance 1e-12 relative (the
- * same formulas up to rounding). Negative control: a body without the key
- * keeps the inertia it was given. */
+ * same formulas up to rounding). The capsule's is also ODE's own
+ * (dMassSetCapsuleTotal, the mass its geom would get) to 1e-12. Negative
+ * control: a capsule given an inertia keeps it. */
 #include <stdio.h>
 #include <string.h>
 
@@ -23,7 +24,7 @@
 #include "scene_build.h"
 
 static void body(fx_scene *sc, const char *name, const char *shape, double m, double d0, double d1, double d2, double x,
-                 int from_shape, int collide)
+                 int solid, int collide)
 {
     fx_err err = {{0}};
     fx_scene_body *b = fx_scene_add(sc, "bodies", name, &err);
@@ -33,9 +34,9 @@ static void body(fx_scene *sc, const char *name, const char *shape, double m, do
     b->mass = m;
     fx_v3_set(b->dims, d0, d1, d2);
     fx_v3_set(b->pos, x, 0, 0);
-    b->inertia_from_shape = from_shape;
     b->collide = collide;
-    if (!from_shape) fx_v3_set(b->inertia, 5, 6, 7);
+    if (solid) fx_v3_set(b->inertia, 0, 0, 0);
+    else fx_v3_set(b->inertia, 5, 6, 7);
 }
 
 static void inertia_of(const fx_built *bt, int i, double I[9])
@@ -81,6 +82,9 @@ int main(void)
     double ixx = mc * (r * r / 4 + L * L / 12) + ms * (0.4 * r * r + L * L / 4 + 0.375 * L * r);
     inertia_of(&bt, 0, I);
     check_diag(I, ixx, ixx, izz, "capsule r 0.4, L 1.2, 100 kg");
+    dMass om;
+    dMassSetCapsuleTotal(&om, m, 3, r, L);
+    check_diag(I, om.I[0], om.I[5], om.I[10], "capsule vs ODE dMassSetCapsuleTotal");
     inertia_of(&bt, 1, I);
     check_diag(I, 0.4 * 30 * 0.25, 0.4 * 30 * 0.25, 0.4 * 30 * 0.25, "sphere r 0.5, 30 kg");
     inertia_of(&bt, 2, I);
@@ -88,7 +92,7 @@ int main(void)
     inertia_of(&bt, 3, I);
     check_diag(I, 8 * (3 * 0.09 + 4) / 12, 8 * (3 * 0.09 + 4) / 12, 8 * 0.09 / 2, "cylinder r 0.3, L 2, 8 kg");
     inertia_of(&bt, 4, I); /* negative control: the given inertia stays */
-    check_diag(I, 5, 6, 7, "capsule without inertia_from_shape");
+    check_diag(I, 5, 6, 7, "capsule given inertia 5,6,7");
 
     /* the collision geom is an ODE capsule of the scene's dims */
     dGeomID g = bt.bodies[0]->geom;
