@@ -46,12 +46,12 @@ void fx_scene_solid_inertia(const char *shape, double m, const double d[3], doub
 }
 
 /* Full inertia matrix (row-major) from principal moments and products
- * (0,0,0: the solid shape's, fx_scene_validate has checked there is one). */
+ * (a zero moment: the solid shape's; fx_scene_validate has checked there is one). */
 static void inertia9(const fx_scene_body *sb, double I[9])
 {
     memset(I, 0, 9 * sizeof *I);
     double J[3] = {sb->inertia[0], sb->inertia[1], sb->inertia[2]};
-    if (J[0] == 0 && J[1] == 0 && J[2] == 0) fx_scene_solid_inertia(sb->shape, sb->mass, sb->dims, J);
+    if (J[0] == 0 || J[1] == 0 || J[2] == 0) fx_scene_solid_inertia(sb->shape, sb->mass, sb->dims, J);
     I[0] = J[0]; I[4] = J[1]; I[8] = J[2];
     I[1] = I[3] = sb->inertia_off[0];
     I[2] = I[6] = sb->inertia_off[1];

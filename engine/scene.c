@@ -32,7 +32,7 @@ const fx_param_def fx_scene_render_defs[] = {FX_RENDER_KEYS, {0}};
 #define ST fx_scene_body
 static const fx_scene_key body_keys[] = {
     KD("mass", mass, "1", FX_P_POS, "kg", "mass"),
-    KV("inertia", inertia, "1,1,1", FX_P_NONNEG, "kg m^2", "principal moments about the centre of mass, body axes; 0,0,0: the solid shape's"),
+    KV("inertia", inertia, "1,1,1", FX_P_NONNEG, "kg m^2", "principal moments about the centre of mass, body axes; a 0 (0,0,0): the solid shape's"),
     KV("inertia_off", inertia_off, "0,0,0", 0, "kg m^2", "products of inertia Ixy, Ixz, Iyz"),
     KV("com", com, "0,0,0", 0, "m", "centre of mass in the geometric frame"),
     KS("at", at, "", NULL, "place relative to a point of this body (listed before); empty: pos is absolute"),
@@ -498,11 +498,10 @@ static int check_body(const fx_scene *sc, int i, fx_err *err)
                            b->dims[0], b->dims[1], b->dims[2], b->shape, need, need > 1 ? "s" : "");
     if (b->collide && !need)
         return fx_errf(err, FX_EINPUT, "bodies.%s.collide = 1: needs a shape (box, sphere, cylinder or capsule)", b->name);
-    int zeros = (b->inertia[0] == 0) + (b->inertia[1] == 0) + (b->inertia[2] == 0);
-    if (zeros && (zeros < 3 || !need))
-        return fx_errf(err, FX_EINPUT, "bodies.%s.inertia = %g,%g,%g: %s", b->name, b->inertia[0], b->inertia[1],
-                       b->inertia[2], zeros < 3 ? "all three > 0, or 0,0,0 for the solid shape's"
-                                                : "0,0,0 (the solid shape's) needs a shape box, sphere, cylinder or capsule");
+    /* a zero moment: the solid shape's inertia (as flexode-sweeper's debris.inertia) */
+    if ((b->inertia[0] == 0 || b->inertia[1] == 0 || b->inertia[2] == 0) && !need)
+        return fx_errf(err, FX_EINPUT, "bodies.%s.inertia = %g,%g,%g: a zero moment (the solid shape's inertia) needs a "
+                       "shape box, sphere, cylinder or capsule", b->name, b->inertia[0], b->inertia[1], b->inertia[2]);
     return FX_OK;
 }
 

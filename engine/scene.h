@@ -41,7 +41,7 @@ typedef struct fx_scene_body {
     char name[FX_SCENE_NAME];
     double mass;           /* kg */
     double inertia[3];     /* kg m^2, principal moments about the CoM, body axes;
-                            * 0,0,0: the solid shape's */
+                            * a 0 (0,0,0): the solid shape's */
     double inertia_off[3]; /* kg m^2, products Ixy, Ixz, Iyz */
     double com[3];         /* m, centre of mass in the geometric frame */
     char at[FX_SCENE_STR]; /* "" or a body listed earlier: pos is then relative to at_point on it */

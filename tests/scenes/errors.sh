@@ -73,8 +73,7 @@ expect2 'appendages.p.modes = 13: must be between 1 and 12'       'PANEL=host = 
 expect2 'run.dt = 0.5: must be between 0 and 0.1'                 -- --dt 0.5
 expect2 'bodies.tug.shape = cone: must be one of none|box|sphere|cylinder|capsule' -- --set bodies.tug.shape=cone
 expect2 'bodies.tug.dims = 0.5,0,0: a capsule needs 2 positive dimensions' 'TUG=shape = "capsule"; dims = [0.5, 0.0, 0.0];'
-expect2 "bodies.tug.inertia = 0,50,50: all three > 0, or 0,0,0 for the solid shape's" -- --set bodies.tug.inertia=0,50,50
-expect2 "bodies.tug.inertia = 0,0,0: 0,0,0 (the solid shape's) needs a shape" 'TUG=mass = 500.0; inertia = [0.0, 0.0, 0.0];'
+expect2 "bodies.tug.inertia = 0,0,0: a zero moment (the solid shape's inertia) needs a shape" 'TUG=mass = 500.0; inertia = [0.0, 0.0, 0.0];'
 expect2 'bodies.tug.channels = speed: no such channel of a body (x, y, z, vx, vy, vz, wx, wy, wz, tilt_deg, or "none")' -- --set 'bodies.tug.channels=x;speed'
 expect2 'appendages.p.channels = q4: no such channel of a panel (q1 .. q3, tip, or "none")' -- --set appendages.p.channels=q4
 expect2 'tethers.main.channels = tension: listed twice'            -- --set 'tethers.main.channels=tension;length;tension'

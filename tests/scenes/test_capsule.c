@@ -1,4 +1,4 @@
-/* tests/scenes/test_capsule.c — bodies with inertia = 0,0,0 get the inertia
+/* tests/scenes/test_capsule.c — bodies with inertia 0,0,0 get the inertia
  * of their shape as a uniform solid (docs/scenes.md "Shapes"), and a capsule
  * that collides gets an ODE capsule geom of its dims. Oracles, the closed
  * forms of a uniform solid of mass m about its centre:
