@@ -142,7 +142,8 @@ static int default_columns(const fx_scene *sc, char out[][FX_SCENE_STR], int max
     char tmp[FX_SCENE_MAX_COLS * 2][FX_SCENE_STR];
     int k = 0;
 #define PUT(...) snprintf(tmp[k < 2 * max - 1 ? k++ : k], FX_SCENE_STR, __VA_ARGS__)
-#define LISTED(e) for (int j = 0; j < (e).nchannels; j++) if (strcmp((e).channels[j], "none")) PUT("%s.%s", (e).name, (e).channels[j])
+/* (a checked channel name is a few letters: %.30s keeps name.channel within FX_SCENE_STR) */
+#define LISTED(e) for (int j = 0; j < (e).nchannels; j++) if (strcmp((e).channels[j], "none")) PUT("%s.%.30s", (e).name, (e).channels[j])
     PUT("t");
     for (int i = 0; i < sc->nbodies; i++) {
         if (sc->bodies[i].nchannels) { LISTED(sc->bodies[i]); continue; }
