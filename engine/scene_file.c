@@ -14,33 +14,7 @@
 #include <libconfig.h>
 #include <stdio.h>
 #include <string.h>
-
-/* A scalar libconfig setting as --set text. */
-static int leaf_text(const config_setting_t *s, char *buf, size_t n)
-{
-    switch (config_setting_type(s)) {
-    case CONFIG_TYPE_INT: snprintf(buf, n, "%d", config_setting_get_int(s)); return 0;
-    case CONFIG_TYPE_INT64: snprintf(buf, n, "%lld", config_setting_get_int64(s)); return 0;
-    case CONFIG_TYPE_FLOAT: snprintf(buf, n, "%.17g", config_setting_get_float(s)); return 0;
-    case CONFIG_TYPE_BOOL: snprintf(buf, n, "%d", config_setting_get_bool(s)); return 0;
-    case CONFIG_TYPE_STRING: snprintf(buf, n, "%s", config_setting_get_string(s)); return 0;
-    default: return -1;
-    }
-}
-
-/* A vector [x, y, z] as "x,y,z"; other arrays fail. */
-static int vec_text(const config_setting_t *s, char *buf, size_t n)
-{
-    size_t off = 0;
-    buf[0] = 0;
-    for (int k = 0; k < config_setting_length(s); k++) {
-        char one[48];
-        const config_setting_t *e = config_setting_get_elem(s, (unsigned)k);
-        if (config_setting_is_aggregate(e) || leaf_text(e, one, sizeof one)) return -1;
-        off += (size_t)snprintf(buf + off, off < n ? n - off : 0, "%s%s", k ? "," : "", one);
-    }
-    return off < n ? 0 : -1;
-}
+#include <sys/stat.h>
 
 static int file_err(fx_err *err, const char *file, const config_setting_t *s, int rc)
 {
@@ -78,15 +52,12 @@ static int load_key(fx_scene *sc, const fx_scene_kind *k, void *elem, const char
     if (k && !key) return fx_errf(err, FX_EINPUT, "%s: unknown key of a %s (see --help-keys)", path, k->what);
     if (key && key->kind == FX_SK_LIST) return load_list(key, elem, path, s, err);
     char text[256];
-    int bad = config_setting_is_group(s) ? -1
-              : config_setting_is_aggregate(s) ? vec_text(s, text, sizeof text)
-                                               : leaf_text(s, text, sizeof text);
-    if (bad) return fx_errf(err, FX_EINPUT, "%s: unsupported value (a number, a string or [x, y, z])", path);
-    fx_param_def want = key ? key->d : (fx_param_def){0};
-    if (key && (want.type == FX_T_STRING) != (config_setting_type(s) == CONFIG_TYPE_STRING) &&
-        !(want.type == FX_T_DOUBLE && !strcmp(text, "inf")))
-        return fx_errf(err, FX_EINPUT, "%s = %s: must be %s", path, text,
-                       want.type == FX_T_STRING ? "a string in quotes" : "a number (or a list of numbers)");
+    /* render.* keys: their rows in fx_scene_render_defs (the path is the key) */
+    const fx_param_def *d = key ? &key->d : NULL;
+    for (int i = 0; !k && fx_scene_render_defs[i].key; i++)
+        if (!strcmp(fx_scene_render_defs[i].key, path)) d = &fx_scene_render_defs[i];
+    int rc = fx_config_leaf_text(s, d, path, text, sizeof text, err);
+    if (rc) return rc;
     if (key) return fx_scene_key_set(key, elem, path, text, err);
     return fx_scene_set(sc, path, text, "config", err); /* render.* */
 }
@@ -137,14 +108,24 @@ static int load_section(fx_scene *sc, const config_setting_t *g, const char *fil
 
 int fx_scene_load(fx_scene *sc, const char *path, fx_err *err)
 {
+    struct stat st;
+    if (stat(path, &st) != 0) return fx_errf(err, FX_EINPUT, "%s: cannot read the scene file (%s)", path, strerror(errno));
+    if (S_ISDIR(st.st_mode)) return fx_errf(err, FX_EINPUT, "%s: is a directory, not a scene file", path);
     config_t cf;
     config_init(&cf);
     int rc = FX_OK;
+    errno = 0;
     if (!config_read_file(&cf, path)) {
+        const char *why = config_error_text(&cf);
+        char name[96];
         if (config_error_type(&cf) == CONFIG_ERR_FILE_IO)
-            rc = fx_errf(err, FX_EINPUT, "%s: cannot read the scene file (%s)", path, strerror(errno ? errno : ENOENT));
-        else
-            rc = fx_errf(err, FX_EINPUT, "%s:%d: %s", path, config_error_line(&cf), config_error_text(&cf));
+            rc = fx_errf(err, FX_EINPUT, "%s: cannot read the scene file (%s)", path, strerror(errno ? errno : EIO));
+        else if (why && strstr(why, "duplicate")) {
+            fx_config_duplicate_name(path, config_error_line(&cf), name, sizeof name);
+            rc = fx_errf(err, FX_EINPUT, "%s:%d: %s: duplicate name (each key, element and section may appear once)",
+                         path, config_error_line(&cf), name[0] ? name : "?");
+        } else
+            rc = fx_errf(err, FX_EINPUT, "%s:%d: %s", path, config_error_line(&cf), why ? why : "syntax error");
     } else {
         const config_setting_t *root = config_root_setting(&cf);
         for (int i = 0; i < config_setting_length(root) && !rc; i++)
