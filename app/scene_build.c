@@ -20,6 +20,7 @@ static int shape_code(const char *s)
     if (!strcmp(s, "box")) return FX_SHAPE_BOX;
     if (!strcmp(s, "sphere")) return FX_SHAPE_SPHERE;
     if (!strcmp(s, "cylinder")) return FX_SHAPE_CYLINDER;
+    if (!strcmp(s, "capsule")) return FX_SHAPE_CAPSULE;
     return FX_SHAPE_NONE;
 }
 
@@ -30,6 +31,13 @@ void fx_scene_solid_inertia(const char *shape, double m, const double d[3], doub
         J[2] = 0.5 * m * d[0] * d[0];
     } else if (!strcmp(shape, "sphere")) {
         J[0] = J[1] = J[2] = 0.4 * m * d[0] * d[0];
+    } else if (!strcmp(shape, "capsule")) {
+        /* axis along body z: a cylinder of radius r, length L and two
+         * hemispheres of mass ms in all (tests/scenes/test_capsule.c derives it;
+         * ODE's dMassSetCapsuleTotal up to rounding) */
+        double r = d[0], L = d[1], mc = m * L / (L + 4.0 / 3.0 * r), ms = m - mc;
+        J[0] = J[1] = mc * (r * r / 4 + L * L / 12) + ms * (0.4 * r * r + L * L / 4 + 0.375 * L * r);
+        J[2] = (0.5 * mc + 0.4 * ms) * r * r;
     } else {
         J[0] = m * (d[1] * d[1] + d[2] * d[2]) / 12;
         J[1] = m * (d[0] * d[0] + d[2] * d[2]) / 12;

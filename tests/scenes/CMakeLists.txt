@@ -29,5 +29,8 @@ set_tests_properties(scene_docs PROPERTIES LABELS unit TIMEOUT 60)
 
 fx_test(test_key_missing SOURCES test_key_missing.c LABEL unit)
 fx_test(test_scene_solid SOURCES test_scene_solid.c LABEL unit)
+fx_test(test_capsule SOURCES test_capsule.c LABEL physics)
+add_test(NAME scene_channels COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/channels.sh $<TARGET_FILE:flexode-run>)
+set_tests_properties(scene_channels PROPERTIES LABELS cli TIMEOUT 120)
 
 fx_scale_timeouts()
