@@ -717,3 +717,51 @@ double fx_membrane_max_deflection(const fx_elem *e)
     }
     return mx;
 }
+
+/* ---- the square frame (shared by the sweeper and the scene builder) ---- */
+
+void fx_membrane_frame_layout(fx_membrane_params *p, int string, double L)
+{
+    p->lx = p->ly = L;
+    if (!string) {
+        /* u = z, v = x: the normal u x v is +y */
+        fx_v3_set(p->u_b, 0, 0, 1);
+        fx_v3_set(p->v_b, 1, 0, 0);
+    } else {
+        /* the 2-d string is the membrane's section of width L: N L, sigma L, E t L */
+        p->ny = 1;
+        p->sigma *= L; p->tension *= L; p->et *= L;
+        fx_v3_set(p->u_b, 1, 0, 0);
+        fx_v3_set(p->v_b, 0, 0, -1);
+    }
+}
+
+int fx_membrane_frame_bars(int string, double L, double bar, double m_frame, double m_boundary,
+                           double m[FX_FRAME_MAX_BARS], double c_g[FX_FRAME_MAX_BARS][3], double dims[FX_FRAME_MAX_BARS][3])
+{
+    if (!string) {
+        double mb = 0.25 * (m_frame + m_boundary);
+        for (int i = 0; i < 4; i++) m[i] = mb;
+        fx_v3_set(c_g[0], -0.5 * L, 0, 0); fx_v3_set(dims[0], bar, bar, L);
+        fx_v3_set(c_g[1], 0.5 * L, 0, 0); fx_v3_set(dims[1], bar, bar, L);
+        fx_v3_set(c_g[2], 0, 0, -0.5 * L); fx_v3_set(dims[2], L, bar, bar);
+        fx_v3_set(c_g[3], 0, 0, 0.5 * L); fx_v3_set(dims[3], L, bar, bar);
+        return 4;
+    }
+    /* the section cuts the two bars along z: two posts at the string's ends */
+    double mb = 0.25 * m_frame + 0.5 * m_boundary;
+    m[0] = m[1] = mb;
+    fx_v3_set(c_g[0], -0.5 * L, 0, 0); fx_v3_set(dims[0], bar, bar, bar);
+    fx_v3_set(c_g[1], 0.5 * L, 0, 0); fx_v3_set(dims[1], bar, bar, bar);
+    return 2;
+}
+
+void fx_inertia_add_box(double I[9], double m, const double dims[3], const double d[3])
+{
+    double a2 = dims[0] * dims[0], b2 = dims[1] * dims[1], c2 = dims[2] * dims[2], d2 = fx_v3_dot(d, d);
+    I[0] += m * (b2 + c2) / 12;
+    I[4] += m * (a2 + c2) / 12;
+    I[8] += m * (a2 + b2) / 12;
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++) I[3 * r + c] += m * ((r == c ? d2 : 0.0) - d[r] * d[c]);
+}

@@ -35,6 +35,27 @@ typedef struct fx_membrane_params {
     double u_b[3], v_b[3]; /* in-plane unit axes, frame body axes; the normal is u x v */
 } fx_membrane_params;
 
+/* The square frame a membrane spans (docs/model.md §5): side L, bars of
+ * square section `bar`; the membrane lies in the frame's x-z plane at y = 0
+ * with its normal +y (string: its 2-d section along x). Shared by the
+ * sweeper (scenarios/sweeper/sweeper_model.c) and the scene builder
+ * (app/scene_build.c) so both make the same frame.
+ *
+ * fx_membrane_frame_layout: fills p's span and axes from L (after sigma,
+ * tension and et are set as areal values; a string takes them times L, its
+ * section of width L) and ny = 1 for a string.
+ * fx_membrane_frame_bars: the frame's bars as boxes (centre c_g, sides
+ * dims, mass m): four bars along the edges (string: two posts at x = -L/2,
+ * +L/2) sharing the frame mass m_frame and the boundary nodes' mass
+ * m_boundary equally. Returns the number of bars (4 or 2).
+ * fx_inertia_add_box: adds a box of mass m, sides dims, centred d from the
+ * reference point, to the inertia matrix I (row-major, parallel axes). */
+#define FX_FRAME_MAX_BARS 4
+void fx_membrane_frame_layout(fx_membrane_params *p, int string, double L);
+int fx_membrane_frame_bars(int string, double L, double bar, double m_frame, double m_boundary,
+                           double m[FX_FRAME_MAX_BARS], double c_g[FX_FRAME_MAX_BARS][3], double dims[FX_FRAME_MAX_BARS][3]);
+void fx_inertia_add_box(double I[9], double m, const double dims[3], const double d[3]);
+
 /* A field of accelerations on the nodes (relative gravity): a[3i] from x, v. */
 typedef void (*fx_membrane_accel_fn)(void *data, int n, const double *x_w, const double *v_w, double *a_w);
 

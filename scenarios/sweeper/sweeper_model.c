@@ -96,16 +96,6 @@ const char *fx_sw_phase_name(int ph)
 
 /* ---- mass properties of the stack ---- */
 
-static void add_box_inertia(double I[9], double m, const double dims[3], const double d[3])
-{
-    double a2 = dims[0] * dims[0], b2 = dims[1] * dims[1], c2 = dims[2] * dims[2], d2 = fx_v3_dot(d, d);
-    I[0] += m * (b2 + c2) / 12;
-    I[4] += m * (a2 + c2) / 12;
-    I[8] += m * (a2 + b2) / 12;
-    for (int r = 0; r < 3; r++)
-        for (int c = 0; c < 3; c++) I[3 * r + c] += m * ((r == c ? d2 : 0.0) - d[r] * d[c]);
-}
-
 double fx_sw_stack_mass(const fx_sweeper *s)
 {
     double M = 0;
@@ -125,7 +115,7 @@ void fx_sw_update_mass(fx_sweeper *s)
     for (int i = 0; i < s->nparts; i++) {
         double d[3];
         fx_v3_sub(d, s->parts[i].c_g, c);
-        add_box_inertia(I, s->parts[i].m, s->parts[i].dims, d);
+        fx_inertia_add_box(I, s->parts[i].m, s->parts[i].dims, d);
     }
     fx_body_set_mass(s->stack, M, I, c);
     for (int i = 0; i < s->nparts; i++)
@@ -140,25 +130,16 @@ static void add_part(fx_sweeper *s, double m, double x, double y, double z, doub
     fx_v3_set(p->dims, a, b, c);
 }
 
-/* Frame bars (carrying the membrane's boundary strip) and modules. */
+/* Frame bars (carrying the membrane's boundary strip; flex/membrane.h) and modules. */
 static void layout_parts(fx_sweeper *s, double m_boundary)
 {
     const fx_config *cfg = s->cfg;
     double L = fx_cfg_d(cfg, "frame.side"), bar = fx_cfg_d(cfg, "frame.bar"), ms = fx_cfg_d(cfg, "module.size");
     double mf = fx_cfg_d(cfg, "frame.mass"), ym = 0.5 * (ms + bar);
+    double m[FX_FRAME_MAX_BARS], c[FX_FRAME_MAX_BARS][3], dm[FX_FRAME_MAX_BARS][3];
+    int nb = fx_membrane_frame_bars(s->dim != 3, L, bar, mf, m_boundary, m, c, dm);
     s->nparts = 0;
-    if (s->dim == 3) {
-        double mb = 0.25 * (mf + m_boundary);
-        add_part(s, mb, -0.5 * L, 0, 0, bar, bar, L);
-        add_part(s, mb, 0.5 * L, 0, 0, bar, bar, L);
-        add_part(s, mb, 0, 0, -0.5 * L, L, bar, bar);
-        add_part(s, mb, 0, 0, 0.5 * L, L, bar, bar);
-    } else {
-        /* the section cuts the two bars along z: two posts at the string's ends */
-        double mb = 0.25 * mf + 0.5 * m_boundary;
-        add_part(s, mb, -0.5 * L, 0, 0, bar, bar, bar);
-        add_part(s, mb, 0.5 * L, 0, 0, bar, bar, bar);
-    }
+    for (int i = 0; i < nb; i++) add_part(s, m[i], c[i][0], c[i][1], c[i][2], dm[i][0], dm[i][1], dm[i][2]);
     s->nbars = s->nparts;
     for (int i = 0; i < s->nmod; i++) {
         double sx = (i & 1) ? 0.5 * L : -0.5 * L, sz = s->dim == 3 ? ((i & 2) ? 0.5 * L : -0.5 * L) : 0.0;
@@ -191,7 +172,6 @@ static int add_membrane(fx_sweeper *s, fx_err *err)
     fx_membrane_params p = {
         .nx = fx_cfg_i(cfg, "membrane.nodes"),
         .ny = s->dim == 3 ? fx_cfg_i(cfg, "membrane.nodes") : 1,
-        .lx = L, .ly = L,
         .sigma = fx_cfg_d(cfg, "membrane.density"),
         .tension = fx_cfg_d(cfg, "membrane.tension"),
         .et = fx_cfg_d(cfg, "membrane.et"),
@@ -200,16 +180,7 @@ static int add_membrane(fx_sweeper *s, fx_err *err)
         .depth_design = fx_cfg_d(cfg, "contact.max_depth"),
         .substeps = fx_cfg_i(cfg, "membrane.substeps"),
     };
-    if (s->dim == 3) {
-        /* u = z, v = x: the normal u x v is +y, away from the debris */
-        fx_v3_set(p.u_b, 0, 0, 1);
-        fx_v3_set(p.v_b, 1, 0, 0);
-    } else {
-        /* the 2-d string is the membrane's section of width L: N L, sigma L, E t L */
-        p.sigma *= L; p.tension *= L; p.et *= L;
-        fx_v3_set(p.u_b, 1, 0, 0);
-        fx_v3_set(p.v_b, 0, 0, -1);
-    }
+    fx_membrane_frame_layout(&p, s->dim != 3, L);
     if (!(s->membrane = fx_membrane_create(&p, s->stack, err))) return FX_EINPUT;
     fx_membrane_set_accel(s->membrane, fx_orbit_accel_nodes, &s->orbit);
     return FX_OK;
