@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "contact.h"
+#include "membrane.h"
 #include "orbit.h"
 #include "shaper.h"
 
@@ -68,13 +69,59 @@ static void rotvec_quat(const double r[3], double q[4])
     q[0] = cos(0.5 * a); q[1] = s * r[0]; q[2] = s * r[1]; q[3] = s * r[2];
 }
 
+/* ---- a frame body (flex/membrane.h): its bars as boxes ---- */
+
+static int is_frame(const fx_scene_body *sb) { return !strcmp(sb->shape, "frame"); }
+
+/* The string shape of the first membrane spanning frame body i (0: square). */
+static int frame_is_string(const fx_scene *sc, int i)
+{
+    for (int k = 0; k < sc->nmembranes; k++)
+        if (!strcmp(sc->membranes[k].frame, sc->bodies[i].name)) return !strcmp(sc->membranes[k].shape, "string");
+    return 0;
+}
+
+/* Mass and inertia of frame body i with m_boundary kg of boundary nodes on
+ * its bars: the given inertia, or (a zero moment) the bars' about com. */
+static double frame_mass(const fx_scene *sc, int i, double m_boundary, double I[9])
+{
+    const fx_scene_body *sb = &sc->bodies[i];
+    double m[FX_FRAME_MAX_BARS], c[FX_FRAME_MAX_BARS][3], dm[FX_FRAME_MAX_BARS][3];
+    int nb = fx_membrane_frame_bars(frame_is_string(sc, i), sb->dims[0], sb->dims[1], sb->mass, m_boundary, m, c, dm);
+    inertia9(sb, I);
+    if (sb->inertia[0] == 0 || sb->inertia[1] == 0 || sb->inertia[2] == 0) {
+        I[0] = I[4] = I[8] = 0;
+        for (int k = 0; k < nb; k++) {
+            double d[3];
+            fx_v3_sub(d, c[k], sb->com);
+            fx_inertia_add_box(I, m[k], dm[k], d);
+        }
+    }
+    return sb->mass + m_boundary;
+}
+
+static void frame_geoms(const fx_scene *sc, fx_built *b, int i)
+{
+    const fx_scene_body *sb = &sc->bodies[i];
+    double m[FX_FRAME_MAX_BARS], c[FX_FRAME_MAX_BARS][3], dm[FX_FRAME_MAX_BARS][3];
+    int nb = fx_membrane_frame_bars(frame_is_string(sc, i), sb->dims[0], sb->dims[1], sb->mass, 0, m, c, dm);
+    fx_body *bd = b->bodies[i];
+    for (int k = 0; k < nb; k++) {
+        dGeomID g = dCreateBox(b->w->space, dm[k][0], dm[k][1], dm[k][2]);
+        dGeomSetBody(g, bd->id);
+        dGeomSetData(g, bd);
+        dGeomSetOffsetPosition(g, c[k][0] - sb->com[0], c[k][1] - sb->com[1], c[k][2] - sb->com[2]);
+    }
+}
+
 static int add_body(const fx_scene *sc, fx_built *b, int i, fx_err *err)
 {
     const fx_scene_body *sb = &sc->bodies[i];
     fx_body_def d = fx_body_def_default();
     d.name = sb->name;
     d.mass = sb->mass;
-    inertia9(sb, d.inertia);
+    if (is_frame(sb)) frame_mass(sc, i, 0, d.inertia); /* the boundary nodes join it in add_membrane */
+    else inertia9(sb, d.inertia);
     fx_v3_copy(d.com_g, sb->com);
     fx_v3_copy(d.pos_w, sb->pos);
     if (*sb->at) {
@@ -89,9 +136,11 @@ static int add_body(const fx_scene *sc, fx_built *b, int i, fx_err *err)
     fx_v3_copy(d.omega_b, sb->omega);
     d.shape = shape_code(sb->shape);
     fx_v3_copy(d.dims, sb->dims);
-    d.collide = sb->collide;
+    d.collide = is_frame(sb) ? 0 : sb->collide; /* a frame's geoms are its bars */
     b->bodies[i] = fx_world_add_body(b->w, &d, err);
-    return b->bodies[i] ? FX_OK : FX_EINPUT;
+    if (!b->bodies[i]) return FX_EINPUT;
+    if (is_frame(sb) && sb->collide) frame_geoms(sc, b, i);
+    return FX_OK;
 }
 
 /* Every panel hosted by body i, in one modal element (docs/model.md §2). */
@@ -173,6 +222,61 @@ static int add_tether(const fx_scene *sc, fx_built *b, int i, fx_err *err)
     return fx_world_add_elem(b->w, e, err);
 }
 
+/* ---- membranes and their compliant pairs (as scenarios/sweeper/sweeper_model.c) ---- */
+
+static int add_membrane(const fx_scene *sc, fx_built *b, int i, fx_err *err)
+{
+    const fx_scene_membrane *sm = &sc->membranes[i];
+    int fi = fx_scene_body_index(sc, sm->frame), string = !strcmp(sm->shape, "string");
+    const fx_scene_body *fb = &sc->bodies[fi];
+    fx_membrane_params p = {
+        .nx = sm->nodes, .ny = sm->nodes,
+        .sigma = sm->density, .tension = sm->tension, .et = sm->et, .zeta = sm->zeta,
+        .node_radius = sm->node_radius, .depth_design = INFINITY, .substeps = sm->substeps,
+    };
+    /* the sub-steps resolve the shallowest stated bound of its pairs */
+    for (int k = 0; k < sc->ncompliant; k++)
+        if (!strcmp(sc->compliant[k].a, sm->name) && sc->compliant[k].max_depth < p.depth_design)
+            p.depth_design = sc->compliant[k].max_depth;
+    if (isinf(p.depth_design)) p.depth_design = 0.01; /* compliant.max_depth's default */
+    fx_membrane_frame_layout(&p, string, fb->dims[0]);
+    fx_elem *e = fx_membrane_create(&p, b->bodies[fi], err);
+    if (!e) {
+        char inner[sizeof err->msg];
+        snprintf(inner, sizeof inner, "%s", err->msg);
+        return fx_errf(err, FX_EINPUT, "membranes.%s: %s", sm->name, inner);
+    }
+    snprintf(e->name, sizeof e->name, "%s", sm->name);
+    int rc = fx_world_add_elem(b->w, e, err); /* the world owns it from here */
+    if (rc) { e->ops->destroy(e); free(e); return rc; }
+    b->membranes[i] = e;
+    /* the boundary nodes ride on the frame: their mass joins its rigid mass */
+    double mbound = 0, I[9];
+    for (int k = 0; k <= i; k++)
+        if (!strcmp(sc->membranes[k].frame, sm->frame)) mbound += fx_membrane_boundary_mass(b->membranes[k]);
+    double M = frame_mass(sc, fi, mbound, I);
+    fx_body_set_mass(b->bodies[fi], M, I, fb->com);
+    for (int k = 0; k < sc->ncompliant; k++) {
+        const fx_scene_compliant *c = &sc->compliant[k];
+        if (strcmp(c->a, sm->name)) continue;
+        fx_contact_params cp = {
+            /* docs/model.md §4: a node's sphere (pad) on the body's flat skin, R2 = inf */
+            .k = fx_hertz_k(c->e_a, c->nu_a, c->e_b, c->nu_b, sm->node_radius, INFINITY),
+            .e = c->e, .damping = fx_damping_model(c->damping), .v_min = c->v_min,
+            .mu_s = c->mu_s, .mu_k = c->mu_k, .v_stick = c->v_stick,
+        };
+        fx_contact_model cm; /* the membrane keeps a copy */
+        rc = fx_contact_model_init(&cm, &cp, err);
+        if (!rc) rc = fx_membrane_add_contact(e, b->bodies[fx_scene_body_index(sc, c->b)], &cm, err);
+        if (rc) {
+            char inner[sizeof err->msg];
+            snprintf(inner, sizeof inner, "%s", err->msg);
+            return fx_errf(err, FX_EINPUT, "compliant.%s: %s", c->name, inner);
+        }
+    }
+    return FX_OK;
+}
+
 /* ---- rigid contacts: an element that owns the contact settings (the world
  * frees it), so the near callback's data lives as long as the world ---- */
 typedef struct contact_elem {
@@ -229,6 +333,8 @@ int fx_scene_build(const fx_scene *sc, fx_built *b, fx_err *err)
         if ((rc = add_thruster(sc, b, i, err))) return rc;
     for (int i = 0; i < sc->ntethers; i++)
         if ((rc = add_tether(sc, b, i, err))) return rc;
+    for (int i = 0; i < sc->nmembranes; i++)
+        if ((rc = add_membrane(sc, b, i, err))) return rc;
     return add_contacts(sc, b, err);
 }
 

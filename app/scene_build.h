@@ -3,7 +3,15 @@
  * each body and then the appendage panels it hosts (they move its centre of
  * mass, not its geometric frame), then thrusters, then tethers. That order
  * is the tow's (scenarios/tow_model.c), so a tow built from a scene is the
- * same world, step for step. */
+ * same world, step for step. Then the membranes on their frame bodies with
+ * their compliant pairs (the sweeper's frame, flex/membrane.h), then the
+ * rigid contacts.
+ *
+ * A body with shape frame is the square frame of flex/membrane.h (side
+ * dims[0], bar section dims[1]): its mass key is the bars', to which the
+ * boundary nodes of the membranes spanning it are added (the sweeper's
+ * frame.mass); inertia 0,0,0 is the bars' boxes' (boundary nodes included),
+ * about the centre of mass com; collide = 1 gives each bar a box geom. */
 #ifndef FX_SCENE_BUILD_H
 #define FX_SCENE_BUILD_H
 
@@ -19,6 +27,7 @@ typedef struct fx_built {
     int panel_idx[FX_SCENE_MAX_PANELS];            /* its index in that element */
     fx_elem *tethers[FX_SCENE_MAX_TETHERS];
     fx_thruster *thrusters[FX_SCENE_MAX_THRUSTERS];
+    fx_elem *membranes[FX_SCENE_MAX_MEMBRANES];     /* scene order (no controller) */
 } fx_built;
 
 /* Builds the world of a validated scene (fx_scene_validate); FX_EINPUT names

@@ -5,18 +5,23 @@
 #include <string.h>
 
 #include "cli.h"
+#include "membrane.h"
 #include "plot.h"
 
 static const char *const world_ch[] = {"t", "energy", "work", "px", "py", "pz", NULL};
 static const char *const body_ch[] = {"x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "tilt_deg", NULL};
 static const char *const tether_ch[] = {"tension", "tension_a", "length", "phi_deg", "distance", "midspan", "slack", NULL};
 static const char *const thruster_ch[] = {"fx", "fy", "fz", "work", "thrust", NULL};
+static const char *const membrane_ch[] = {"deflection", "centre", "contacts", NULL};
+static const char *const compliant_ch[] = {"force", "depth", "impulse", NULL};
 #define PANEL_TIP FX_MAX_MODES /* panel channel index of "tip"; q1..q12 are 0..11 */
 
 static const char *const body_res[] = {"tilt_max_deg", NULL};
 static const char *const panel_res[] = {"break_t", "max_abs_tip", NULL};
 static const char *const tether_res[] = {"tension_max", "tension_mean", NULL};
 static const char *const thruster_res[] = {"work", NULL};
+static const char *const membrane_res[] = {"deflection_max", NULL};
+static const char *const compliant_res[] = {"force_max", "depth_max", "impulse", NULL};
 
 static int lookup(const char *const *names, const char *s)
 {
@@ -33,7 +38,10 @@ static int elem_kind(const fx_scene *sc, const char *name, int *idx)
     if (!strcmp(k->section, "bodies")) return FX_CH_BODY;
     if (!strcmp(k->section, "appendages")) return FX_CH_PANEL;
     if (!strcmp(k->section, "tethers")) return FX_CH_TETHER;
-    return FX_CH_THRUSTER;
+    if (!strcmp(k->section, "membranes")) return FX_CH_MEMBRANE;
+    if (!strcmp(k->section, "compliant")) return FX_CH_COMPLIANT;
+    if (!strcmp(k->section, "thrusters")) return FX_CH_THRUSTER;
+    return -1;
 }
 
 /* "elem.chan" or a world channel into c; FX_EINPUT naming spec. */
@@ -60,6 +68,8 @@ static int resolve_chan(const fx_scene *sc, const char *spec, fx_chan *c, fx_err
     case FX_CH_BODY: c->chan = lookup(body_ch, ch); break;
     case FX_CH_TETHER: c->chan = lookup(tether_ch, ch); break;
     case FX_CH_THRUSTER: c->chan = lookup(thruster_ch, ch); break;
+    case FX_CH_MEMBRANE: c->chan = lookup(membrane_ch, ch); break;
+    case FX_CH_COMPLIANT: c->chan = lookup(compliant_ch, ch); break;
     case FX_CH_PANEL:
         if (!strcmp(ch, "tip")) c->chan = PANEL_TIP;
         else if (sscanf(ch, "q%d%c", &q, &tail) == 1 && q >= 1 && q <= sc->panels[c->elem].modes) c->chan = q - 1;
@@ -160,6 +170,10 @@ static int default_columns(const fx_scene *sc, char out[][FX_SCENE_STR], int max
     }
     for (int i = 0; i < sc->nthrusters; i++)
         for (int j = 0; j < 3; j++) PUT("%s.%s", sc->thrusters[i].name, thruster_ch[j]);
+    for (int i = 0; i < sc->nmembranes; i++)
+        for (int j = 0; j < 3; j++) PUT("%s.%s", sc->membranes[i].name, membrane_ch[j]);
+    for (int i = 0; i < sc->ncompliant; i++)
+        for (int j = 0; j < 3; j++) PUT("%s.%s", sc->compliant[i].name, compliant_ch[j]);
     for (int j = 1; j < 6; j++) PUT("%s", world_ch[j]);
 #undef PUT
 #undef LISTED
@@ -205,7 +219,8 @@ static int resolve_ref(const fx_scene *sc, const char *s, fx_ref *r, const char 
     for (char *e = res + strlen(res); e > res && e[-1] == ' ';) *--e = 0;
     r->kind = elem_kind(sc, name, &r->elem);
     const char *const *tab = r->kind == FX_CH_BODY ? body_res : r->kind == FX_CH_PANEL ? panel_res
-                           : r->kind == FX_CH_TETHER ? tether_res : r->kind == FX_CH_THRUSTER ? thruster_res : NULL;
+                           : r->kind == FX_CH_TETHER ? tether_res : r->kind == FX_CH_THRUSTER ? thruster_res
+                           : r->kind == FX_CH_MEMBRANE ? membrane_res : r->kind == FX_CH_COMPLIANT ? compliant_res : NULL;
     if (!tab) return fx_errf(err, FX_EINPUT, "outputs.results: %s: the scene has no element %s", spec, name);
     r->res = lookup(tab, res);
     if (r->res < 0) return fx_errf(err, FX_EINPUT, "outputs.results: %s: %s has no result %s", spec, name, res);
@@ -332,6 +347,25 @@ static const double *body_x(const fx_scene_out *o, sample_cache *k, int i)
     return k->x[i];
 }
 
+/* Compliant pair i's channel: its membrane's contact force and depth, its body's impulse. */
+static double compliant_value(const fx_scene_out *o, int i, int chan)
+{
+    const fx_scene *sc = o->sc;
+    const fx_scene_compliant *c = &sc->compliant[i];
+    int m = 0;
+    for (int k = 0; k < sc->nmembranes; k++)
+        if (!strcmp(sc->membranes[k].name, c->a)) m = k;
+    const fx_elem *e = o->b->membranes[m];
+    if (chan == 2) {
+        double J[3];
+        fx_membrane_contact_impulse(e, o->b->bodies[fx_scene_body_index(sc, c->b)], J);
+        return fx_v3_norm(J);
+    }
+    fx_membrane_stats st;
+    fx_membrane_stats_get(e, &st);
+    return chan == 0 ? fx_v3_norm(st.f_contact) : st.depth_max;
+}
+
 static double chan_value(const fx_scene_out *o, const fx_chan *c, const fx_run *r, const double p[3], sample_cache *k)
 {
     const fx_built *b = o->b;
@@ -377,6 +411,15 @@ static double chan_value(const fx_scene_out *o, const fx_chan *c, const fx_run *
         default: return t->slack;
         }
     }
+    case FX_CH_MEMBRANE: {
+        const fx_elem *e = b->membranes[c->elem];
+        if (c->chan == 0) return fx_membrane_max_deflection(e);
+        if (c->chan == 1) return fx_membrane_deflection(e, fx_membrane_centre_node(e));
+        fx_membrane_stats st;
+        fx_membrane_stats_get(e, &st);
+        return st.ncontact;
+    }
+    case FX_CH_COMPLIANT: return compliant_value(o, c->elem, c->chan);
     default: {
         const fx_thruster *th = b->thrusters[c->elem];
         return c->chan < 3 ? th->f_w[c->chan] : c->chan == 3 ? th->work : fx_v3_norm(th->f_w);
@@ -405,6 +448,15 @@ static void track(fx_scene_out *o, const fx_run *r)
     for (int i = 0; i < sc->nbodies && o->need_tilt; i++) {
         double a = body_tilt(o->b->bodies[i]);
         if (a > o->tilt_max[i]) o->tilt_max[i] = a;
+    }
+    for (int i = 0; i < sc->nmembranes; i++) {
+        double d = fx_membrane_max_deflection(o->b->membranes[i]);
+        if (d > o->defl_max[i]) o->defl_max[i] = d;
+    }
+    for (int i = 0; i < sc->ncompliant; i++) {
+        double f = compliant_value(o, i, 0), d = compliant_value(o, i, 1);
+        if (f > o->cforce_max[i]) o->cforce_max[i] = f;
+        if (d > o->cdepth_max[i]) o->cdepth_max[i] = d;
     }
 }
 
@@ -445,6 +497,9 @@ static double result_value(const fx_scene_out *o, const fx_ref *r)
     case FX_CH_TETHER:
         if (r->res == 0) return o->tension_max[r->elem];
         return o->tension_n[r->elem] ? o->tension_sum[r->elem] / o->tension_n[r->elem] : NAN;
+    case FX_CH_MEMBRANE: return o->defl_max[r->elem];
+    case FX_CH_COMPLIANT:
+        return r->res == 0 ? o->cforce_max[r->elem] : r->res == 1 ? o->cdepth_max[r->elem] : compliant_value(o, r->elem, 2);
     default: return o->b->thrusters[r->elem]->work;
     }
 }
@@ -492,6 +547,8 @@ static const char *body_name(const fx_scene *sc, int i) { return sc->bodies[i].n
 static const char *panel_name(const fx_scene *sc, int i) { return sc->panels[i].name; }
 static const char *tether_name(const fx_scene *sc, int i) { return sc->tethers[i].name; }
 static const char *thruster_name(const fx_scene *sc, int i) { return sc->thrusters[i].name; }
+static const char *membrane_name(const fx_scene *sc, int i) { return sc->membranes[i].name; }
+static const char *compliant_name(const fx_scene *sc, int i) { return sc->compliant[i].name; }
 
 static cJSON *summary(const fx_scene_out *o, const fx_run *r, int run_rc)
 {
@@ -513,6 +570,8 @@ static cJSON *summary(const fx_scene_out *o, const fx_run *r, int run_rc)
         add_elem_results(o, res, FX_CH_PANEL, sc->npanels, panel_res, panel_name);
         add_elem_results(o, res, FX_CH_TETHER, sc->ntethers, tether_res, tether_name);
         add_elem_results(o, res, FX_CH_THRUSTER, sc->nthrusters, thruster_res, thruster_name);
+        add_elem_results(o, res, FX_CH_MEMBRANE, sc->nmembranes, membrane_res, membrane_name);
+        add_elem_results(o, res, FX_CH_COMPLIANT, sc->ncompliant, compliant_res, compliant_name);
     }
     cJSON_AddNumberToObject(s, "t_end", r->w->t);
     cJSON_AddNumberToObject(s, "steps", (double)r->w->steps);
@@ -648,9 +707,27 @@ static int plot_energy(const fx_scene_out *o, double e0, fx_err *err)
     return fx_plot_save_in(p, o->dir, "energy.png", err);
 }
 
+static int plot_membranes(const fx_scene_out *o, fx_err *err)
+{
+    const fx_scene *sc = o->sc;
+    fx_plot *p = fx_plot_new(1200, 800, 2, 1);
+    fx_plot_panel(p, 0, "membranes: largest node deflection from the flat plane", "t, s", "m");
+    fx_plot_panel(p, 1, "compliant pairs: contact force of the membrane's nodes", "t, s", "N");
+    for (int i = 0; i < sc->nmembranes; i++) {
+        const char *n = col_name(o, "%s.deflection", sc->membranes[i].name, 0);
+        if (n) fx_series_plot(p, 0, &o->ts, n, sc->membranes[i].name, i % 6, FX_PLOT_SOLID);
+    }
+    for (int i = 0; i < sc->ncompliant; i++) {
+        const char *n = col_name(o, "%s.force", sc->compliant[i].name, 0);
+        if (n) fx_series_plot(p, 1, &o->ts, n, sc->compliant[i].name, i % 6, FX_PLOT_SOLID);
+    }
+    return fx_plot_save_in(p, o->dir, "membrane.png", err);
+}
+
 static int default_plots(const fx_scene_out *o, double e0, fx_err *err)
 {
     int rc;
+    if (o->sc->nmembranes && (rc = plot_membranes(o, err))) return rc;
     if (o->sc->npanels && (rc = plot_panels(o, err))) return rc;
     if (o->sc->ntethers && (rc = plot_tethers(o, err))) return rc;
     if ((rc = plot_bodies(o, err))) return rc;

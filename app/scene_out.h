@@ -10,7 +10,14 @@
  *   tether:    tension (at b), tension_a, length, phi_deg (chord vs a's x axis),
  *              distance (between the bodies' origins), midspan, slack
  *              results tension_max, tension_mean (over outputs.mean_t0..mean_t1)
- *   thruster:  fx, fy, fz (world), work, thrust (|F| over the last step);  results work */
+ *   thruster:  fx, fy, fz (world), work, thrust (|F| over the last step);  results work
+ *   membrane:  deflection (max |node deflection| from the flat plane, m), centre
+ *              (the centre node's, signed along the normal), contacts (nodes touching)
+ *              results deflection_max (m, over the samples)
+ *   compliant: force (|mean contact force| of its membrane's nodes over the last
+ *              step, N), depth (deepest node penetration, m), impulse (|contact
+ *              impulse| given to its body so far, N s)
+ *              results force_max, depth_max (over the samples), impulse (at the end) */
 #ifndef FX_SCENE_OUT_H
 #define FX_SCENE_OUT_H
 
@@ -26,7 +33,7 @@ typedef struct fx_chan {
     int chan;   /* channel index in its kind */
 } fx_chan;
 
-enum { FX_CH_WORLD = 0, FX_CH_BODY, FX_CH_PANEL, FX_CH_TETHER, FX_CH_THRUSTER };
+enum { FX_CH_WORLD = 0, FX_CH_BODY, FX_CH_PANEL, FX_CH_TETHER, FX_CH_THRUSTER, FX_CH_MEMBRANE, FX_CH_COMPLIANT };
 
 typedef struct fx_scene_out fx_scene_out;
 /* A front-end's own plots (the tow's paper figures) instead of the defaults. */
@@ -49,6 +56,8 @@ struct fx_scene_out {
     double tension_max[FX_SCENE_MAX_TETHERS], tension_sum[FX_SCENE_MAX_TETHERS];
     int tension_n[FX_SCENE_MAX_TETHERS];
     double tilt_max[FX_SCENE_MAX_BODIES];
+    double defl_max[FX_SCENE_MAX_MEMBRANES];
+    double cforce_max[FX_SCENE_MAX_COMPLIANT], cdepth_max[FX_SCENE_MAX_COMPLIANT];
     /* resolved at open: each tether's end bodies, whether a result needs the tilt */
     int tether_ab[FX_SCENE_MAX_TETHERS][2];
     int need_tilt;

@@ -645,8 +645,10 @@ static int check_controller(const fx_scene *sc, const fx_scene_controller *c, fx
     return FX_OK;
 }
 
-/* Membranes, compliant pairs, frames and thruster modules are built by a
- * controller's builder (the sweeper's); the generic builder has none of them. */
+/* Thruster modules are built by a controller's builder (the sweeper's); the
+ * generic builder (app/scene_build.c) builds frames, membranes and compliant
+ * pairs, in an inertial frame only (the LVLH relative gravity on the nodes
+ * is the sweeper's). */
 static int check_needs_controller(const fx_scene *sc, fx_err *err)
 {
     if (sc->ncontrollers > 0) {
@@ -662,11 +664,8 @@ static int check_needs_controller(const fx_scene *sc, fx_err *err)
         return FX_OK;
     }
     const char *why = "needs a controller that builds it (controllers.NAME.type = \"sweeper\")";
-    if (sc->nmembranes) return fx_errf(err, FX_EINPUT, "membranes.%s: %s", sc->membranes[0].name, why);
-    if (sc->ncompliant) return fx_errf(err, FX_EINPUT, "compliant.%s: %s", sc->compliant[0].name, why);
-    for (int i = 0; i < sc->nbodies; i++)
-        if (!strcmp(sc->bodies[i].shape, "frame"))
-            return fx_errf(err, FX_EINPUT, "bodies.%s.shape = frame: %s", sc->bodies[i].name, why);
+    if (sc->nmembranes && strcmp(sc->frame.kind, "inertial"))
+        return fx_errf(err, FX_EINPUT, "membranes.%s: in frame.kind = %s %s", sc->membranes[0].name, sc->frame.kind, why);
     for (int i = 0; i < sc->nthrusters; i++) {
         const fx_scene_thruster *t = &sc->thrusters[i];
         if (t->fuel > 0 || t->dry_mass > 0 || t->size > 0 || isfinite(t->isp) || isfinite(t->thrust_max))

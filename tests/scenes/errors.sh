@@ -93,8 +93,11 @@ expect2 'syntax error'                                             'EXTRA=run2 =
 [ $rc -eq 2 ] && [ "$(wc -l < "$T/err")" -eq 1 ] && grep -qF "missing.cfg: cannot read the scene file" "$T/err" && [ ! -e "$T/outm" ] \
   && { pass=$((pass+1)); echo "ok   $(cat "$T/err")"; } || { fail=$((fail+1)); echo "FAIL missing file: rc $rc $(cat "$T/err")"; }
 expect2 'a scene file'                                             -- --config "$T/good.cfg"
-# a membrane, a compliant pair or a thruster module without the controller that builds them
-expect2 'membranes.net: needs a controller that builds it'      'EXTRA=membranes = { net = { frame = "f"; }; };' 'XBODY=f = { mass = 10.0; shape = "frame"; dims = [2.0, 0.1, 0.0]; };'
+# a membrane in the LVLH frame or a thruster module without the controller that builds them (the
+# generic builder builds a membrane on its frame in an inertial frame: scenarios/scenes/net_catch.cfg)
+expect2 'membranes.net: in frame.kind = lvlh needs a controller that builds it' 'EXTRA=membranes = { net = { frame = "f"; }; }; frame = { kind = "lvlh"; };' 'XBODY=f = { mass = 10.0; shape = "frame"; dims = [2.0, 0.1, 0.0]; };'
+expect2 'membranes.net.frame = "tug": must be a body with shape = "frame"' 'EXTRA=membranes = { net = { frame = "tug"; }; };'
+expect2 'compliant.c.b = "tug": the body needs collide = 1' 'EXTRA=membranes = { net = { frame = "f"; }; }; compliant = { c = { a = "net"; b = "tug"; }; };' 'XBODY=f = { mass = 10.0; shape = "frame"; dims = [2.0, 0.1, 0.0]; };'
 expect2 'bodies.x.inertia = 0,0,0: a zero moment (the solid shape'"'"'s inertia) needs a shape' 'XBODY=x = { mass = 1.0; inertia = [0.0, 0.0, 0.0]; };'
 expect2 'thrusters.push: a module (fuel, dry_mass, size, isp, thrust_max) needs a controller' 'THRUST=body = "tug"; fuel = 5.0;'
 # expect_sw WANT ARGS...: flexode-run SWEEPER.CFG ARGS must fail as expect2 says
