@@ -41,7 +41,7 @@ static const fx_scene_key body_keys[] = {
     KV("rot", rot, "0,0,0", 0, "rad", "initial attitude: rotation vector (axis x angle), world"),
     KV("vel", vel, "0,0,0", 0, "m/s", "initial velocity of the centre of mass, world"),
     KV("omega", omega, "0,0,0", 0, "rad/s", "initial angular velocity, body axes"),
-    KS("shape", shape, "none", "none|box|sphere|cylinder|capsule|frame", "drawing and (collide = 1) collision shape; frame: a sweeper's square frame"),
+    KS("shape", shape, "none", "none|box|sphere|cylinder|capsule|frame", "drawing and (collide = 1) collision shape; frame: a square frame of four bars in the x-z plane that membranes span (flex/membrane.h)"),
     KV("dims", dims, "1,1,1", FX_P_NONNEG, "m",
        "box: sides; sphere: radius, -, -; cylinder: radius, length (z), -; capsule: radius, length of its cylinder part (z; the whole capsule is length + 2 radius long), -; frame: side, bar section, -"),
     KI("collide", collide, "0", 0, 1, "1: give it an ODE geom (contacts)"),
