@@ -31,6 +31,7 @@ add_test(NAME scene_net_catch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/net_catch
          ${FX_SCENES}/net_catch.cfg)
 set_tests_properties(scene_net_catch PROPERTIES LABELS physics TIMEOUT 120)
 
+fx_test(test_scene_frame SOURCES test_scene_frame.c LABEL unit ARGS ${FX_SCENES}/net_catch.cfg)
 fx_test(test_key_missing SOURCES test_key_missing.c LABEL unit)
 fx_test(test_scene_solid SOURCES test_scene_solid.c LABEL unit)
 fx_test(test_capsule SOURCES test_capsule.c LABEL physics)
