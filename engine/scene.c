@@ -623,6 +623,8 @@ static int check_compliant(const fx_scene *sc, const fx_scene_compliant *c, fx_e
                        c->name, c->a);
     int rc = need_body(sc, "compliant", c->name, "b", c->b, err);
     if (rc) return rc;
+    if (!strcmp(sc->membranes[membrane_index(sc, c->a)].frame, c->b))
+        return fx_errf(err, FX_EINPUT, "compliant.%s.b = \"%s\": must differ from the frame membrane %s spans", c->name, c->b, c->a);
     if (!sc->bodies[body_index(sc, c->b)].collide)
         return fx_errf(err, FX_EINPUT, "compliant.%s.b = \"%s\": the body needs collide = 1 (its collision shape)", c->name, c->b);
     if (c->mu_s < c->mu_k)

@@ -97,6 +97,7 @@ expect2 'a scene file'                                             -- --config "
 # generic builder builds a membrane on its frame in an inertial frame: scenarios/scenes/net_catch.cfg)
 expect2 'membranes.net: in frame.kind = lvlh needs a controller that builds it' 'EXTRA=membranes = { net = { frame = "f"; }; }; frame = { kind = "lvlh"; };' 'XBODY=f = { mass = 10.0; shape = "frame"; dims = [2.0, 0.1, 0.0]; };'
 expect2 'membranes.net.frame = "tug": must be a body with shape = "frame"' 'EXTRA=membranes = { net = { frame = "tug"; }; };'
+expect2 'compliant.c.b = "f": must differ from the frame membrane net spans' 'EXTRA=membranes = { net = { frame = "f"; }; }; compliant = { c = { a = "net"; b = "f"; }; };' 'XBODY=f = { mass = 10.0; shape = "frame"; dims = [2.0, 0.1, 0.0]; collide = 1; };'
 expect2 'compliant.c.b = "tug": the body needs collide = 1' 'EXTRA=membranes = { net = { frame = "f"; }; }; compliant = { c = { a = "net"; b = "tug"; }; };' 'XBODY=f = { mass = 10.0; shape = "frame"; dims = [2.0, 0.1, 0.0]; };'
 expect2 'bodies.x.inertia = 0,0,0: a zero moment (the solid shape'"'"'s inertia) needs a shape' 'XBODY=x = { mass = 1.0; inertia = [0.0, 0.0, 0.0]; };'
 expect2 'thrusters.push: a module (fuel, dry_mass, size, isp, thrust_max) needs a controller' 'THRUST=body = "tug"; fuel = 5.0;'
