@@ -303,29 +303,42 @@ void fx_config_duplicate_name(const char *path, int line, char *out, size_t n)
     if (!out[0] && nn) snprintf(out, n, "%.90s", names[0]);
 }
 
-int fx_config_load(fx_config *c, const char *path, const char *only, fx_err *err)
+int fx_config_read(config_t *cf, const char *path, const fx_config_kind *k, fx_err *err)
 {
     struct stat st;
-    if (stat(path, &st) != 0) return fx_errf(err, FX_EINPUT, "--config %s: cannot read the file (%s)", path, strerror(errno));
-    if (S_ISDIR(st.st_mode)) return fx_errf(err, FX_EINPUT, "--config %s: is a directory, not a file", path);
-    config_t cf;
-    config_init(&cf);
-    int rc = FX_OK;
+    if (stat(path, &st) != 0)
+        return fx_errf(err, FX_EINPUT, "%s%s: cannot read the %s (%s)", k->prefix, path, k->noun, strerror(errno));
+    if (S_ISDIR(st.st_mode)) return fx_errf(err, FX_EINPUT, "%s%s: is a directory, not a %s", k->prefix, path, k->noun);
+    config_init(cf);
     errno = 0;
-    if (!config_read_file(&cf, path)) {
-        const char *why = config_error_text(&cf);
-        if (config_error_type(&cf) == CONFIG_ERR_FILE_IO)
-            rc = fx_errf(err, FX_EINPUT, "--config %s: cannot read the file (%s)", path, strerror(errno ? errno : EIO));
-        else if (why && strstr(why, "duplicate")) {
-            char name[96];
-            fx_config_duplicate_name(path, config_error_line(&cf), name, sizeof name);
-            rc = fx_errf(err, FX_EINPUT, "--config %s: line %d: %s: duplicate key (each key may appear once)", path,
-                         config_error_line(&cf), name[0] ? name : "?");
-        } else
-            rc = fx_errf(err, FX_EINPUT, "--config %s: line %d: %s", path, config_error_line(&cf), why ? why : "syntax error");
+    if (config_read_file(cf, path)) return FX_OK;
+    const char *why = config_error_text(cf);
+    char where[1200];
+    int rc;
+    if (config_error_type(cf) == CONFIG_ERR_FILE_IO) {
+        rc = fx_errf(err, FX_EINPUT, "%s%s: cannot read the %s (%s)", k->prefix, path, k->noun, strerror(errno ? errno : EIO));
     } else {
-        rc = load_group(c, config_root_setting(&cf), "", path, only, err);
+        int len = snprintf(where, sizeof where, "%s%s", k->prefix, path);
+        if (len >= 0 && (size_t)len < sizeof where)
+            snprintf(where + len, sizeof where - (size_t)len, k->line_fmt, config_error_line(cf));
+        if (why && strstr(why, "duplicate")) {
+            char name[96];
+            fx_config_duplicate_name(path, config_error_line(cf), name, sizeof name);
+            rc = fx_errf(err, FX_EINPUT, "%s: %s: %s", where, name[0] ? name : "?", k->dup);
+        } else
+            rc = fx_errf(err, FX_EINPUT, "%s: %s", where, why ? why : "syntax error");
     }
+    config_destroy(cf);
+    return rc;
+}
+
+int fx_config_load(fx_config *c, const char *path, const char *only, fx_err *err)
+{
+    static const fx_config_kind kind = {"--config ", "file", ": line %d", "duplicate key (each key may appear once)"};
+    config_t cf;
+    int rc = fx_config_read(&cf, path, &kind, err);
+    if (rc) return rc;
+    rc = load_group(c, config_root_setting(&cf), "", path, only, err);
     config_destroy(&cf);
     return rc;
 }

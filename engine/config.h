@@ -87,6 +87,21 @@ int fx_config_leaf_text(const struct config_setting_t *s, const fx_param_def *d,
  * on that line of the file (else the line's first name; "" if none). */
 void fx_config_duplicate_name(const char *path, int line, char *out, size_t n);
 
+/* How a kind of libconfig file names itself in the one-line errors of
+ * fx_config_read: "<prefix><path>: cannot read the <noun> (why)",
+ * "<prefix><path>: is a directory, not a <noun>",
+ * "<prefix><path><line_fmt>: <libconfig's reason>" (line_fmt holds one %d),
+ * and for a name given twice "...<line_fmt>: NAME: <dup>". */
+typedef struct fx_config_kind {
+    const char *prefix, *noun, *line_fmt, *dup;
+} fx_config_kind;
+
+/* Reads the libconfig file at path into cf (config_init'ed here). FX_OK: the
+ * caller owns cf and config_destroy()s it. Otherwise cf is already destroyed
+ * and err holds one line in k's words. */
+struct config_t;
+int fx_config_read(struct config_t *cf, const char *path, const fx_config_kind *k, fx_err *err);
+
 /* Prints the key table (for --help-keys) to a FILE*. */
 void fx_config_print_keys(const fx_config *c, void *file);
 

@@ -111,29 +111,14 @@ static int load_section(fx_scene *sc, const config_setting_t *g, const char *fil
 
 int fx_scene_load(fx_scene *sc, const char *path, fx_err *err)
 {
-    struct stat st;
-    if (stat(path, &st) != 0) return fx_errf(err, FX_EINPUT, "%s: cannot read the scene file (%s)", path, strerror(errno));
-    if (S_ISDIR(st.st_mode)) return fx_errf(err, FX_EINPUT, "%s: is a directory, not a scene file", path);
+    static const fx_config_kind kind = {"", "scene file", ":%d",
+                                        "duplicate name (each key, element and section may appear once)"};
     config_t cf;
-    config_init(&cf);
-    int rc = FX_OK;
-    errno = 0;
-    if (!config_read_file(&cf, path)) {
-        const char *why = config_error_text(&cf);
-        char name[96];
-        if (config_error_type(&cf) == CONFIG_ERR_FILE_IO)
-            rc = fx_errf(err, FX_EINPUT, "%s: cannot read the scene file (%s)", path, strerror(errno ? errno : EIO));
-        else if (why && strstr(why, "duplicate")) {
-            fx_config_duplicate_name(path, config_error_line(&cf), name, sizeof name);
-            rc = fx_errf(err, FX_EINPUT, "%s:%d: %s: duplicate name (each key, element and section may appear once)",
-                         path, config_error_line(&cf), name[0] ? name : "?");
-        } else
-            rc = fx_errf(err, FX_EINPUT, "%s:%d: %s", path, config_error_line(&cf), why ? why : "syntax error");
-    } else {
-        const config_setting_t *root = config_root_setting(&cf);
-        for (int i = 0; i < config_setting_length(root) && !rc; i++)
-            rc = load_section(sc, config_setting_get_elem(root, (unsigned)i), path, err);
-    }
+    int rc = fx_config_read(&cf, path, &kind, err);
+    if (rc) return rc;
+    const config_setting_t *root = config_root_setting(&cf);
+    for (int i = 0; i < config_setting_length(root) && !rc; i++)
+        rc = load_section(sc, config_setting_get_elem(root, (unsigned)i), path, err);
     config_destroy(&cf);
     return rc;
 }

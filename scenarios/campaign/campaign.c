@@ -123,25 +123,10 @@ static int read_targets(fx_camp_input *in, const config_setting_t *ts, const cha
 
 static int read_file(fx_camp_input *in, const char *path, fx_err *err)
 {
-    struct stat st;
-    if (stat(path, &st) != 0) return fx_errf(err, FX_EINPUT, "%s: cannot read the campaign file (%s)", path, strerror(errno));
-    if (S_ISDIR(st.st_mode)) return fx_errf(err, FX_EINPUT, "%s: is a directory, not a campaign file", path);
+    static const fx_config_kind kind = {"", "campaign file", ": line %d", "duplicate key (each key may appear once)"};
     config_t c;
-    config_init(&c);
-    int rc = FX_OK;
-    if (!config_read_file(&c, path)) {
-        rc = config_error_type(&c) == CONFIG_ERR_FILE_IO
-                 ? fx_errf(err, FX_EINPUT, "%s: cannot read the campaign file (%s)", path, strerror(errno ? errno : ENOENT))
-                 : fx_errf(err, FX_EINPUT, "%s: line %d: %s", path, config_error_line(&c), config_error_text(&c));
-        if (config_error_type(&c) != CONFIG_ERR_FILE_IO && strstr(config_error_text(&c), "duplicate")) {
-            char name[96];
-            fx_config_duplicate_name(path, config_error_line(&c), name, sizeof name);
-            rc = fx_errf(err, FX_EINPUT, "%s: line %d: %s: duplicate key (each key may appear once)", path,
-                         config_error_line(&c), name[0] ? name : "?");
-        }
-        config_destroy(&c);
-        return rc;
-    }
+    int rc = fx_config_read(&c, path, &kind, err);
+    if (rc) return rc;
     const config_setting_t *root = config_root_setting(&c);
     for (int k = 0; !rc && k < config_setting_length(root); k++) {
         const config_setting_t *s = config_setting_get_elem(root, (unsigned)k);
