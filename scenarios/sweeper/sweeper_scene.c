@@ -232,7 +232,7 @@ int fx_sw_scene_from_config(fx_scene *sc, const fx_config *cfg, fx_err *err)
     snprintf(c->membrane, sizeof c->membrane, N_MEMBRANE);
     double L = fx_cfg_d(cfg, "frame.side"), ym = 0.5 * (fx_cfg_d(cfg, "module.size") + fx_cfg_d(cfg, "frame.bar"));
     for (int i = 0; i < nmod; i++) {
-        char name[16];
+        char name[FX_SCENE_NAME];
         snprintf(name, sizeof name, "module%d", i + 1);
         fx_scene_thruster *t = add(sc, "thrusters", name, err);
         if (!t) return FX_EINPUT;
@@ -416,12 +416,12 @@ typedef struct sw_state {
 
 static int ctl_build(fx_app *a, const fx_scene_controller *c, fx_err *err)
 {
-    static sw_state st; /* one run per process */
-    memset(&st, 0, sizeof st);
-    a->ctl_data = &st;
-    int rc = fx_sw_config_from_scene(&a->sc, c, &st.cfg, err);
-    if (!rc) rc = fx_sw_build(&st.sw, &st.cfg, err);
-    a->b.w = st.sw.w; /* freed by the skeleton, also after a failed build */
+    sw_state *st = calloc(1, sizeof *st); /* freed by ctl_free */
+    if (!st) return fx_errf(err, FX_ENOMEM, "sweeper controller: out of memory");
+    a->ctl_data = st;
+    int rc = fx_sw_config_from_scene(&a->sc, c, &st->cfg, err);
+    if (!rc) rc = fx_sw_build(&st->sw, &st->cfg, err);
+    a->b.w = st->sw.w; /* freed by the skeleton, also after a failed build */
     return rc;
 }
 
@@ -463,8 +463,9 @@ static void ctl_free(fx_app *a)
 {
     sw_state *st = a->ctl_data;
     if (!st) return;
-    fx_config_free(&st->cfg);
-    st->sw.w = NULL; /* the skeleton destroys the world (a->b.w) */
+    fx_config_free(&st->cfg); /* the skeleton destroys the world (a->b.w) */
+    free(st);
+    a->ctl_data = NULL;
 }
 
 const fx_app_controller fx_sw_controller = {
