@@ -661,7 +661,7 @@ static int plot_tethers(const fx_scene_out *o, fx_err *err)
     const fx_scene *sc = o->sc;
     fx_plot *p = fx_plot_new(1200, 380 * sc->ntethers, sc->ntethers, 1);
     for (int i = 0; i < sc->ntethers; i++) {
-        char title[128];
+        char title[320];
         snprintf(title, sizeof title, "tether %s (%s, %s -> %s): tension at %s", sc->tethers[i].name,
                  sc->tethers[i].model, sc->tethers[i].a, sc->tethers[i].b, sc->tethers[i].b);
         fx_plot_panel(p, i, title, "t, s", "T, N");
