@@ -12,7 +12,7 @@
 source "$(dirname "$0")/lib.sh" "$@"
 cat > big.cfg <<CFG
 scenario = "$FAKE";
-set = ["sleep=0.05"];
+set = ["sleep=0.5"];
 grid = ( { key = "x"; scale = "linear"; from = 1.0; to = 2.0; n = 10000; },
          { key = "y"; scale = "linear"; from = 1.0; to = 2.0; n = 1000; } );
 collect = ["f"];
@@ -20,7 +20,7 @@ CFG
 # wait_log PATTERN COUNT: until the fixture's log has COUNT lines matching (at most 120 s)
 wait_log() {
   for _ in $(seq 1200); do
-    [ "$(grep -c "$1" log 2> /dev/null)" -ge "$2" ] && return 0
+    [ "$(grep -c "$1" log 2> /dev/null || true)" -ge "$2" ] 2> /dev/null && return 0
     sleep 0.1
   done
   return 1
@@ -41,7 +41,15 @@ kill -TERM $pid
 wait $pid
 rc=$?
 check "exit 143 after SIGTERM (got $rc)" [ $rc -eq 143 ]
-check "no process of the sweep's group left" bash -c "! pgrep -g $pid > /dev/null"
+# live (not zombie) members of a process group; a zombie runs nothing, and an
+# orphan's zombie waits on whatever reaps orphans on the machine (CI once saw
+# one). Polled for 0.25 s: a helper task of a point's runtime (LeakSanitizer's
+# tracer in the sanitizer build) may outlive the point by a few ms, while a
+# point the sweep failed to stop would sleep on for about 0.5 s.
+group_live() { ps -e -o pgid=,stat=,pid=,args= | awk -v g="$1" '$1 == g && $2 !~ /^Z/'; }
+for _ in 1 2 3 4 5; do left=$(group_live $pid); [ -z "$left" ] && break; sleep 0.05; done
+[ -n "$left" ] && echo "left in group $pid: $left"
+check "no process of the sweep's group left" [ -z "$left" ]
 check "no temporary files left" bash -c "[ -z \"\$(find big -name '*.tmp*')\" ]"
 ls big/points/*/result.json 2> /dev/null | sed 's|.*/0*\([0-9][0-9]*\)/result.json|\1|' | sort > done1
 awk '$1 == "end" && $2 != "check" { print $2 }' log | sort > ended1
