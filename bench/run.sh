@@ -11,9 +11,10 @@ uptime
 "$B/bin/bench-tow" 200
 if command -v valgrind > /dev/null; then
   # one run of each under callgrind (bench-tow T --once; about 2 minutes at
-  # T = 200): the inclusive instructions of floor_two, floor_same, tow_bare
+  # T = 200): the inclusive instructions of floor_two, floor_same, floor_one, tow_bare
   # and tow_all_in are those of the floor, floor+, flexode without and with
-  # recording; per step over the same T, the recording's per sample. (The
+  # recording (floor_one: floor+ in one ODE island, as flexode links its
+  # bodies); per step over the same T, the recording's per sample. (The
   # modal solve alone: bench-tow T --once --phase bare under callgrind, the
   # inclusive cost of modal_apply; docs/performance.md.)
   T=200
@@ -25,11 +26,12 @@ if command -v valgrind > /dev/null; then
   callgrind_annotate --inclusive=yes "$out" 2>/dev/null | awk -v n=$((T * 500)) -v ns="$ns" '
     /bench_tow.c:floor_two \[/ {gsub(",","",$1); fl=$1}
     /bench_tow.c:floor_same \[/ {gsub(",","",$1); fp=$1}
+    /bench_tow.c:floor_one \[/ {gsub(",","",$1); f1=$1}
     /bench_tow.c:tow_bare \[/ {gsub(",","",$1); fx=$1}
     /bench_tow.c:tow_all_in \[/ {gsub(",","",$1); fa=$1}
-    END { if (fl && fp && fx && fa) {
-      printf "per step: floor %.0f, floor+ %.0f, flexode %.0f, all in %.0f instructions\n", fl/n, fp/n, fx/n, fa/n
-      printf "ratios: flexode %.2f / %.2f, all in %.2f / %.2f (to floor / floor+); per sample %.0f instructions\n", fx/fl, fx/fp, fa/fl, fa/fp, (fa-fx)/ns } }'
+    END { if (fl && fp && f1 && fx && fa) {
+      printf "per step: floor %.0f, floor+ %.0f, floor+ in one island %.0f, flexode %.0f, all in %.0f instructions\n", fl/n, fp/n, f1/n, fx/n, fa/n
+      printf "ratios: flexode %.2f / %.2f / %.2f, all in %.2f / %.2f / %.2f (to floor / floor+ / floor+ in one island); per sample %.0f instructions\n", fx/fl, fx/fp, fx/f1, fa/fl, fa/fp, fa/f1, (fa-fx)/ns } }'
   rm -f "$out"
 fi
 echo "== tether: the lumped chain vs the plain-C floor and the ODE-body chain (CPU, one run)"

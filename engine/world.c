@@ -158,6 +158,21 @@ fx_body *fx_world_add_body(fx_world *w, const fx_body_def *d, fx_err *err)
             dGeomSetOffsetPosition(b->geom, -d->com_g[0], -d->com_g[1], -d->com_g[2]);
         }
     }
+    /* One island: ODE steps each island (bodies joined by joints) as a job of
+     * its own, at about 1.5 k instructions of overhead each, and in a tow
+     * every body is free (the tether is a force, not a joint), so every body
+     * would be an island. A null joint (no constraint rows: ODE drops it from
+     * the island's system) links each such body to the first, and ODE steps
+     * them all in one job; each body's update is the same arithmetic as
+     * alone, so every output keeps its bytes (docs/performance.md; test:
+     * tests/world/test_world.c). Only bodies without a geom: a contact's LCP
+     * is solved per island, and merging islands could reorder its rows. Not
+     * in a borrowed world: there the joints are the caller's (a null joint
+     * makes dAreConnected true). */
+    if (!w->borrowed && !b->geom) {
+        if (!w->island) w->island = b->id;
+        else dJointAttach(dJointCreateNull(w->ode, 0), w->island, b->id);
+    }
     w->bodies[w->nbodies++] = b;
     return b;
 }

@@ -18,7 +18,7 @@
  * The cost per sample is (all in - no recording) / samples.
  * Usage: bench-tow [seconds simulated, 200] [--once: one run of each at 2 ms,
  * for callgrind (bench/run.sh: the inclusive cost of floor_two, floor_same,
- * tow_bare, tow_all_in)] [--once --phase floor|floor-same|bare|all: one run
+ * floor_one, tow_bare, tow_all_in)] [--once --phase floor|floor-same|floor-one|bare|all: one run
  * of that one, for a profiler] */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
@@ -44,9 +44,11 @@ static double cpu_now(void)
 
 /* nb > 0: the floor with the same bodies as flexode steps: at each time tb[j]
  * (flexode's panel break times at this step) a free 50 kg box spinning at
- * 0.05 rad/s joins the world, as flexode's broken-off panel does (an ODE
- * body of its own, an island of its own, stepped to the end). */
-__attribute__((noinline)) static double floor_run(double h, double T, double ct, const double *tb, int nb)
+ * 0.05 rad/s joins the world, as flexode's broken-off panel does, stepped to
+ * the end. one = 0: each body an island of its own (what a bare loop gets);
+ * one = 1: every body linked to the tug by a null joint, one island, as
+ * flexode's world links its bodies without a geom (engine/world.c). */
+__attribute__((noinline)) static double floor_run(double h, double T, double ct, const double *tb, int nb, int one)
 {
     dWorldID w = dWorldCreate();
     dWorldSetGravity(w, 0, 0, 0);
@@ -57,6 +59,7 @@ __attribute__((noinline)) static double floor_run(double h, double T, double ct,
     dMassSetParameters(&m, 3100, 0, 0, 0, 2000 + 2 * 50 * (25.0 / 3 + 5 + 1), 8000 + 100 * 0.64,
                        8000 + 2 * 50 * (25.0 / 3 + 5 + 1) + 100 * 0.64, 0, 0, 0);
     dBodySetMass(deb, &m);
+    if (one) dJointAttach(dJointCreateNull(w, 0), tug, deb);
     dBodySetPosition(tug, 51, 0, 0.3);
     dBodySetAngularVel(deb, 0.05, 0, 0);
     long n = (long)(T / h + 0.5);
@@ -69,6 +72,7 @@ __attribute__((noinline)) static double floor_run(double h, double T, double ct,
             dBodySetMass(pb, &m);
             dBodySetPosition(pb, 0, added ? -3.5 : 3.5, 0);
             dBodySetAngularVel(pb, 0.05, 0, 0);
+            if (one) dJointAttach(dJointCreateNull(w, 0), tug, pb);
             added++;
         }
         dVector3 A;
@@ -138,8 +142,9 @@ __attribute__((noinline)) static double flexode_run(double h, double T, int all_
 
 /* One run each, separate functions so that callgrind's inclusive cost of
  * each is the instructions of that run (bench/run.sh). */
-__attribute__((noinline)) static double floor_two(double h, double T) { return floor_run(h, T, 1558, NULL, 0); }
-__attribute__((noinline)) static double floor_same(double h, double T) { return floor_run(h, T, 1558, g_tb, g_nb); }
+__attribute__((noinline)) static double floor_two(double h, double T) { return floor_run(h, T, 1558, NULL, 0, 0); }
+__attribute__((noinline)) static double floor_same(double h, double T) { return floor_run(h, T, 1558, g_tb, g_nb, 0); }
+__attribute__((noinline)) static double floor_one(double h, double T) { return floor_run(h, T, 1558, g_tb, g_nb, 1); }
 __attribute__((noinline)) static double tow_bare(double h, double T) { return flexode_run(h, T, 0, NULL, NULL); }
 __attribute__((noinline)) static double tow_all_in(double h, double T, const char *dir, long *ns)
 {
@@ -159,9 +164,24 @@ static void cleanup(const char *dir)
 
 int main(int argc, char **argv)
 {
-    double T = argc > 1 ? atof(argv[1]) : 200;
+    if (argc > 1 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
+        printf("usage: bench-tow [SECONDS (simulated, default 200)] [--once [--phase floor|floor-same|floor-one|bare|all]]\n"
+               "  flexode-tow case 2 against the bare ODE loop (floor) and floor+ (docs/performance.md);\n"
+               "  --once: one run of each at 2 ms, for callgrind; --phase: one run of one of them.\n");
+        return 0;
+    }
+    char *end = NULL;
+    double T = argc > 1 ? strtod(argv[1], &end) : 200;
+    if (argc > 1 && (end == argv[1] || *end || !(T > 0 && T <= 1e6))) {
+        fprintf(stderr, "bench-tow: SECONDS = %s: must be a number in (0, 1e6] (simulated seconds)\n", argv[1]);
+        return 2;
+    }
     int once = argc > 2 && !strcmp(argv[2], "--once");
     const char *phase = argc > 4 && !strcmp(argv[3], "--phase") ? argv[4] : NULL;
+    if (phase && strcmp(phase, "floor") && strcmp(phase, "floor-same") && strcmp(phase, "floor-one") && strcmp(phase, "bare") && strcmp(phase, "all")) {
+        fprintf(stderr, "bench-tow: --phase %s: must be floor, floor-same, floor-one, bare or all\n", phase);
+        return 2;
+    }
     dInitODE2(0);
     char dir[] = "/tmp/bench-tow-XXXXXX";
     if (!mkdtemp(dir)) { perror("mkdtemp"); return 1; }
@@ -170,6 +190,7 @@ int main(int argc, char **argv)
         double h = 0.002, c;
         if (!strcmp(phase, "floor")) c = floor_two(h, T);
         else if (!strcmp(phase, "floor-same")) { tow_bare(h, T); c = floor_same(h, T); }
+        else if (!strcmp(phase, "floor-one")) { tow_bare(h, T); c = floor_one(h, T); }
         else c = !strcmp(phase, "bare") ? tow_bare(h, T) : tow_all_in(h, T, dir, &ns);
         printf("%s: %ld steps, %.3f s CPU\n", phase, (long)(T / h + 0.5), c);
         cleanup(dir);
@@ -179,35 +200,40 @@ int main(int argc, char **argv)
     if (once) { /* callgrind: the inclusive cost of each function is one run's instructions */
         long ns = 0;
         double b = tow_bare(0.002, T), c = tow_all_in(0.002, T, dir, &ns), a = floor_two(0.002, T),
-               a2 = floor_same(0.002, T);
-        printf("once: %ld steps each, %ld samples all in, %d panels broken (floor %.3f s, floor with the same bodies "
-               "%.3f s, flexode %.3f s, all in %.3f s)\n", (long)(T / 0.002 + 0.5), ns, g_nb, a, a2, b, c);
+               a2 = floor_same(0.002, T), a3 = floor_one(0.002, T);
+        printf("once: %ld steps each, %ld samples all in, %d panels broken (floor %.3f s, floor+ %.3f s, floor+ in one "
+               "island %.3f s, flexode %.3f s, all in %.3f s)\n", (long)(T / 0.002 + 0.5), ns, g_nb, a, a2, a3, b, c);
         cleanup(dir);
         dCloseODE();
         return 0;
     }
     printf("# flexode-tow case 2, %.0f s simulated; %d interleaved rounds, best of each (process CPU time)\n", T, ROUNDS);
     printf("# floor: the bare ODE loop of the tug and the debris; floor+: the same with a free ODE body joining at each of "
-           "flexode's panel break times (flexode steps the broken-off panels as ODE bodies)\n");
-    printf("| step h (s) | floor (steps/s) | floor+ (steps/s) | flexode, no recording (steps/s) | ratio to floor | to floor+ "
-           "| flexode all in (steps/s) | ratio to floor | to floor+ | cost per sample (us) | real-time factor, all in |\n");
-    printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+           "flexode's panel break times (flexode steps the broken-off panels as ODE bodies); floor+ 1i: floor+ with its "
+           "bodies in one ODE island (null joints), as flexode links them\n");
+    printf("| step h (s) | floor (steps/s) | floor+ (steps/s) | floor+ 1i (steps/s) | flexode, no recording (steps/s) "
+           "| ratio to floor / floor+ / floor+ 1i | flexode all in (steps/s) | ratio to floor / floor+ / floor+ 1i "
+           "| cost per sample (us) | real-time factor, all in |\n");
+    printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
     const double hs[] = {0.001, 0.002};
     for (int i = 0; i < 2; i++) {
-        double h = hs[i], fl = INFINITY, fp = INFINITY, fx = INFINITY, fa = INFINITY;
+        double h = hs[i], fl = INFINITY, fp = INFINITY, f1 = INFINITY, fx = INFINITY, fa = INFINITY;
         long ns = 0;
         tow_bare(h, T); /* warm-up, and the break times at this step for floor+ */
         int nb = g_nb;
         for (int r = 0; r < ROUNDS; r++) {
-            double a = floor_two(h, T), a2 = floor_same(h, T), b = tow_bare(h, T), c = tow_all_in(h, T, dir, &ns);
+            double a = floor_two(h, T), a2 = floor_same(h, T), a3 = floor_one(h, T), b = tow_bare(h, T),
+                   c = tow_all_in(h, T, dir, &ns);
             if (a < fl) fl = a;
             if (a2 < fp) fp = a2;
+            if (a3 < f1) f1 = a3;
             if (b < fx) fx = b;
             if (c < fa) fa = c;
         }
         double steps = T / h;
-        printf("| %.3f | %.0f | %.0f (%d added) | %.0f | %.2f | %.2f | %.0f | %.2f | %.2f | %.2f | %.0f |\n", h, steps / fl,
-               steps / fp, nb, steps / fx, fx / fl, fx / fp, steps / fa, fa / fl, fa / fp, 1e6 * (fa - fx) / ns, T / fa);
+        printf("| %.3f | %.0f | %.0f (%d added) | %.0f | %.0f | %.2f / %.2f / %.2f | %.0f | %.2f / %.2f / %.2f | %.2f "
+               "| %.0f |\n", h, steps / fl, steps / fp, nb, steps / f1, steps / fx, fx / fl, fx / fp, fx / f1,
+               steps / fa, fa / fl, fa / fp, fa / f1, 1e6 * (fa - fx) / ns, T / fa);
     }
     cleanup(dir);
     dCloseODE();

@@ -171,6 +171,7 @@ struct fx_world {
     double h;          /* s, fixed step */
     long steps;
     int quickstep;     /* 1: dWorldQuickStep instead of dWorldStep */
+    dBodyID island;    /* the body the others without a geom are linked to by null joints (engine/world.c) */
 
     fx_body **bodies;  int nbodies, cap_bodies;
     fx_thruster **thrusters; int nthrusters, cap_thrusters;

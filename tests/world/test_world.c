@@ -74,6 +74,83 @@ int main(void)
         CHECK_NEAR(w->events[w->nevents - 1].t, 20 * h, 1e-15, "event time after 20 steps (s)");
         fx_world_destroy(w);
     }
+    /* one island (engine/world.c): a world links its bodies without a geom by
+     * null joints so ODE steps them in one job; the claim is that each body's
+     * state is bit for bit what it is when stepped alone (a null joint has no
+     * constraint rows). Oracle: the same three spinning, pushed bodies in a
+     * linked world and each alone in a bare ODE world; memcmp of position,
+     * quaternion and velocities after 500 steps. Negative control: the link
+     * exists (the first body has two joints, the bare worlds' none), and a
+     * body with a geom is not linked. */
+    {
+        fx_world *w = fx_world_create(h);
+        fx_body *bs[3];
+        dWorldID bare[3];
+        dBodyID alone[3];
+        for (int i = 0; i < 3; i++) {
+            fx_body_def d = fx_body_def_default();
+            fx_err err;
+            d.name = "spinner";
+            d.mass = 2.0 + i;
+            d.inertia[0] = 0.5 + 0.1 * i; d.inertia[4] = 0.9; d.inertia[8] = 1.3 - 0.2 * i; d.inertia[1] = d.inertia[3] = 0.05;
+            d.pos_w[0] = i;
+            d.omega_b[0] = 0.3; d.omega_b[1] = -0.2 * i; d.omega_b[2] = 0.7;
+            bs[i] = fx_world_add_body(w, &d, &err);
+            bare[i] = dWorldCreate();
+            dWorldSetGravity(bare[i], 0, 0, 0);
+            alone[i] = dBodyCreate(bare[i]);
+            dMass ms;
+            dBodyGetMass(bs[i]->id, &ms);
+            dBodySetMass(alone[i], &ms);
+            const dReal *x = dBodyGetPosition(bs[i]->id), *q = dBodyGetQuaternion(bs[i]->id), *om = dBodyGetAngularVel(bs[i]->id);
+            dBodySetPosition(alone[i], x[0], x[1], x[2]);
+            dBodySetQuaternion(alone[i], q);
+            dBodySetAngularVel(alone[i], om[0], om[1], om[2]);
+        }
+        fx_body_def g = fx_body_def_default();
+        fx_err err;
+        g.name = "solid";
+        g.mass = 1;
+        g.inertia[0] = g.inertia[4] = g.inertia[8] = 0.1;
+        g.shape = FX_SHAPE_SPHERE;
+        g.dims[0] = 0.2;
+        g.collide = 1;
+        fx_body *sb = fx_world_add_body(w, &g, &err);
+        CHECK(dBodyGetNumJoints(bs[0]->id) == 2 && dBodyGetNumJoints(bs[2]->id) == 1,
+              "bodies without a geom are linked to the first (joints: %d, %d)", dBodyGetNumJoints(bs[0]->id),
+              dBodyGetNumJoints(bs[2]->id));
+        CHECK(dBodyGetNumJoints(sb->id) == 0, "a body with a geom is not linked (%d joints)", dBodyGetNumJoints(sb->id));
+        int rc = FX_OK;
+        for (int k = 0; k < 500 && !rc; k++) {
+            for (int i = 0; i < 3; i++) {
+                dBodyAddForce(bs[i]->id, 1.0 + i, 0.5, -0.25 * i);
+                dBodyAddRelTorque(bs[i]->id, 0.01, 0.02 * i, -0.01);
+                dBodyAddForce(alone[i], 1.0 + i, 0.5, -0.25 * i);
+                dBodyAddRelTorque(alone[i], 0.01, 0.02 * i, -0.01);
+                dWorldStep(bare[i], h);
+            }
+            rc = fx_world_step(w);
+        }
+        CHECK(rc == FX_OK, "500 steps");
+        for (int i = 0; i < 3; i++) {
+            CHECK(!memcmp(dBodyGetPosition(bs[i]->id), dBodyGetPosition(alone[i]), 3 * sizeof(dReal)) &&
+                      !memcmp(dBodyGetQuaternion(bs[i]->id), dBodyGetQuaternion(alone[i]), 4 * sizeof(dReal)) &&
+                      !memcmp(dBodyGetLinearVel(bs[i]->id), dBodyGetLinearVel(alone[i]), 3 * sizeof(dReal)) &&
+                      !memcmp(dBodyGetAngularVel(bs[i]->id), dBodyGetAngularVel(alone[i]), 3 * sizeof(dReal)),
+                  "body %d in the linked world is bit for bit the body stepped alone", i);
+            dWorldDestroy(bare[i]);
+        }
+        CHECK(fabs(dBodyGetAngularVel(bs[1]->id)[1] - dBodyGetAngularVel(bs[0]->id)[1]) > 1e-3,
+              "the bodies differ from each other (the comparison is not of identical states)");
+        fx_world_destroy(w);
+        /* a borrowed world (the plugin's) leaves the caller's joints alone */
+        dWorldID own = dWorldCreate();
+        fx_world *wb = fx_world_create_on(own, h);
+        fx_body *b1 = body(wb, m, J, (double[3]){0, 0, 0}), *b2 = body(wb, m, J, (double[3]){1, 0, 0});
+        CHECK(dBodyGetNumJoints(b1->id) == 0 && dBodyGetNumJoints(b2->id) == 0, "a borrowed world adds no joint");
+        fx_world_destroy(wb);
+        dWorldDestroy(own);
+    }
     dCloseODE();
     return fx_check_report();
 }
