@@ -134,7 +134,7 @@ static int add_body(const fx_scene *sc, fx_built *b, int i, fx_err *err)
     rotvec_quat(sb->rot, d.quat);
     fx_v3_copy(d.vel_w, sb->vel);
     fx_v3_copy(d.omega_b, sb->omega);
-    d.shape = shape_code(sb->shape);
+    d.shape = !is_frame(sb) ? shape_code(sb->shape) : frame_is_string(sc, i) ? FX_SHAPE_FRAME_2D : FX_SHAPE_FRAME;
     fx_v3_copy(d.dims, sb->dims);
     d.collide = is_frame(sb) ? 0 : sb->collide; /* a frame's geoms are its bars */
     b->bodies[i] = fx_world_add_body(b->w, &d, err);

@@ -217,10 +217,16 @@ static void draw_shape(const fx_renderer *r, int shape, const double dims[3], co
 static void draw_body(const fx_renderer *r, const fx_body *b, int aa)
 {
     static const double org[3] = {0, 0, 0};
-    double c[3], R[9];
+    double c[3], R[9], bc[FX_FRAME_MAX_BARS][3], bd[FX_FRAME_MAX_BARS][3];
     fx_body_point_w(b, org, c); /* shapes are centred on the geometric origin, not the CoM */
     fx_body_rot(b, R);
-    draw_shape(r, b->shape, b->dims, R, c, aa);
+    int nb = rd_frame_bars(b, bc, bd);
+    for (int k = 0; k < nb; k++) { /* a frame: its bars as boxes, as when they are geoms (draw_geom) */
+        double p[3];
+        fx_body_point_w(b, bc[k], p);
+        draw_shape(r, FX_SHAPE_BOX, bd[k], R, p, aa);
+    }
+    if (!nb) draw_shape(r, b->shape, b->dims, R, c, aa);
 }
 
 /* An ODE geom as its shape; planes, rays, meshes and height fields are not drawn. */
@@ -245,8 +251,9 @@ static void draw_geom(const fx_renderer *r, dGeomID g, int aa)
 }
 
 /* Bodies with collision geoms are drawn as their geoms (a body may carry
- * several: the sweeper's frame bars and modules); the others from their
- * shape and dims. */
+ * several: the sweeper's frame bars and modules, a colliding frame's bars);
+ * the others from their shape and dims (a frame's bars from its side and
+ * bar section). */
 static void draw_bodies(const fx_renderer *r, const fx_world *w, int aa)
 {
     int ng = w->space ? dSpaceGetNumGeoms(w->space) : 0;

@@ -170,17 +170,35 @@ static void inset_frame(fx_renderer *r, unsigned char *img, int W, int H)
     rd_text(&r->font, img, W, H, v->vx + 3, v->vy + r->font.ascent + 2, s, GREY);
 }
 
+/* Where body b's label goes, projected: its geometric origin, or for a frame
+ * (whose centre is the membrane's) the end of its bars highest on screen. */
+static int label_at(const fx_renderer *r, const fx_body *b, double *x, double *y)
+{
+    static const double org[3] = {0, 0, 0};
+    double c[FX_FRAME_MAX_BARS][3], d[FX_FRAME_MAX_BARS][3], p[3];
+    int nb = rd_frame_bars(b, c, d), found = 0;
+    for (int k = 0; k < nb; k++) /* a bar's ends: 0.5 d along its long axis */
+        for (int e = -1; e <= 1; e += 2) {
+            double q[3] = {c[k][0], c[k][1], c[k][2]}, qx, qy;
+            int ax = d[k][0] >= d[k][1] && d[k][0] >= d[k][2] ? 0 : d[k][1] >= d[k][2] ? 1 : 2;
+            q[ax] += 0.5 * e * d[k][ax];
+            fx_body_point_w(b, q, p);
+            if (rd_project(&r->view, p, &qx, &qy) && (!found || qy < *y)) { *x = qx; *y = qy; found = 1; }
+        }
+    if (found) return 1;
+    fx_body_point_w(b, org, p);
+    return rd_project(&r->view, p, x, y);
+}
+
 /* Body names beside them in the main view, so a drifting piece says what it is. */
 static void body_labels(fx_renderer *r, const fx_world *w, unsigned char *img, int W, int H)
 {
     enum { MAXL = 32 };
-    static const double org[3] = {0, 0, 0};
     const rd_view *iv = &r->inset_view;
     int box[MAXL][4], n = 0; /* labels drawn: x0, y0, x1, y1; a label that would overlap one is left out */
     for (int i = 0; i < w->nbodies && n < MAXL; i++) {
-        double c[3], x, y;
-        fx_body_point_w(w->bodies[i], org, c);
-        if (!rd_project(&r->view, c, &x, &y) || x < 0 || y < 0 || x >= W || y >= H) continue;
+        double x, y;
+        if (!label_at(r, w->bodies[i], &x, &y) || x < 0 || y < 0 || x >= W || y >= H) continue;
         if (r->inset_on && x >= iv->vx && y >= iv->vy) continue; /* under the close-up */
         int x0 = (int)x + r->font.px / 2, y0 = (int)y - r->font.px / 2, x1 = x0 + rd_text_width(&r->font, w->bodies[i]->name);
         int clash = 0;

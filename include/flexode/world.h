@@ -26,7 +26,11 @@ typedef struct fx_elem fx_elem;
 typedef struct fx_draw fx_draw;
 
 /* ---- rigid bodies ---- */
-enum { FX_SHAPE_NONE = 0, FX_SHAPE_BOX, FX_SHAPE_SPHERE, FX_SHAPE_CYLINDER, FX_SHAPE_CAPSULE };
+/* FX_SHAPE_FRAME: the square frame a membrane spans (flex/membrane.h), drawn
+ * as the bars of fx_membrane_frame_bars; FX_SHAPE_FRAME_2D: its 2-d section
+ * (a string's two posts). Neither makes a geom: give the bars geoms of their
+ * own to collide (app/scene_build.c). */
+enum { FX_SHAPE_NONE = 0, FX_SHAPE_BOX, FX_SHAPE_SPHERE, FX_SHAPE_CYLINDER, FX_SHAPE_CAPSULE, FX_SHAPE_FRAME, FX_SHAPE_FRAME_2D };
 
 typedef struct fx_body_def {
     const char *name;
@@ -39,7 +43,8 @@ typedef struct fx_body_def {
     double omega_b[3]; /* rad/s, angular velocity, body frame */
     int shape;         /* FX_SHAPE_*: for drawing and (when collide) collision */
     double dims[3];    /* box: full side lengths; sphere: radius; cylinder: radius, length (along z);
-                          capsule: radius, length of its cylinder part (along z; ODE dCreateCapsule) */
+                          capsule: radius, length of its cylinder part (along z; ODE dCreateCapsule);
+                          frame: side, bar section, - */
     int collide;       /* 1: give it an ODE geom in the world's space */
 } fx_body_def;
 
