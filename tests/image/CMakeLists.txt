@@ -16,10 +16,17 @@ add_test(NAME image_imgdiff_cli COMMAND bash ${IMG_TEST} imgdiff-cli ${IMG_ARGS}
 get_property(IMG_TESTS DIRECTORY PROPERTY TESTS)
 set_tests_properties(${IMG_TESTS} PROPERTIES LABELS image TIMEOUT 120)
 
-fx_scale_timeouts()
-
 add_executable(test_render_pose test_render_pose.c)
 target_link_libraries(test_render_pose PRIVATE fx_render fx_engine)
 target_include_directories(test_render_pose PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_test(NAME test_render_pose COMMAND test_render_pose)
 set_tests_properties(test_render_pose PROPERTIES LABELS image TIMEOUT 60)
+
+# a generic scene's frame body drawn as its bars (net_catch.cfg, no controller)
+add_executable(test_render_frame test_render_frame.c)
+target_link_libraries(test_render_frame PRIVATE fx_scen fx_render fx_flex fx_engine)
+target_include_directories(test_render_frame PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_test(NAME test_render_frame COMMAND test_render_frame ${PROJECT_SOURCE_DIR}/scenarios/scenes/net_catch.cfg)
+set_tests_properties(test_render_frame PROPERTIES LABELS image TIMEOUT 60)
+
+fx_scale_timeouts()
