@@ -34,6 +34,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_plot.c)
   fx_test(test_plot SOURCES test_plot.c LABEL unit)
 endif()
 fx_test(test_numfmt SOURCES test_numfmt.c LABEL unit)
+# the formatter byte for byte against the one it replaced (tests/numfmt_ref.h)
+fx_test(test_numfmt_diff SOURCES test_numfmt_diff.c LABEL unit)
 
 # every test folder with a CMakeLists.txt (alphabetical, so the order is stable)
 file(GLOB FX_TEST_DIRS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
