@@ -1,13 +1,17 @@
 /* engine/numfmt.c — shortest round-trip decimal of a double (numfmt.h).
  *
  * The fast path is exact integer arithmetic: a normal double is v = m 2^E
- * (m < 2^53). With X = floor(log10 v) and s = 16 - X, the scaled value
- * v 10^s = m 5^s 2^(E+s) lies in [1e16, 1e17); for 0 <= s <= 27, m 5^s fits
- * 116 bits, so its integer part F, its fraction (against 1/2) and the
- * rounding interval of v (half an ulp each side, a quarter below a power of
- * two) are exact 128-bit numbers. A candidate decimal C (17 digits) parses
- * back to v iff it lies strictly inside that interval, or on its edge when m
- * is even (strtod rounds ties to even). */
+ * (m < 2^53). With X = floor(log10 v) (from the exponent and one compare)
+ * and s = 16 - X, the scaled value v 10^s = m 5^s 2^(E+s) lies in
+ * [1e16, 1e17); for 0 <= s <= 27, m 5^s is one 64 x 64 -> 128-bit product,
+ * whose integer part f, fraction rem / 2^k and the rounding interval of v
+ * (half an ulp each side, a quarter below a power of two) are then compared
+ * exactly in 64-bit words. A candidate decimal C (17 digits) parses back to
+ * v iff it lies strictly inside that interval, or on its edge when m is even
+ * (strtod rounds ties to even). The search needs two candidates at most
+ * (see fx_fmt_double), the digits are made 16 at a time (SSE2), and the
+ * tests (tests/test_numfmt.c against glibc, tests/test_numfmt_diff.c
+ * against the previous formatter) check the bytes. */
 #include "numfmt.h"
 
 #include <math.h>
@@ -16,7 +20,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef unsigned __int128 u128;
+#include <emmintrin.h>
+
+typedef unsigned __int128 u128; /* m 5^s, once */
 
 static const uint64_t P10[18] = {1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull, 10000000ull,
                                  100000000ull, 1000000000ull, 10000000000ull, 100000000000ull, 1000000000000ull,
@@ -48,7 +54,7 @@ static inline void put8(char *d, uint32_t v)
  * out. d holds 34 bytes, '0' from d[n] on, and o room for FX_NUMFMT_MAX: the
  * copies are of fixed sizes (inlined moves), the pointer then advances by
  * what counts. */
-static int layout(char *o, const char *d, int n, int X)
+static inline __attribute__((always_inline)) int layout(char *o, const char *d, int n, int X)
 {
     char *p = o;
     if (X >= -4 && X < 17) {
@@ -89,7 +95,7 @@ static int layout(char *o, const char *d, int n, int X)
  * digits (%.16e), trailing zeros dropped, no search. v > 0, finite. */
 long fx_numfmt_slow_calls;
 
-static int slow(char *o, double v)
+static __attribute__((noinline, cold)) int slow(char *o, double v)
 {
     fx_numfmt_slow_calls++;
     char s[40];
@@ -106,16 +112,56 @@ static int slow(char *o, double v)
     return layout(o, d, n, X);
 }
 
-/* Is C (17-digit scale) inside the interval (A - lo, A + up), all times 2^K? */
-static inline int inside(u128 C, int K, u128 A, u128 lo, u128 up, int incl)
+/* Does C = f + dl (dl = C - f mod 2^64, |dl| <= 100) parse back to v, that
+ * is, lie in v's interval? The exact value is x = f + rem / 2^k, the ulp
+ * g / 2^k (0 <= k <= 62, rem < 2^k, g < 2^63). Above x: C - x < g / 2^(k+1)
+ * is dl 2^(k+1) < g + 2 rem (< 2^64); below: x - C < g / 2^(k+1) (or
+ * g / 2^(k+2), a quarter ulp, for which k <= 61) is
+ * e 2^(k+1) + 2 rem < g (or e 2^(k+2) + 4 rem < g), e = -dl; on the edge
+ * when incl. A product a 2^j < W is a <= (W - 1) >> j, a 2^j <= W is
+ * a <= W >> j: no product overflows. */
+static inline int inside(uint64_t dl, uint64_t rem, int k, uint64_t g, int quarter, int incl)
 {
-    u128 Cs = C << K;
-    if (Cs >= A) {
-        u128 d = Cs - A;
-        return d < up || (incl && d == up);
-    }
-    u128 d = A - Cs;
-    return d < lo || (incl && d == lo);
+    /* branch-free (the outcome is data: a branch would be mispredicted):
+     * strict a 2^j + t < g is a 2^j + t + 1 <= g */
+    int above = dl <= (g + 2 * rem - !incl) >> (k + 1);
+    uint64_t t = (rem << (1 + quarter)) + !incl;
+    int below = (t <= g) & (-dl <= (g - t) >> (k + 1 + quarter));
+    int pos = (int64_t)dl > 0;
+    return (pos & above) | ((pos ^ 1) & below);
+}
+
+/* The smallest double >= 10^k, k = -11..17 (exact for k >= 0): a positive
+ * double a is >= 10^k iff a >= P10UP[k + 11]. */
+static const double P10UP[29] = {
+    0x1.5fd7fe1796496p-37, 0x1.b7cdfd9d7bdbbp-34, 0x1.12e0be826d695p-30, 0x1.5798ee2308c3ap-27,
+    0x1.ad7f29abcaf49p-24, 0x1.0c6f7a0b5ed8ep-20, 0x1.4f8b588e368f1p-17, 0x1.a36e2eb1c432dp-14,
+    0x1.0624dd2f1a9fcp-10, 0x1.47ae147ae147bp-7,  0x1.999999999999ap-4,  0x1.0000000000000p+0,
+    0x1.4000000000000p+3,  0x1.9000000000000p+6,  0x1.f400000000000p+9,  0x1.3880000000000p+13,
+    0x1.86a0000000000p+16, 0x1.e848000000000p+19, 0x1.312d000000000p+23, 0x1.7d78400000000p+26,
+    0x1.dcd6500000000p+29, 0x1.2a05f20000000p+33, 0x1.74876e8000000p+36, 0x1.d1a94a2000000p+39,
+    0x1.2309ce5400000p+43, 0x1.6bcc41e900000p+46, 0x1.c6bf526340000p+49, 0x1.1c37937e08000p+53,
+    0x1.6345785d8a000p+56};
+
+/* 10^8 H + L (H, L < 10^8) as 16 ASCII digits at d (SSE2, every x86-64):
+ * H and L split into four 4-digit numbers in 16-bit lanes, each into two
+ * 2-digit ones (x / 100 = (x 5243) >> 19 for x < 10^4), each of those into
+ * two digits (x / 10 = (x 6554) >> 16 for x < 100), bytes in order.
+ * Returns the mask of the digits that are not '0' (bit i: d[i]). */
+static inline unsigned digits16(char *d, uint32_t H, uint32_t L)
+{
+    uint64_t q = (uint64_t)(H / 10000) | (uint64_t)(H % 10000) << 16 | (uint64_t)(L / 10000) << 32 |
+                 (uint64_t)(L % 10000) << 48;
+    __m128i x = _mm_cvtsi64_si128((long long)q);
+    __m128i y = _mm_srli_epi16(_mm_mulhi_epu16(x, _mm_set1_epi16(5243)), 3);
+    __m128i r = _mm_sub_epi16(x, _mm_mullo_epi16(y, _mm_set1_epi16(100)));
+    __m128i w = _mm_unpacklo_epi16(y, r); /* eight 2-digit numbers, in order */
+    __m128i z = _mm_mulhi_epu16(w, _mm_set1_epi16(6554));
+    __m128i u = _mm_sub_epi16(w, _mm_mullo_epi16(z, _mm_set1_epi16(10)));
+    __m128i t = _mm_or_si128(z, _mm_slli_epi16(u, 8)); /* tens digit in the low byte: first in memory */
+    t = _mm_add_epi8(t, _mm_set1_epi8('0'));
+    _mm_storeu_si128((__m128i *)d, t);
+    return ~(unsigned)_mm_movemask_epi8(_mm_cmpeq_epi8(t, _mm_set1_epi8('0'))) & 0xffffu;
 }
 
 int fx_fmt_double(char *buf, double v)
@@ -131,7 +177,8 @@ int fx_fmt_double(char *buf, double v)
         return (int)n;
     }
     char *o = buf;
-    if (neg) *o++ = '-';
+    *o = '-';
+    o += neg;
     if (be == 0) {
         if (fr == 0) {
             *o++ = '0';
@@ -140,65 +187,72 @@ int fx_fmt_double(char *buf, double v)
         }
         return (int)(o - buf) + slow(o, fabs(v));
     }
-    uint64_t m = fr | 1ull << 52;
-    int E = be - 1075; /* v = m 2^E, v in [2^(E+52), 2^(E+53)) */
-    /* floor(log10 2^(E+52)): 78913 / 2^18 = log10(2) - 2.5e-7, exact for |E + 52| < 1650 */
-    int e2 = E + 52, X = e2 >= 0 ? (e2 * 78913) >> 18 : -((-e2 * 78913 + (1 << 18) - 1) >> 18);
-    u128 Xn, F;
-    int k, bumped = 0;
-    for (;;) {
-        int s = 16 - X;
-        if (s == 28 && !bumped) { /* the estimate may be one low: try X + 1 first */
-            X++;
-            bumped = 1;
-            continue;
-        }
-        if (s < 0 || s > 27) return (int)(o - buf) + slow(o, fabs(v));
-        Xn = (u128)m * P5[s];
-        k = -(E + s);
-        F = k > 0 ? Xn >> k : Xn << -k;
-        if (F >= P10[17]) X++;
-        else if (F < P10[16]) X--;
-        else break;
+    /* v in [2^e2, 2^(e2+1)); |v| in [10^-11, 10^17) needs e2 in [-37, 56] */
+    int e2 = be - 1023;
+    if ((unsigned)(e2 + 37) > 93u) return (int)(o - buf) + slow(o, fabs(v));
+    /* X = floor(log10 |v|): X0 = floor(e2 log10 2) (78913 / 2^18 = log10(2) -
+     * 2.5e-7, exact for |e2| < 1650; the 64 keeps the shifted value
+     * positive), then X0 + 1 if |v| >= 10^(X0+1) */
+    int X = ((e2 * 78913 + (64 << 18)) >> 18) - 64;
+    X += fabs(v) >= P10UP[X + 12];
+    int s = 16 - X;
+    if ((unsigned)s > 27u) return (int)(o - buf) + slow(o, fabs(v));
+    uint64_t m = fr | 1ull << 52, g = P5[s];
+    int E = be - 1075; /* v = m 2^E */
+    /* v 10^s = m 5^s 2^-k = f + rem / 2^k in [1e16, 1e17) (f < 2^57): for
+     * k > 0, k <= 62 (m 5^27 < 2^116) and rem < 2^62; for k <= 0 (v above
+     * about 3e15) it is the integer f, and g = 5^s 2^-k with k = 0 below
+     * gives the ulp in the same units. The ulp at this scale is g / 2^k,
+     * below 1e17 / 2^52 = 22.2. */
+    u128 Xn = (u128)m * g;
+    uint64_t xl = (uint64_t)Xn, xh = (uint64_t)(Xn >> 64), f, rem;
+    int k = -(E + s);
+    if (k > 0) {
+        f = xh << (64 - k) | xl >> k;
+        rem = xl & ((1ull << k) - 1);
+    } else {
+        f = xl << -k;
+        g <<= -k;
+        rem = 0;
+        k = 0;
     }
-    /* exact: v 10^s = A / 2^K, ulp = U / 2^K */
-    int s = 16 - X, K = k > 0 ? k + 2 : 2;
-    u128 A = k > 0 ? Xn << 2 : F << 2, U = k > 0 ? (u128)P5[s] << 2 : ((u128)P5[s] << -k) << 2;
-    u128 rem = k > 0 ? Xn & (((u128)1 << k) - 1) : 0, half = k > 0 ? (u128)1 << (k - 1) : 1;
-    u128 up = U >> 1, lo = (m == 1ull << 52 && be > 1) ? U >> 2 : U >> 1;
-    int incl = !(m & 1);
-    uint64_t f = (uint64_t)F;
-    uint64_t best = f + (rem > half || (rem == half && (f & 1)));
-    /* p = 16 first with a constant divisor (most recorded values stop there:
-     * a division by a variable costs tens of cycles), then the rest */
-    uint64_t q1 = f / 10, r1 = f % 10, C1 = 10 * (q1 + (r1 > 5 || (r1 == 5 && (rem != 0 || (q1 & 1)))));
-    if (inside(C1, K, A, lo, up, incl)) {
-        best = C1;
-        for (int j = 2; j <= 16; j++) {
-            uint64_t pj = P10[j], q = f / pj, r = f % pj, h = pj >> 1;
-            q += r > h || (r == h && (rem != 0 || (q & 1)));
-            uint64_t C = q * pj;
-            if (!inside(C, K, A, lo, up, incl)) break;
-            best = C;
-        }
-    }
+    /* the interval of doubles that parse to v: half an ulp above, half (a
+     * quarter below a power of two) below, edges included when m is even */
+    int quarter = m == 1ull << 52 && be > 1, incl = !(m & 1);
+    /* The search p = 17, 16, ...: C_p, the exact value rounded half-even to
+     * p digits, while C_p parses back (lies in the interval). Two shortcuts
+     * give the same last C_p: (1) when C_p is a multiple of 10^(18-p),
+     * C_(p-1) = C_p (the exact value is within half of 10^(17-p) of it);
+     * (2) the interval is narrower than an ulp, at most 22.2 at this scale,
+     * so two distinct candidates from p = 15 on (multiples of 100) never
+     * both parse back. So after C_16 and C_15 the search only drops the
+     * trailing zeros of the last C_p. */
+    /* rounding half-even without branches: up = above half | (on half & (odd | below the 17th digit)) */
+    uint64_t best = f + ((2 * rem > 1ull << k) | ((2 * rem == 1ull << k) & (unsigned)f & 1));
+    uint64_t q1 = f / 10, r1 = f % 10;
+    uint64_t C1 = 10 * (q1 + ((r1 > 5) | ((r1 == 5) & ((rem != 0) | ((unsigned)q1 & 1)))));
+    uint64_t q2 = f / 100, r2 = f % 100;
+    uint64_t C2 = 100 * (q2 + ((r2 > 50) | ((r2 == 50) & ((rem != 0) | ((unsigned)q2 & 1)))));
+    /* C_17, or C_16 if it parses back, then C_15 if it does too (when C_16
+     * is a multiple of 100, C_15 = C_16); selects, not branches */
+    int in1 = inside(C1 - f, rem, k, g, quarter, incl), in2 = inside(C2 - f, rem, k, g, quarter, incl);
+    uint64_t m1 = 0 - (uint64_t)in1, m2 = 0 - (uint64_t)in2, c = C1 ^ ((C1 ^ C2) & m2);
+    best ^= (best ^ c) & m1;
     char d[34];
-    memset(d + 17, '0', 17);
     int n;
     if (best >= P10[17]) { /* rounded up to 10^17: the decimal 1 x 10^(X+1) */
-        memset(d, '0', 17);
+        memset(d, '0', sizeof d);
         d[0] = '1';
         n = 1;
         X++;
-    } else { /* 17 digits: 1 + 8 + 8, two at a time */
-        uint32_t a = (uint32_t)(best / 10000000000000000ull);
-        uint64_t b = best % 10000000000000000ull;
-        uint32_t hi = (uint32_t)(b / 100000000u), lo = (uint32_t)(b % 100000000u);
+    } else { /* 17 digits: 1 + 8 + 8; n without the trailing zeros */
+        uint64_t h9 = best / 100000000u; /* the first 9 digits */
+        uint32_t a = (uint32_t)(h9 / 100000000u);
         d[0] = (char)('0' + a);
-        put8(d + 1, hi);
-        put8(d + 9, lo);
-        n = 17;
-        while (n > 1 && d[n - 1] == '0') n--;
+        unsigned nz = digits16(d + 1, (uint32_t)(h9 % 100000000u), (uint32_t)(best % 100000000u));
+        memset(d + 17, '0', 17);
+        /* n: up to the last digit that is not 0 */
+        n = nz ? 33 - __builtin_clz(nz) : 1;
     }
     return (int)(o - buf) + layout(o, d, n, X);
 }

@@ -8,7 +8,7 @@
  * values live), the shortest by this rule: p = 17, then p = 16, 15, ... while
  * the correctly rounded p-digit decimal still parses back to the same double;
  * the first p that does not ends the search. Exact integer arithmetic
- * (128-bit) makes them. Outside that range (subnormals, tiny round-off,
+ * makes them. Outside that range (subnormals, tiny round-off,
  * huge values): the correctly rounded 17 digits, trailing zeros dropped
  * (glibc's %.16e), which always parse back. Either way the bytes depend on
  * the double alone (tests/test_numfmt.c checks both against glibc on random

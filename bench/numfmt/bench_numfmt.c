@@ -1,0 +1,131 @@
+/* bench/numfmt/bench_numfmt.c — ns per value of fx_fmt_double (engine/numfmt.c),
+ * of the formatter it replaced (tests/numfmt_ref.h, a8432f6) and of glibc's
+ * %.17g (thread CPU time), on the same values, in interleaved rounds (old, new, old, new, ...)
+ * so that a loaded machine slows both alike; prints the median of each and
+ * the median and range of the paired ratio old / new. Never pass/fail.
+ *
+ * Usage: bench-numfmt [--once] [CSV ...] (--once: one pass of the old and
+ * the new formatter, for valgrind --tool=callgrind's instruction counts) — with no file, log-uniform random doubles
+ * in [1e-10, 1e16) (random sign: the exact range, no glibc fallback); each CSV (e.g. flexode-tow's
+ * timeseries.csv) gives its numeric fields, row by row as the recorder
+ * formats them. */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "numfmt.h"
+#include "numfmt_ref.h"
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t); /* CPU time: the machine is shared */
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+static int cmpd(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+static double median(double *x, int n)
+{
+    qsort(x, (size_t)n, sizeof *x, cmpd);
+    return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
+}
+
+static unsigned sink;
+
+/* not inlined, so that callgrind shows each formatter's inclusive cost */
+static __attribute__((noinline)) int old_fmt(char *b, double v) { return ref_fmt_double(b, v); }
+
+static double run(int which, const double *v, long n, int reps)
+{
+    char b[64];
+    double t0 = now();
+    for (int r = 0; r < reps; r++)
+        for (long i = 0; i < n; i++) {
+            int len = which == 0 ? old_fmt(b, v[i]) : which == 1 ? fx_fmt_double(b, v[i]) : snprintf(b, sizeof b, "%.17g", v[i]);
+            sink += (unsigned)len + (unsigned char)b[len > 1 ? len - 1 : 0];
+        }
+    return (now() - t0) / ((double)n * reps) * 1e9;
+}
+
+static int once; /* --once: one pass of each (for callgrind's instruction counts) */
+
+static void bench(const char *name, const double *v, long n)
+{
+    if (once) {
+        run(0, v, n, 1);
+        run(1, v, n, 1);
+        printf("%s: %ld values once each\n", name, n);
+        return;
+    }
+    enum { ROUNDS = 15 };
+    int reps = (int)(2000000 / n) + 1;
+    double o[ROUNDS], w[ROUNDS], g[ROUNDS], q[ROUNDS];
+    for (int r = 0; r < ROUNDS; r++) {
+        o[r] = run(0, v, n, reps);
+        w[r] = run(1, v, n, reps);
+        g[r] = r < 5 ? run(2, v, n, reps / 8 + 1) : 0;
+        q[r] = o[r] / w[r];
+    }
+    double qs[ROUNDS];
+    memcpy(qs, q, sizeof q);
+    qsort(qs, ROUNDS, sizeof *qs, cmpd);
+    printf("%-28s %8ld values: old %.1f ns, new %.1f ns, %%.17g %.0f ns per value; old/new %.2f (min %.2f, max %.2f, %d rounds)\n",
+           name, n, median(o, ROUNDS), median(w, ROUNDS), median(g, 5), median(q, ROUNDS), qs[0], qs[ROUNDS - 1], ROUNDS);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc > 1 && !strcmp(argv[1], "--once")) {
+        once = 1;
+        argv++;
+        argc--;
+    }
+    if (argc < 2) {
+        long n = 200000;
+        double *v = malloc(sizeof *v * (size_t)n);
+        uint64_t s = 0x9e3779b97f4a7c15ull;
+        for (long i = 0; i < n; i++) {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            v[i] = pow(10.0, -10 + 26 * ((s >> 11) * 0x1p-53)) * (s & 1 ? -1 : 1);
+        }
+        bench("random, log-uniform 1e-10..1e16", v, n);
+        free(v);
+    }
+    for (int a = 1; a < argc; a++) {
+        FILE *f = fopen(argv[a], "r");
+        if (!f) {
+            fprintf(stderr, "bench-numfmt: %s: cannot open\n", argv[a]);
+            return 2;
+        }
+        long n = 0, cap = 1 << 16;
+        double *v = malloc(sizeof *v * (size_t)cap);
+        char line[65536];
+        while (fgets(line, sizeof line, f)) {
+            for (char *p = line; *p;) {
+                char *e;
+                double x = strtod(p, &e);
+                if (e != p && (*e == ',' || *e == '\n' || *e == 0)) {
+                    if (n == cap) v = realloc(v, sizeof *v * (size_t)(cap *= 2));
+                    v[n++] = x;
+                }
+                p = strchr(p, ',');
+                if (!p) break;
+                p++;
+            }
+        }
+        fclose(f);
+        if (n) bench(argv[a], v, n);
+        free(v);
+    }
+    return (int)(sink & 0); /* sink keeps the work */
+}
