@@ -54,7 +54,7 @@ static inline void put8(char *d, uint32_t v)
  * out. d holds 34 bytes, '0' from d[n] on, and o room for FX_NUMFMT_MAX: the
  * copies are of fixed sizes (inlined moves), the pointer then advances by
  * what counts. */
-static inline __attribute__((always_inline)) int layout(char *o, const char *d, int n, int X)
+static int layout(char *o, const char *d, int n, int X)
 {
     char *p = o;
     if (X >= -4 && X < 17) {
@@ -112,23 +112,20 @@ static __attribute__((noinline, cold)) int slow(char *o, double v)
     return layout(o, d, n, X);
 }
 
-/* Does C = f + dl (dl = C - f mod 2^64, |dl| <= 100) parse back to v, that
- * is, lie in v's interval? The exact value is x = f + rem / 2^k, the ulp
- * g / 2^k (0 <= k <= 62, rem < 2^k, g < 2^63). Above x: C - x < g / 2^(k+1)
- * is dl 2^(k+1) < g + 2 rem (< 2^64); below: x - C < g / 2^(k+1) (or
- * g / 2^(k+2), a quarter ulp, for which k <= 61) is
- * e 2^(k+1) + 2 rem < g (or e 2^(k+2) + 4 rem < g), e = -dl; on the edge
+/* Which C = f + dl (dl a small signed integer) parse back to v, that is,
+ * lie in v's interval? The exact value is x = f + rem / 2^k, the ulp
+ * g / 2^k (0 <= k <= 62, rem < 2^k, g < 2^63). Above x (dl > 0):
+ * C - x < g / 2^(k+1) is dl 2^(k+1) < g + 2 rem (< 2^64). Below (dl <= 0):
+ * x - C < g / 2^(k+1) (or g / 2^(k+2), a quarter ulp, for which k <= 61) is
+ * e 2^(k+1) + 2 rem < g (or e 2^(k+2) + 4 rem < g), e = -dl. On the edge
  * when incl. A product a 2^j < W is a <= (W - 1) >> j, a 2^j <= W is
- * a <= W >> j: no product overflows. */
-static inline int inside(uint64_t dl, uint64_t rem, int k, uint64_t g, int quarter, int incl)
+ * a <= W >> j: no product overflows. So C parses back iff
+ * -*below <= dl <= *above, with *below = -1 when not even dl = 0 does. */
+static inline void limits(uint64_t rem, int k, uint64_t g, int quarter, int incl, int64_t *above, int64_t *below)
 {
-    /* branch-free (the outcome is data: a branch would be mispredicted):
-     * strict a 2^j + t < g is a 2^j + t + 1 <= g */
-    int above = dl <= (g + 2 * rem - !incl) >> (k + 1);
-    uint64_t t = (rem << (1 + quarter)) + !incl;
-    int below = (t <= g) & (-dl <= (g - t) >> (k + 1 + quarter));
-    int pos = (int64_t)dl > 0;
-    return (pos & above) | ((pos ^ 1) & below);
+    *above = (int64_t)((g + 2 * rem - !incl) >> (k + 1));
+    uint64_t t = (rem << (1 + quarter)) + !incl; /* strict a 2^j + t < g is a 2^j + t + 1 <= g */
+    *below = t <= g ? (int64_t)((g - t) >> (k + 1 + quarter)) : -1;
 }
 
 /* The smallest double >= 10^k, k = -11..17 (exact for k >= 0): a positive
@@ -143,12 +140,12 @@ static const double P10UP[29] = {
     0x1.2309ce5400000p+43, 0x1.6bcc41e900000p+46, 0x1.c6bf526340000p+49, 0x1.1c37937e08000p+53,
     0x1.6345785d8a000p+56};
 
-/* 10^8 H + L (H, L < 10^8) as 16 ASCII digits at d (SSE2, every x86-64):
+/* 10^8 H + L (H, L < 10^8) as 16 ASCII digits (SSE2, every x86-64):
  * H and L split into four 4-digit numbers in 16-bit lanes, each into two
  * 2-digit ones (x / 100 = (x 5243) >> 19 for x < 10^4), each of those into
  * two digits (x / 10 = (x 6554) >> 16 for x < 100), bytes in order.
- * Returns the mask of the digits that are not '0' (bit i: d[i]). */
-static inline unsigned digits16(char *d, uint32_t H, uint32_t L)
+ * Returns them in one vector (digit i in byte i). */
+static inline __m128i digits16(uint32_t H, uint32_t L)
 {
     uint64_t q = (uint64_t)(H / 10000) | (uint64_t)(H % 10000) << 16 | (uint64_t)(L / 10000) << 32 |
                  (uint64_t)(L % 10000) << 48;
@@ -159,9 +156,47 @@ static inline unsigned digits16(char *d, uint32_t H, uint32_t L)
     __m128i z = _mm_mulhi_epu16(w, _mm_set1_epi16(6554));
     __m128i u = _mm_sub_epi16(w, _mm_mullo_epi16(z, _mm_set1_epi16(10)));
     __m128i t = _mm_or_si128(z, _mm_slli_epi16(u, 8)); /* tens digit in the low byte: first in memory */
-    t = _mm_add_epi8(t, _mm_set1_epi8('0'));
-    _mm_storeu_si128((__m128i *)d, t);
-    return ~(unsigned)_mm_movemask_epi8(_mm_cmpeq_epi8(t, _mm_set1_epi8('0'))) & 0xffffu;
+    return _mm_add_epi8(t, _mm_set1_epi8('0'));
+}
+
+/* The fast path's layout, as layout() lays it out, written straight into o
+ * (stores only: copying from a scratch just written stalls the load):
+ * the decimal a.V[0]..V[n-2] x 10^X, a the first digit, V the next 16
+ * ('0' past the last digit), |X| < 100. */
+static inline int layout16(char *o, char a, __m128i V, int n, int X)
+{
+    char *p = o;
+    if (X >= -4 && X < 17) {
+        if (X >= 0) { /* o[1 + i] = V[i] for i < X, '.' at i = X, V[i - 1] after */
+            const __m128i idx = _mm_setr_epi8(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+            __m128i xs = _mm_set1_epi8((char)X), lt = _mm_cmplt_epi8(idx, xs), eq = _mm_cmpeq_epi8(idx, xs);
+            __m128i gt = _mm_cmpgt_epi8(idx, xs), S = _mm_slli_si128(V, 1);
+            __m128i R = _mm_or_si128(_mm_or_si128(_mm_and_si128(V, lt), _mm_and_si128(_mm_set1_epi8('.'), eq)),
+                                     _mm_and_si128(S, gt));
+            p[0] = a;
+            _mm_storeu_si128((__m128i *)(p + 1), R);
+            p[17] = (char)(_mm_extract_epi16(V, 7) >> 8);
+            p += n > X + 1 ? n + 1 : X + 1;
+        } else {
+            memcpy(p, "0.000000", 8);
+            p += 1 - X;
+            p[0] = a;
+            _mm_storeu_si128((__m128i *)(p + 1), V);
+            p += n;
+        }
+    } else {
+        p[0] = a;
+        p[1] = '.';
+        _mm_storeu_si128((__m128i *)(p + 2), V);
+        p += n > 1 ? n + 1 : 1;
+        *p++ = 'e';
+        *p++ = X < 0 ? '-' : '+';
+        int e = X < 0 ? -X : X;
+        memcpy(p, DIG2 + 2 * e, 2);
+        p += 2;
+    }
+    *p = 0;
+    return (int)(p - o);
 }
 
 int fx_fmt_double(char *buf, double v)
@@ -218,7 +253,7 @@ int fx_fmt_double(char *buf, double v)
     }
     /* the interval of doubles that parse to v: half an ulp above, half (a
      * quarter below a power of two) below, edges included when m is even */
-    int quarter = m == 1ull << 52 && be > 1, incl = !(m & 1);
+    int quarter = (fr == 0) & (be > 1), incl = !(m & 1);
     /* The search p = 17, 16, ...: C_p, the exact value rounded half-even to
      * p digits, while C_p parses back (lies in the interval). Two shortcuts
      * give the same last C_p: (1) when C_p is a multiple of 10^(18-p),
@@ -227,32 +262,35 @@ int fx_fmt_double(char *buf, double v)
      * so two distinct candidates from p = 15 on (multiples of 100) never
      * both parse back. So after C_16 and C_15 the search only drops the
      * trailing zeros of the last C_p. */
-    /* rounding half-even without branches: up = above half | (on half & (odd | below the 17th digit)) */
-    uint64_t best = f + ((2 * rem > 1ull << k) | ((2 * rem == 1ull << k) & (unsigned)f & 1));
-    uint64_t q1 = f / 10, r1 = f % 10;
-    uint64_t C1 = 10 * (q1 + ((r1 > 5) | ((r1 == 5) & ((rem != 0) | ((unsigned)q1 & 1)))));
-    uint64_t q2 = f / 100, r2 = f % 100;
-    uint64_t C2 = 100 * (q2 + ((r2 > 50) | ((r2 == 50) & ((rem != 0) | ((unsigned)q2 & 1)))));
+    /* rounding half-even without branches: with R twice the part dropped
+     * (plus 1 if anything is left below it), up iff R + odd > twice the half */
+    uint64_t best = f + (2 * rem + (f & 1) > 1ull << k);
+    uint64_t q1 = f / 10, r1 = f - 10 * q1, q2 = f / 100, r2 = f - 100 * q2, nzr = rem != 0;
+    uint64_t C1 = 10 * (q1 + (2 * r1 + nzr + (q1 & 1) > 10));
+    uint64_t C2 = 100 * (q2 + (2 * r2 + nzr + (q2 & 1) > 100));
     /* C_17, or C_16 if it parses back, then C_15 if it does too (when C_16
      * is a multiple of 100, C_15 = C_16); selects, not branches */
-    int in1 = inside(C1 - f, rem, k, g, quarter, incl), in2 = inside(C2 - f, rem, k, g, quarter, incl);
+    int64_t above, below;
+    limits(rem, k, g, quarter, incl, &above, &below);
+    int64_t d1 = (int64_t)(C1 - f), d2 = (int64_t)(C2 - f);
+    int in1 = (d1 >= -below) & (d1 <= above), in2 = (d2 >= -below) & (d2 <= above);
     uint64_t m1 = 0 - (uint64_t)in1, m2 = 0 - (uint64_t)in2, c = C1 ^ ((C1 ^ C2) & m2);
     best ^= (best ^ c) & m1;
-    char d[34];
+    char a0;
+    __m128i V;
     int n;
     if (best >= P10[17]) { /* rounded up to 10^17: the decimal 1 x 10^(X+1) */
-        memset(d, '0', sizeof d);
-        d[0] = '1';
+        a0 = '1';
+        V = _mm_set1_epi8('0');
         n = 1;
         X++;
-    } else { /* 17 digits: 1 + 8 + 8; n without the trailing zeros */
+    } else { /* 17 digits: 1 + 16; n without the trailing zeros */
         uint64_t h9 = best / 100000000u; /* the first 9 digits */
-        uint32_t a = (uint32_t)(h9 / 100000000u);
-        d[0] = (char)('0' + a);
-        unsigned nz = digits16(d + 1, (uint32_t)(h9 % 100000000u), (uint32_t)(best % 100000000u));
-        memset(d + 17, '0', 17);
+        a0 = (char)('0' + h9 / 100000000u);
+        V = digits16((uint32_t)(h9 % 100000000u), (uint32_t)(best % 100000000u));
         /* n: up to the last digit that is not 0 */
+        unsigned nz = ~(unsigned)_mm_movemask_epi8(_mm_cmpeq_epi8(V, _mm_set1_epi8('0'))) & 0xffffu;
         n = nz ? 33 - __builtin_clz(nz) : 1;
     }
-    return (int)(o - buf) + layout(o, d, n, X);
+    return (int)(o - buf) + layout16(o, a0, V, n, X);
 }
