@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "flex.h"
+#include "membrane.h"
 
 /* a growable polydata piece: points, cells of one kind, per-point and per-cell arrays */
 typedef struct buf { double *d; size_t n, cap; } buf;
@@ -211,12 +212,22 @@ static void box_cells(piece *p, int base, int idx)
     }
 }
 
+/* A box of sides dims centred at c (the body's geometric frame, along its axes). */
+static void body_box(piece *p, const fx_body *b, const double c[3], const double dims[3], int idx)
+{
+    int base = npts(p);
+    for (int k = 0; k < 8; k++)
+        body_pt(p, b, c[0] + (k & 1 ? 0.5 : -0.5) * dims[0], c[1] + (k & 2 ? 0.5 : -0.5) * dims[1],
+                c[2] + (k & 4 ? 0.5 : -0.5) * dims[2]);
+    box_cells(p, base, idx);
+}
+
 static void body_shape(piece *p, const fx_body *b, int idx)
 {
     int base = npts(p);
     const double *d = b->dims;
     /* a body whose ODE geoms are not its own shape (the sweeper's composite
-     * stack): its boxes as ODE places them */
+     * stack, a scene frame with collide = 1): its boxes as ODE places them */
     if (!b->geom && dBodyGetFirstGeom(b->id)) {
         int any = 0;
         for (dGeomID g = dBodyGetFirstGeom(b->id); g; g = dBodyGetNextGeom(g)) {
@@ -231,10 +242,15 @@ static void body_shape(piece *p, const fx_body *b, int idx)
         }
         if (any) return;
     }
-    if (b->shape == FX_SHAPE_BOX) {
-        for (int k = 0; k < 8; k++)
-            body_pt(p, b, (k & 1 ? 0.5 : -0.5) * d[0], (k & 2 ? 0.5 : -0.5) * d[1], (k & 4 ? 0.5 : -0.5) * d[2]);
-        box_cells(p, base, idx);
+    if (b->shape == FX_SHAPE_FRAME || b->shape == FX_SHAPE_FRAME_2D) {
+        /* a frame without geoms of its own: its bars as boxes, the builder's
+         * (and the renderer's) layout, flex/membrane.c */
+        double m[FX_FRAME_MAX_BARS], c[FX_FRAME_MAX_BARS][3], dm[FX_FRAME_MAX_BARS][3];
+        int nb = fx_membrane_frame_bars(b->shape == FX_SHAPE_FRAME_2D, d[0], d[1], 1, 0, m, c, dm);
+        for (int k = 0; k < nb; k++) body_box(p, b, c[k], dm[k], idx);
+    } else if (b->shape == FX_SHAPE_BOX) {
+        static const double o[3] = {0, 0, 0};
+        body_box(p, b, o, d, idx);
     } else if (b->shape == FX_SHAPE_SPHERE) {
         enum { NU = 16, NV = 8 };
         double r = d[0];

@@ -2,8 +2,10 @@
  * PolyData (.vtp) files in OUT/vtk/, one set per sample of the run loop.
  *
  * Per sample k (time t_k), up to four parts, each its own file:
- *   bodies_%06d.vtp    every rigid body as its shape (box, sphere, cylinder;
- *                      a vertex when it has none), world frame, m; cell data
+ *   bodies_%06d.vtp    every rigid body as its shape (box, sphere, cylinder,
+ *                      capsule; a frame as its bars' boxes; a body with box
+ *                      geoms of another shape as those boxes; a vertex when
+ *                      it has none), world frame, m; cell data
  *                      "body" (index in the world), field "names" (body names)
  *   panels_%06d.vtp    every attached panel as its deformed strip (quads);
  *                      point data "deflection" (m, along the panel's bending

@@ -22,6 +22,16 @@ add_test(NAME lib_vtk_sweeper
          COMMAND bash -c "rm -rf vtk_sw && $<TARGET_FILE:flexode-sweeper> --duration 20 --set run.sample_dt=0.5 --vtk --quiet --out vtk_sw && ${FX_SYS_PYTHON} ${VTKCHK} sweeper vtk_sw"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(lib_vtk_tow lib_vtk_sweeper PROPERTIES LABELS lib TIMEOUT 180)
+# a frame body (no geoms) written as its bars: net_catch as it is, its frame
+# moved, turned, CoM off the origin, 0.3 m bars, and the same as a string's
+# two posts; 1.5 s (the can hits at 0.25 s: the frame moves and turns)
+set(NC ${PROJECT_SOURCE_DIR}/scenarios/scenes/net_catch.cfg)
+set(NCRUN "$<TARGET_FILE:flexode-run> ${NC} --duration 1.5 --set run.sample_dt=0.05 --vtk --quiet")
+set(NCPOSE "--set bodies.net_frame.dims=4,0.3,0 --set bodies.net_frame.rot=0.1,0.2,-0.05")
+add_test(NAME lib_vtk_frame
+         COMMAND bash -c "rm -rf vtk_nc vtk_nc_pose vtk_nc_str && ${NCRUN} --out vtk_nc && ${FX_SYS_PYTHON} ${VTKCHK} frame vtk_nc && ${NCRUN} ${NCPOSE} --set bodies.net_frame.pos=0.5,0,0.3 --set bodies.net_frame.com=0.2,0.1,0.54 --out vtk_nc_pose && ${FX_SYS_PYTHON} ${VTKCHK} frame vtk_nc_pose && ${NCRUN} ${NCPOSE} --set bodies.net_frame.pos=0.3,0,0.1 --set membranes.net.shape=string --out vtk_nc_str && ${FX_SYS_PYTHON} ${VTKCHK} frame vtk_nc_str"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(lib_vtk_frame PROPERTIES LABELS lib TIMEOUT 120)
 
 
 # plugin mode in the tree: the example built against the build tree's

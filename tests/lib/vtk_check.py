@@ -23,7 +23,27 @@ scene's geometry; tolerances are the CSV's 10 significant digits):
   frame) is defl_max (1e-6 relative: those nodes follow the frame by a
   linearized rotation).
 Negative control: the panel tip check is also run against tip2 at a step
-where |tip1 - tip2| is large, and must fail there."""
+where |tip1 - tip2| is large, and must fail there.
+
+  vtk_check.py frame RUN_DIR    a flexode-run scene with a frame body
+                                (shape = "frame", no collide: net_catch.cfg)
+
+- frame: the frame body's cells (cell data "body" = its index) are 6 quads
+  per bar, 4 bars (a string membrane's frame: 2 posts), on 8 points per bar;
+  at t = 0, taken into the body's geometric frame by the pose of the scene's
+  keys (run.cfg: pos, rot as a rotation vector; com does not move the shape),
+  their bounding box is the frame's outer size from its keys, centred on the
+  origin: (L + b) x b x (L + b) for side L and bar section b (flex/membrane.h:
+  bars along the square's edges in the x-z plane; a string's two b-cubes at
+  x = -L/2, +L/2: (L + b) x b x b), to 1e-9 of L + b; at every step the bars
+  are a rigid motion of those at t = 0 (every pairwise distance kept, 1e-9 of
+  L + b) whose centroid (the layout is symmetric about the origin) is the
+  CSV's geometric origin x, y, z (17 digits: 1e-9 of L + b); every other body
+  keeps its shape's count (a cylinder: 32 points, 18 cells) and no vertex is
+  left. Negative controls: the t = 0 bounding-box check fails on the can (a
+  non-frame body), on the single vertex the writer gave a frame before
+  (its geometric origin), and (when rot is not zero) with the pose's
+  rotation reversed."""
 import csv
 import math
 import os
@@ -205,7 +225,138 @@ def sweeper(run):
     print("sweeper: %d steps, %d in contact" % (len(series), contact_steps))
 
 
+def read_run_cfg(run):
+    """run.cfg (flexode-run's scene as run, one key per line) as nested dicts."""
+    root = {}
+    stack = [root]
+    with open(os.path.join(run, "run.cfg")) as f:
+        for line in f:
+            line = line.split("#", 1)[0].strip()
+            if not line:
+                continue
+            if line.endswith("= {"):
+                d = {}
+                stack[-1][line[:-3].strip()] = d
+                stack.append(d)
+            elif line == "};":
+                stack.pop()
+            else:
+                k, v = line.rstrip(";").split("=", 1)
+                v = v.strip()
+                if v.startswith("["):
+                    v = [float(x) for x in v.strip("[]").split(",") if x.strip()]
+                elif v.startswith('"'):
+                    v = v.strip('"')
+                else:
+                    v = float(v)
+                stack[-1][k.strip()] = v
+    return root
+
+
+def rotvec_matrix(r):
+    """Body -> world rotation of a rotation vector (Rodrigues)."""
+    a = math.sqrt(sum(x * x for x in r))
+    if a == 0:
+        return [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+    k = [x / a for x in r]
+    c, s = math.cos(a), math.sin(a)
+    K = [[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]]
+    return [[(1 if i == j else 0) * c + s * K[i][j] + (1 - c) * k[i] * k[j] for j in range(3)] for i in range(3)]
+
+
+def body_cells(pd, idx):
+    """The points of the cells whose "body" is idx, and how many cells."""
+    body = pd.GetCellData().GetArray("body")
+    ids, ncell = set(), 0
+    for c in range(pd.GetNumberOfCells()):
+        if int(body.GetValue(c)) != idx:
+            continue
+        ncell += 1
+        cell = pd.GetCell(c)
+        for k in range(cell.GetNumberOfPoints()):
+            ids.add(cell.GetPointId(k))
+    P = pts(pd)
+    return [P[i] for i in sorted(ids)], ncell
+
+
+def bbox_in_pose(P, pos, R):
+    """Bounding box (lo, hi) of world points P in the frame (pos, R)."""
+    g = [[sum(R[k][i] * (p[k] - pos[k]) for k in range(3)) for i in range(3)] for p in P]
+    return [min(q[i] for q in g) for i in range(3)], [max(q[i] for q in g) for i in range(3)]
+
+
+def bbox_err(P, pos, R, size):
+    """Largest deviation of the box of P (in the pose) from +-size/2."""
+    lo, hi = bbox_in_pose(P, pos, R)
+    return max(max(abs(lo[i] + 0.5 * size[i]), abs(hi[i] - 0.5 * size[i])) for i in range(3))
+
+
+def frame(run):
+    cfg = read_run_cfg(run)
+    rows = read_csv(run, "timeseries.csv")
+    series = read_series(run)
+    names = list(cfg["bodies"])
+    fname = [n for n in names if cfg["bodies"][n]["shape"] == "frame"][0]
+    fb = cfg["bodies"][fname]
+    fidx = names.index(fname)
+    others = [n for n in names if n != fname]
+    check(fb["collide"] == 0 and fb["at"] == "", "the frame has no geoms and an absolute pos")
+    string = any(m["frame"] == fname and m["shape"] == "string" for m in cfg["membranes"].values())
+    L, b = fb["dims"][0], fb["dims"][1]
+    nbars = 2 if string else 4
+    # the outer size from the keys: side + bar section along the bars' axes
+    size = [L + b, b, b] if string else [L + b, b, L + b]
+    tol = 1e-9 * (L + b)
+    pos0, R0 = fb["pos"], rotvec_matrix(fb["rot"])
+    print("frame %s: %s, L = %g m, b = %g m, outer %s, pos %s, rot %s" % (fname, "string (2 posts)" if string else
+          "square (4 bars)", L, b, size, pos0, fb["rot"]))
+    common(run, rows, series, ["bodies", "membrane"])
+    P0 = None
+    worst_rigid = worst_c = 0.0
+    for (t, files), row in zip(series, rows):
+        pd = read_vtp(files["bodies"])
+        P, nc = body_cells(pd, fidx)
+        check(nc == 6 * nbars and len(P) == 8 * nbars,
+              "frame at t = %g: %d cells (want 6 x %d), %d points (want %d)" % (t, nc, nbars, len(P), 8 * nbars))
+        check(pd.GetNumberOfVerts() == 0, "t = %g: %d vertices (want none)" % (t, pd.GetNumberOfVerts()))
+        for n in others:
+            if cfg["bodies"][n]["shape"] == "cylinder":
+                Q, nq = body_cells(pd, names.index(n))
+                check(nq == 18 and len(Q) == 32, "%s at t = %g: %d cells, %d points (a cylinder: 18, 32)" % (n, t, nq, len(Q)))
+        if not P or (P0 is not None and len(P) != len(P0)):
+            continue
+        if P0 is None:
+            P0 = P
+            near(bbox_err(P, pos0, R0, size), 0, tol, "t = %g: frame's box in the keys' pose - outer size %s, m" % (t, size))
+            # negative controls: the same check where it must fail
+            for n in others:
+                Q, _ = body_cells(pd, names.index(n))
+                e = bbox_err(Q, pos0, R0, size)
+                check(e > 1e3 * tol, "negative control: the %s's box passes the frame check (off by %.3g m)" % (n, e))
+                print("ok   negative control: the %s's box is %.3g m off the frame's" % (n, e))
+            e = bbox_err([pos0], pos0, R0, size)  # the writer's vertex of before
+            check(e > 1e3 * tol, "negative control: a vertex at the origin passes (off by %.3g m)" % e)
+            print("ok   negative control: the former vertex is %.3g m off" % e)
+            if any(fb["rot"]):
+                Rt = [[R0[j][i] for j in range(3)] for i in range(3)]
+                e = bbox_err(P, pos0, Rt, size)
+                check(e > 1e3 * tol, "negative control: the rotation reversed passes (off by %.3g m)" % e)
+                print("ok   negative control: with the rotation reversed the box is %.3g m off" % e)
+        for i in range(len(P)):
+            for j in range(i + 1, len(P)):
+                worst_rigid = max(worst_rigid, abs(math.dist(P[i], P[j]) - math.dist(P0[i], P0[j])))
+        c = [sum(p[k] for p in P) / len(P) for k in range(3)]
+        o = [float(row["%s.%s" % (fname, k)]) for k in "xyz"]
+        worst_c = max(worst_c, max(abs(c[k] - o[k]) for k in range(3)))
+    check(P0 is not None, "the frame's bars were found")
+    moved = math.dist([float(rows[0]["%s.%s" % (fname, k)]) for k in "xyz"],
+                      [float(rows[-1]["%s.%s" % (fname, k)]) for k in "xyz"])
+    near(worst_rigid, 0, tol, "worst change of a distance between two frame points from t = 0, m")
+    near(worst_c, 0, tol, "worst |centroid of the frame's points - (x, y, z) of the CSV|, m")
+    print("frame: %d steps, the origin moved %.3g m" % (len(series), moved))
+
+
 if __name__ == "__main__":
-    {"tow": tow, "sweeper": sweeper}[sys.argv[1]](sys.argv[2])
+    {"tow": tow, "sweeper": sweeper, "frame": frame}[sys.argv[1]](sys.argv[2])
     print("%d passed, %d failed" % (passes, fails))
     sys.exit(1 if fails else 0)
