@@ -5,7 +5,11 @@ in ParaView): bodies grey, panels coloured by "deflection" and warped by it
 x SCALE along their normals (ParaView's Warp By Scalar), tethers as tubes
 coloured by "tension", the membrane by "contact_pressure".
 
-  tools/vtk/picture.py RUN_DIR/vtk/flexode.pvd TIME OUT.png [SCALE]
+  tools/vtk/picture.py RUN_DIR/vtk/flexode.pvd TIME OUT.png [SCALE [EYE]]
+
+EYE (x,y,z, e.g. a scene's render.eye): look at the middle of the scene
+from that direction instead of VTK's default (along -z); the tow's close-up
+on the debris is kept whenever there are panels.
 
 Needs an OpenGL context: Debian's VTK draws through X, so on a machine
 without a display run it under xvfb-run (package xvfb)."""
@@ -17,6 +21,7 @@ import vtk
 
 pvd, t_want, out = sys.argv[1], float(sys.argv[2]), sys.argv[3]
 scale = float(sys.argv[4]) if len(sys.argv) > 4 else 50.0
+eye = [float(x) for x in sys.argv[5].split(",")] if len(sys.argv) > 5 else None
 base = os.path.dirname(pvd)
 steps = {}
 for ds in ET.parse(pvd).getroot().iter("DataSet"):
@@ -144,13 +149,20 @@ if "membrane" in files:
     bar(lut, "contact pressure (Pa)", 0.80)
 
 txt = vtk.vtkTextActor()
-txt.SetInput("flexode --vtk, t = %.2f s  (panels warped by deflection x%g)" % (t, scale))
+txt.SetInput("flexode --vtk, t = %.2f s" % t + ("  (panels warped by deflection x%g)" % scale if "panels" in files else ""))
 txt.SetPosition(10, 570)
 txt.GetTextProperty().SetFontSize(16)
 ren.AddActor2D(txt)
 
 ren.ResetCamera()
 cam = ren.GetActiveCamera()
+if eye and "panels" not in files:
+    f = cam.GetFocalPoint()
+    d = cam.GetDistance()
+    n = sum(x * x for x in eye) ** 0.5
+    cam.SetPosition(*[f[k] + d * eye[k] / n for k in range(3)])
+    cam.SetViewUp(0, 0, 1)
+    ren.ResetCamera()
 if "panels" in files:
     # close on the debris: the first body (the bus box)
     # (bodies_*.vtp: corner k of a box is at (+-x, +-y, +-z)/2 by the bits of k,
