@@ -205,15 +205,13 @@ int fx_fmt_double(char *buf, double v)
     memcpy(&bits, &v, sizeof bits);
     int be = (int)(bits >> 52 & 0x7ff), neg = (int)(bits >> 63);
     uint64_t fr = bits & ((1ull << 52) - 1);
-    if (be == 0x7ff) {
-        const char *s = fr ? (neg ? "-nan" : "nan") : (neg ? "-inf" : "inf");
-        size_t n = strlen(s);
-        memcpy(buf, s, n + 1);
-        return (int)n;
-    }
     char *o = buf;
     *o = '-';
     o += neg;
+    if (be == 0x7ff) { /* as glibc prints them: inf, -inf, nan, -nan */
+        memcpy(o, fr ? "nan" : "inf", 4);
+        return neg + 3;
+    }
     if (be == 0) {
         if (fr == 0) {
             *o++ = '0';
