@@ -34,6 +34,8 @@ if command -v valgrind > /dev/null; then
       printf "ratios: flexode %.2f / %.2f / %.2f, all in %.2f / %.2f / %.2f (to floor / floor+ / floor+ in one island); per sample %.0f instructions\n", fx/fl, fx/fp, fx/f1, fa/fl, fa/fp, fa/f1, (fa-fx)/ns } }'
   rm -f "$out"
 fi
+echo "== numfmt: the CSV formatter, old (tests/numfmt_ref.h) vs new vs %.17g (CPU ns per value, interleaved)"
+"$B/bin/bench-numfmt"
 echo "== tether: the lumped chain vs the plain-C floor and the ODE-body chain (CPU, one run)"
 "$B/bin/bench-tether" 50 200
 for s in bench/*/*.sh; do

@@ -9,6 +9,7 @@
  * in [1e-10, 1e16) (random sign: the exact range, no glibc fallback); each CSV (e.g. flexode-tow's
  * timeseries.csv) gives its numeric fields, row by row as the recorder
  * formats them. */
+#define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
