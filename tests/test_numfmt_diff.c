@@ -19,8 +19,8 @@
  *   sub      subnormals
  *   special  +-0, +-inf, NaNs of random payload and sign
  * Usage: test_numfmt_diff [N [SEED]]: N doubles per class (default 150000,
- * about 2 million in all, under a second); the long run by hand is
- * test_numfmt_diff 8000000 (1e8 doubles).
+ * about 2 million in all, a few seconds); the long run by hand is
+ * test_numfmt_diff 8000000 (1.04e8 doubles, a few minutes).
  * Negative controls: glibc's %.17g differs from the reference on most
  * values of the exact-range classes (a formatter with another rule is
  * caught), and the classes reach the deep search (fewer than 15 digits) and
