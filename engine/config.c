@@ -192,6 +192,15 @@ static const char *kind_name(int t)
          : t == CONFIG_TYPE_GROUP ? "a group" : t == CONFIG_TYPE_ARRAY || t == CONFIG_TYPE_LIST ? "a list" : "a number";
 }
 
+void fx_config_value_text(const struct config_setting_t *s, char *buf, size_t n)
+{
+    int t = config_setting_type(s);
+    if (!num_text(s, buf, n)) return;
+    if (t == CONFIG_TYPE_BOOL) snprintf(buf, n, "%s", config_setting_get_bool(s) ? "true" : "false");
+    else if (t == CONFIG_TYPE_STRING) snprintf(buf, n, "\"%s\"", config_setting_get_string(s));
+    else snprintf(buf, n, "%s", t == CONFIG_TYPE_GROUP ? "{...}" : "[...]");
+}
+
 int fx_config_leaf_text(const struct config_setting_t *s, const fx_param_def *d, const char *key, char *buf,
                         size_t n, fx_err *err)
 {
@@ -212,9 +221,13 @@ int fx_config_leaf_text(const struct config_setting_t *s, const fx_param_def *d,
         for (int k = 0; k < config_setting_length(s); k++) {
             const config_setting_t *e = config_setting_get_elem(s, (unsigned)k);
             char one[40];
-            if (num_text(e, one, sizeof one))
-                return fx_errf(err, FX_EINPUT, "%s[%d]: %s in a list where numbers belong", key, k,
-                               kind_name(config_setting_type(e)));
+            if (num_text(e, one, sizeof one)) {
+                char v[300];
+                const char *u = d && d->unit && *d->unit ? d->unit : "";
+                fx_config_value_text(e, v, sizeof v);
+                return fx_errf(err, FX_EINPUT, "%s[%d] = %s: must be a number%s%s%s", key, k, v, *u ? " (" : "", u,
+                               *u ? ")" : "");
+            }
             off += (size_t)snprintf(buf + off, off < n ? n - off : 0, "%s%s", k ? "," : "", one);
         }
         if (off >= n) return fx_errf(err, FX_EINPUT, "%s = [...]: too long (%zu characters)", key, off);
@@ -303,6 +316,58 @@ void fx_config_duplicate_name(const char *path, int line, char *out, size_t n)
     if (!out[0] && nn) snprintf(out, n, "%.90s", names[0]);
 }
 
+/* Every [ and ] outside strings and comments as ( and ): libconfig's arrays
+ * become lists, which hold any mix of values. Same length, same lines. */
+void fx_config_arrays_as_lists(char *t)
+{
+    for (; *t; t++) {
+        if (*t == '"') {
+            for (t++; *t && *t != '"'; t++)
+                if (*t == '\\' && t[1]) t++;
+            if (!*t) return;
+        } else if (*t == '#' || (*t == '/' && t[1] == '/')) {
+            while (t[1] && t[1] != '\n') t++;
+        } else if (*t == '/' && t[1] == '*') {
+            for (t += 2; *t && !(*t == '*' && t[1] == '/'); t++) {}
+            if (!*t) return;
+            t++;
+        } else if (*t == '[') {
+            *t = '(';
+        } else if (*t == ']') {
+            *t = ')';
+        }
+    }
+}
+
+int fx_config_read_file(config_t *cf, const char *path)
+{
+    if (config_read_file(cf, path)) return CONFIG_TRUE;
+    const char *why = config_error_text(cf);
+    if (config_error_type(cf) != CONFIG_ERR_PARSE || !why || strcmp(why, "mismatched element type in array"))
+        return CONFIG_FALSE;
+    int saved = errno, ok = CONFIG_FALSE;
+    FILE *f = fopen(path, "rb");
+    char *text = NULL;
+    size_t len = 0;
+    if (f && fseek(f, 0, SEEK_END) == 0) {
+        long n = ftell(f);
+        if (n >= 0 && fseek(f, 0, SEEK_SET) == 0 && (text = malloc((size_t)n + 1))) {
+            len = fread(text, 1, (size_t)n, f);
+            text[len] = 0;
+        }
+    }
+    if (f) fclose(f);
+    if (text && strlen(text) == len) { /* a NUL byte would end the text early */
+        fx_config_arrays_as_lists(text);
+        config_destroy(cf);
+        config_init(cf);
+        ok = config_read_string(cf, text);
+    }
+    free(text); /* on failure cf holds the first error of the file besides the mixed array */
+    errno = saved;
+    return ok;
+}
+
 int fx_config_read(config_t *cf, const char *path, const fx_config_kind *k, fx_err *err)
 {
     struct stat st;
@@ -311,7 +376,7 @@ int fx_config_read(config_t *cf, const char *path, const fx_config_kind *k, fx_e
     if (S_ISDIR(st.st_mode)) return fx_errf(err, FX_EINPUT, "%s%s: is a directory, not a %s", k->prefix, path, k->noun);
     config_init(cf);
     errno = 0;
-    if (config_read_file(cf, path)) return FX_OK;
+    if (fx_config_read_file(cf, path)) return FX_OK;
     const char *why = config_error_text(cf);
     char where[1200];
     int rc;

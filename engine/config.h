@@ -83,6 +83,19 @@ struct config_setting_t;
 int fx_config_leaf_text(const struct config_setting_t *s, const fx_param_def *d, const char *key, char *buf,
                         size_t n, fx_err *err);
 
+/* A setting as a message shows it: 1.5, true, "text", {...}, [...]. */
+void fx_config_value_text(const struct config_setting_t *s, char *buf, size_t n);
+
+/* config_read_file, except that a file libconfig refuses only because an
+ * array [ ] mixes types ([1.0, true, 0.0], [0, 1.5, 0]) is read with its
+ * arrays as lists ( ), so the reader's checks name the element, its value and
+ * the reason; cf is config_init'ed by the caller; CONFIG_TRUE, or CONFIG_FALSE
+ * with libconfig's error in cf (for such a file, the first error besides the
+ * mixed array, which is named once the file reads). fx_config_arrays_as_lists rewrites the text. */
+struct config_t;
+int fx_config_read_file(struct config_t *cf, const char *path);
+void fx_config_arrays_as_lists(char *text);
+
 /* libconfig's "duplicate setting name" names no key: the name given twice
  * on that line of the file (else the line's first name; "" if none). */
 void fx_config_duplicate_name(const char *path, int line, char *out, size_t n);

@@ -33,7 +33,11 @@ static int load_list(const fx_scene_key *key, void *elem, const char *path, cons
     for (int k = 0; k < config_setting_length(s); k++) {
         const config_setting_t *e = config_setting_get_elem(s, (unsigned)k);
         const char *t = config_setting_get_string(e);
-        if (!t) return fx_errf(err, FX_EINPUT, "%s[%d]: must be a string", path, k);
+        if (!t) {
+            char v[300];
+            fx_config_value_text(e, v, sizeof v);
+            return fx_errf(err, FX_EINPUT, "%s[%d] = %s: must be a string", path, k, v);
+        }
         if (k >= key->max) return fx_errf(err, FX_EINPUT, "%s: more than %d entries", path, key->max);
         if (strlen(t) >= FX_SCENE_STR || strpbrk(t, "\"\\\n"))
             return fx_errf(err, FX_EINPUT, "%s[%d] = %s: too long or has quotes", path, k, t);

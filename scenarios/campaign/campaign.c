@@ -139,7 +139,9 @@ static int read_file(fx_camp_input *in, const char *path, fx_err *err)
                 const char *a = config_setting_get_string_elem(s, (unsigned)j);
                 const char *eq = a ? strchr(a, '=') : NULL;
                 if (!eq || eq == a) {
-                    rc = fx_errf(err, FX_EINPUT, "%s: sweeper_set[%d] = %s: expected \"key=value\"", path, j, a ? a : "(not a string)");
+                    char v[300];
+                    fx_config_value_text(config_setting_get_elem(s, (unsigned)j), v, sizeof v);
+                    rc = fx_errf(err, FX_EINPUT, "%s: sweeper_set[%d] = %s: expected \"key=value\"", path, j, a ? a : v);
                     break;
                 }
                 char key[96];

@@ -90,7 +90,8 @@ static int target_num(const config_setting_t *g, int k, const char *key, int req
     if (!s) return required ? fx_errf(err, FX_EINPUT, "targets[%d].%s (line %d): missing (%s)", k, key, line, unit) : FX_OK;
     int t = config_setting_type(s);
     if (t != CONFIG_TYPE_INT && t != CONFIG_TYPE_INT64 && t != CONFIG_TYPE_FLOAT) {
-        const char *got = t == CONFIG_TYPE_STRING ? config_setting_get_string(s) : t == CONFIG_TYPE_BOOL ? (config_setting_get_bool(s) ? "true" : "false") : "{...}";
+        const char *got = t == CONFIG_TYPE_STRING ? config_setting_get_string(s) : t == CONFIG_TYPE_BOOL ? (config_setting_get_bool(s) ? "true" : "false")
+                        : t == CONFIG_TYPE_GROUP ? "{...}" : "[...]";
         return fx_errf(err, FX_EINPUT, "targets[%d].%s (line %d) = %s: %s where a number (%s) belongs", k, key, line, got,
                        t == CONFIG_TYPE_STRING ? "a string" : t == CONFIG_TYPE_BOOL ? "a boolean" : "a group or list", unit);
     }
@@ -148,7 +149,7 @@ static int load_targets(const char *path, fx_mission_params *p, fx_err *err)
     config_t c;
     config_init(&c);
     int rc = FX_OK;
-    if (!config_read_file(&c, path)) /* fx_config_load has read it already: only a race gets here */
+    if (!fx_config_read_file(&c, path)) /* fx_config_load has read it already: only a race gets here */
         rc = fx_errf(err, FX_EINPUT, "--config %s: line %d: %s", path, config_error_line(&c), config_error_text(&c));
     config_setting_t *ts = rc ? NULL : config_lookup(&c, "targets");
     if (ts) {

@@ -51,6 +51,22 @@ printf 'bodies = { tug = { mass = 5.0; shape = "%s"; }; };\n' "$(head -c 10000 /
 printf 'bodies = { tug = { mass = 5.0; dims = 1.0; }; };\n' > r_vec_scalar.cfg
 printf 'bodies = { tug = { mass = 5.0; }; }; ropes = { r = { l0 = 1.0; }; };\n' > r_section.cfg
 printf 'bodies = { tug = { mass = 5.0 \n' > r_syntax.cfg
+# arrays and lists: an element of the wrong type names the element with its index,
+# its value and the reason; a mixed array [1.0, true, 0.0], which libconfig refuses
+# without naming it, included (engine/config.c fx_config_read_file)
+printf 'bodies = { tug = { mass = 5.0; pos = [1.0, true, 0.0]; }; };\n' > r_arr_bool.cfg
+printf 'bodies = { tug = { mass = 5.0; pos = [1.0, "x", 0.0]; }; };\n' > r_arr_str.cfg
+printf 'bodies = { tug = { mass = 5.0; pos = (1.0, true, 0.0); }; };\n' > r_list_bool.cfg
+printf 'bodies = { tug = { mass = 5.0; pos = [true, false, true]; }; };\n' > r_arr_allbool.cfg
+printf 'bodies = { tug = { mass = 5.0; pos = (1.0, { a = 1; }, 0.0); }; };\n' > r_list_group.cfg
+printf 'bodies = { tug = { mass = 5.0; channels = ["x", 5]; }; };\n' > r_ch_num.cfg
+printf 'bodies = { tug = { mass = 5.0; }; };\nrender = { up = [0.0, false, 1.0]; };\n' > r_render_arr.cfg
+printf '# a comment [ with a "quote\n%s\n/* [x] */ thrusters = { p = { body = "tug"; force = [1.0, "a]b", 0.0]; }; };\n' "$SB" > r_thr_arr.cfg
+printf 'bodies = { tug = { mass = 5.0; pos = [1.0, true, 0.0]; };\n  shape = ; };\n' > r_arr_syntax.cfg
+printf 'tether = { attach = [1.0, true, 0.0]; };\n' > t_arr_bool.cfg
+printf 'tether = { attach = (1.0, "x", 0.0); };\n' > t_list_str.cfg
+printf 'debris = { dims = [0.6, "long", 0.0]; };\n' > sw_arr_str.cfg
+printf 'targets = ( { name = "x"; mass = [1.0, true]; alt_p = 700e3; i_deg = 98.0; } );\n' > m_tgt_arr.cfg
 # campaigns: booleans and strings where numbers belong (one shared conversion, engine/config.c)
 CLEO=$ROOT/scenarios/campaigns/leo_upper_stages.cfg
 if [ -f "$CLEO" ]; then
@@ -58,6 +74,9 @@ if [ -f "$CLEO" ]; then
   sed 's/^fuel = 200.0;/fuel = true;/' "$CLEO" > c_fbool.cfg
   sed 's/phasing_revs = 15;/phasing_revs = "15";/' "$CLEO" > c_revs_str.cfg
   sed 's/^fuel = 200.0;/fuel = 200.0; sweeper = { membrane = { nodes = true; }; };/' "$CLEO" > c_swbool.cfg
+  sed 's/dims = \[1.22, 5.97, 0.0\]/dims = [1.22, true, 0.0]/' "$CLEO" > c_dims_arr.cfg
+  sed 's/^fuel = 200.0;/fuel = 200.0; sweeper = { debris = { spin = [0.0, true, 0.0]; }; };/' "$CLEO" > c_sw_arr.cfg
+  { cat "$CLEO"; printf 'sweeper_set = ["membrane.nodes=21", 5];\n'; } > c_set_arr.cfg
 fi
 base="scenario = \"$TOW\"; collect = [\"max_abs_q\"];"
 printf '%s grid = ( { key = "tether.ct"; scale = "linear"; from = "abc"; to = 2.0; n = 2; } );\n' "$base" > s_from.cfg
@@ -67,6 +86,10 @@ printf '%s grdi = 1;\n' "$base" > s_unknown.cfg
 printf '%s grid = ( { key = "tether.ct"; from = 1.0; to = 2.0; n = 3; } );\n' "$base" > s_noscale.cfg
 printf '%s grid = ( { key = "tether.ct"; values = [1000.0]; } );\n' "$base" > s_ok.cfg
 printf '%s set = ["tug.mass=1\n2"]; grid = ( { key = "tether.ct"; values = [1000.0]; } );\n' "$base" > s_setnl.cfg
+printf '%s grid = ( { key = "tether.ct"; values = [1000.0, true]; } );\n' "$base" > s_vals_arr.cfg
+printf 'scenario = "%s"; collect = ["max_abs_q", 5]; grid = ( { key = "tether.ct"; values = [1000.0]; } );\n' "$TOW" > s_coll_arr.cfg
+printf '%s set = ["tug.mass=5", true]; grid = ( { key = "tether.ct"; values = [1000.0]; } );\n' "$base" > s_set_arr.cfg
+printf '%s args = [1, 2]; grid = ( { key = "tether.ct"; values = [1000.0]; } );\n' "$base" > s_args_num.cfg
 printf 'not a png\n' > notpng.png
 head -c 300 /dev/zero | tr '\0' a > long300
 LONG_NAME=$(cat long300)
@@ -147,6 +170,8 @@ expect tow_int          "tether.segments = 2.5|integer"      "$TOW" --set tether
 expect tow_vec          "tug.thrust = 1,2|three numbers"     "$TOW" --set tug.thrust=1,2 --out o
 expect tow_range        "panel.count = 3|between 0 and 2"    "$TOW" --set panel.count=3 --out o
 expect tow_follow       "render.follow = nobody|no body"     "$TOW" --frames --set render.follow=nobody --out o
+expect tow_arr_bool     "t_arr_bool.cfg (line 1)|tether.attach[1] = true|must be a number (m)" "$TOW" --config t_arr_bool.cfg --out o
+expect tow_list_str     'tether.attach[1] = "x"|must be a number (m)' "$TOW" --config t_list_str.cfg --out o
 expect tow_ctrl_key     'ab\x01c|unknown key'                "$TOW" --set "$(printf 'ab\001c')=1" --out o
 
 # ---- flexode-sweeper ----
@@ -155,6 +180,7 @@ expect sw_model         "model = 4d|must be one of"          "$SWEEPER" --model 
 expect sw_nodes         "membrane.nodes = 2|between"         "$SWEEPER" --nodes 2 --out o
 expect sw_bool          "frame.mass|false|boolean"           "$SWEEPER" --config swbool.cfg --out o
 expect sw_out_option    "--out|--frames|missing value"       "$SWEEPER" --out --frames
+expect sw_arr_str       'debris.dims[1] = "long"|must be a number (m)' "$SWEEPER" --config sw_arr_str.cfg --out o
 expect sw_isp           "module.isp = -inf"                  "$SWEEPER" --set module.isp=-inf --out o
 expect sw_fuel_huge     "module.fuel|1e300|physical range"   "$SWEEPER" --set module.fuel=1e300 --out o
 
@@ -174,6 +200,7 @@ expect m_incl_500       "targets[0].i_deg|500|between 0 and 180" "$MISSION" --co
 expect m_mass_neg       "targets[0].mass|-1|between"         "$MISSION" --config m_mass.cfg --out o
 expect m_unknown        "targets[0].colour|unknown key"      "$MISSION" --config m_unknown.cfg --out o
 expect m_bool           "sweeper.fuel|true|boolean"          "$MISSION" --config m_bool.cfg --out o
+expect m_target_arr     "targets[0].mass|[...]|where a number (kg) belongs" "$MISSION" --config m_tgt_arr.cfg --out o
 expect m_set_incl       "parking.i_deg = 500|between 0 and 180" "$MISSION" --set parking.i_deg=500 --out o
 expect m_set_unknown    "nosuch|unknown key"                 "$MISSION" --set nosuch=1 --out o
 expect m_config_miss    "missing.cfg|No such file"           "$MISSION" --config missing.cfg --out o
@@ -195,6 +222,10 @@ expect sweep_jobs0      "--jobs = 0|integer >= 1"            "$SWEEP" s_ok.cfg -
 expect sweep_unknown_op "--bogus|unknown option"             "$SWEEP" s_ok.cfg --out o --bogus
 expect sweep_out_long   "--out|File name too long"           "$SWEEP" s_ok.cfg --out "n1/n2/$LONG_NAME"
 expect sweep_no_out     "--out|missing"                      "$SWEEP" s_ok.cfg
+expect sweep_values_arr "grid[0].values[1] = true|must be a number or a string" "$SWEEP" s_vals_arr.cfg --out o
+expect sweep_collect_arr "collect[1] = 5|must be a string"   "$SWEEP" s_coll_arr.cfg --out o
+expect sweep_set_arr    "set[1] = true|must be a string"     "$SWEEP" s_set_arr.cfg --out o
+expect sweep_args_num   "args[0] = 1|must be a string"       "$SWEEP" s_args_num.cfg --out o
 expect sweep_set_newline 'tug.mass=1\n2|tabs or newlines'    "$SWEEP" s_setnl.cfg --out o
 
 # ---- flexode-campaign (beside flexode-tow) ----
@@ -209,6 +240,9 @@ if [ -x "$CAMP" ] && [ -f "$LEO" ]; then
   expect camp_fuel_bool  "fuel|true|a boolean where a number"  "$CAMP" c_fbool.cfg --out o
   expect camp_revs_str   'campaign.phasing_revs|"15"|a string where an integer' "$CAMP" c_revs_str.cfg --out o
   expect camp_sweeper_bool "sweeper.membrane.nodes|true|a boolean" "$CAMP" c_swbool.cfg --out o
+  expect camp_dims_arr   "c_dims_arr.cfg (line 42)|targets.2.dims[1] = true|must be a number (m)" "$CAMP" c_dims_arr.cfg --out o
+  expect camp_sweeper_arr "sweeper.debris.spin[1] = true|must be a number" "$CAMP" c_sw_arr.cfg --out o
+  expect camp_set_arr    'sweeper_set[1] = 5|expected "key=value"' "$CAMP" c_set_arr.cfg --out o
 fi
 
 # ---- flexode-run (beside flexode-tow): the scene parser (more scene errors: tests/scenes/errors.sh) ----
@@ -233,6 +267,15 @@ if [ -x "$RUN" ] && [ -f "$SCENE" ]; then
   expect run_ctrl_value  'bodies.tug.shape = cube\x01x|must be one of' "$RUN" r_ctrl.cfg --out o
   expect run_long_value  "bodies.tug.shape|bytes cut|too long (10000 characters)" "$RUN" r_long.cfg --out o
   expect run_vec_scalar  "bodies.tug.dims = 1|a number where a list of three numbers" "$RUN" r_vec_scalar.cfg --out o
+  expect run_arr_bool    "r_arr_bool.cfg:1|bodies.tug.pos[1] = true|must be a number (m)" "$RUN" r_arr_bool.cfg --out o
+  expect run_arr_str     'bodies.tug.pos[1] = "x"|must be a number (m)' "$RUN" r_arr_str.cfg --out o
+  expect run_list_bool   "bodies.tug.pos[1] = true|must be a number (m)" "$RUN" r_list_bool.cfg --out o
+  expect run_arr_allbool "bodies.tug.pos[0] = true|must be a number (m)" "$RUN" r_arr_allbool.cfg --out o
+  expect run_list_group  "bodies.tug.pos[1] = {...}|must be a number (m)" "$RUN" r_list_group.cfg --out o
+  expect run_channels_num "bodies.tug.channels[1] = 5|must be a string" "$RUN" r_ch_num.cfg --out o
+  expect run_render_arr  "r_render_arr.cfg:2|render.up[1] = false|must be a number" "$RUN" r_render_arr.cfg --out o
+  expect run_arr_quoted  'r_thr_arr.cfg:3|thrusters.p.force[1] = "a]b"|must be a number (N)' "$RUN" r_thr_arr.cfg --out o
+  expect run_arr_syntax  "r_arr_syntax.cfg:2|syntax error"    "$RUN" r_arr_syntax.cfg --out o
   expect run_section     "ropes|unknown section"              "$RUN" r_section.cfg --out o
   expect run_syntax      "r_syntax.cfg:|syntax error"         "$RUN" r_syntax.cfg --out o
   expect run_scene_dir   "cfgdir|is a directory, not a scene file" "$RUN" cfgdir --out o
@@ -267,6 +310,16 @@ snapshot "$W/snap.before"
 snapshot "$W/snap.after"
 if cmp -s "$W/snap.before" "$W/snap.after"; then fail=$((fail + 1)); echo "FAIL control: a good run created nothing?"
 else pass=$((pass + 1)); echo "ok   control: a good run is seen creating o/"; fi
+
+# not bad input: a mixed array of numbers, which libconfig alone refuses, reads as
+# the same floats (oracle: the run.cfg of [1.0, 0.5, 0.0], byte for byte)
+printf 'tether = { attach = [1, 0.5, 0]; };\n' > "$W/t_mixnum.cfg"
+printf 'tether = { attach = [1.0, 0.5, 0.0]; };\n' > "$W/t_float.cfg"
+(cd "$W" && "$TOW" --duration 0.01 --quiet --config t_mixnum.cfg --out mix 2>/dev/null &&
+            "$TOW" --duration 0.01 --quiet --config t_float.cfg --out flt 2>/dev/null)
+if [ $? -eq 0 ] && grep -q "attach = \[1.0, 0.5, 0.0\]" "$W/mix/run.cfg" && cmp -s "$W/mix/run.cfg" "$W/flt/run.cfg"; then
+  pass=$((pass + 1)); echo "ok   mixed number array [1, 0.5, 0] = [1.0, 0.5, 0.0] (run.cfg identical)"
+else fail=$((fail + 1)); echo "FAIL mixed number array [1, 0.5, 0]: not read as [1.0, 0.5, 0.0]"; fi
 
 echo "bad-input cases: $n, passed $pass, failed $fail (read-only mount: $RO)"
 [ $fail -eq 0 ]

@@ -13,6 +13,7 @@
 #include <libconfig.h>
 #include <sys/stat.h>
 #include "fuzz_util.h"
+#include "config.h"
 #include "sweep.h"
 
 /* Any setting "n" or "draws" above 4096, anywhere. */
@@ -74,7 +75,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t n)
         char *text = fuzz_str(data, n);
         config_t cf;
         config_init(&cf);
-        int big = config_read_string(&cf, text) && too_big(config_root_setting(&cf));
+        int ok = config_read_string(&cf, text);
+        if (!ok) { /* sw_spec_load reads a mixed array [1, "x"] as a list: so does this check */
+            fx_config_arrays_as_lists(text);
+            config_destroy(&cf);
+            config_init(&cf);
+            ok = config_read_string(&cf, text);
+        }
+        int big = ok && too_big(config_root_setting(&cf));
         config_destroy(&cf);
         free(text);
         if (big) return 0;

@@ -6,6 +6,7 @@
  * distribution -> exit 2). See docs/sweep.md for the format. */
 #define _XOPEN_SOURCE 700 /* realpath, mkdtemp */
 #include "sweep.h"
+#include "config.h"
 
 #include <errno.h>
 #include <libconfig.h>
@@ -119,7 +120,8 @@ static int str_list(const sw_spec *s, const config_setting_t *m, char ***out, in
     for (int i = 0; i < *n; i++) {
         const config_setting_t *e = config_setting_get_elem(m, (unsigned)i);
         const char *v = config_setting_get_string(e);
-        if (!v) return bad(err, s, e, ": must be a string%s", "");
+        char txt[200];
+        if (!v) return bad(err, s, e, "%s: must be a string", setting_text(e, txt, sizeof txt));
         if (!((*out)[i] = sw_strdup(v))) return FX_ENOMEM;
     }
     return FX_OK;
@@ -173,7 +175,8 @@ static int axis_values(const sw_spec *s, sw_axis *a, const config_setting_t *m, 
             sw_fmt_double(a->val[i], SW_VAL_MAX, v);
             a->num[i] = v;
         } else {
-            return bad(err, s, e, ": must be a number or a string%s", "");
+            char txt[200];
+            return bad(err, s, e, "%s: must be a number or a string", setting_text(e, txt, sizeof txt));
         }
     }
     return FX_OK;
@@ -444,7 +447,7 @@ int sw_spec_load(sw_spec *s, const char *path, const char *scenario_override, in
     snprintf(s->path, sizeof s->path, "%s", path);
     config_init(&cf);
     int rc;
-    if (!config_read_file(&cf, path)) {
+    if (!fx_config_read_file(&cf, path)) {
         if (config_error_type(&cf) == CONFIG_ERR_FILE_IO)
             rc = fx_errf(err, FX_EINPUT, "%s: cannot read: %s", path, strerror(errno));
         else
