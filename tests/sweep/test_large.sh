@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A 10^7-point grid (issue 12): the plan is streamed — point i's values come
 # from its index, plan.tsv holds the axes only — so the sweep starts its first
-# point at once in bounded memory, and is interrupted cleanly.
+# point at once in bounded memory, and is interrupted cleanly; --collect
+# streams too (its bound at the end).
 # Before (the whole plan materialized): 3 GB resident and a 513 MB plan.tsv,
 # no point started after 60 s. Oracles: the sweep's own peak RSS (VmHWM from
 # /proc, read while its first points run) under a generous 64 MB bound
@@ -71,4 +72,48 @@ check "the rerun started at the first point not done (${first_new:-none})" \
   [ "${first_new:-x}" = "$(seq 0 $(wc -l < done1) | sort | comm -23 - done1 | sort -n | head -1)" ]
 # the values passed to point 0 (its cmd.sh): both axes' first values
 check "cmd.sh of point 0 sets x=1 and y=1" grep -q "'x=1' '--set' 'y=1'" big/points/000000/cmd.sh
+
+# --collect streams (tools/sweep/collect.c): each point's row goes to
+# points.csv as it is read, the outcome's statistics and the plots' cells
+# (at most 512 x 512, tools/sweep/plots.c) are running sums, and a point
+# leaves one bit (it has a directory). Before, it held every point's outcome,
+# fail flag, status and swept numbers and a 10^7-cell map: peak RSS 640 MB for
+# this grid, 65 MB for the 10^6-point grid below. Measured after: 31 MB and
+# 25 MB (libraries, the 8 MB of map cells, the axes' values; the 10^7 grid's
+# bitmap is 1.25 MB). Bounds: 64 MB as for the sweep above, and the 10^7 grid
+# within 16 MB of the 10^6 one (before: 575 MB apart). Peak RSS from
+# getrusage(RUSAGE_CHILDREN).ru_maxrss, in kB; -1 if the collect failed.
+peak_kb() {
+  python3 -c 'import resource, subprocess, sys
+r = subprocess.run(sys.argv[1:]).returncode
+print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss if r == 0 else -1)' "$@"
+}
+ls big/points/*/result.json | sed 's|.*/0*\([0-9][0-9]*\)/result.json|\1|' | sort -n > done2
+big_kb=$(peak_kb "$SWEEP" big --collect --quiet)
+echo "peak RSS of flexode-sweep --collect, 10^7 points, $(wc -l < done2) done: $big_kb kB"
+check "--collect of 10^7 points: peak RSS $big_kb kB < 64 MB" [ "$big_kb" -gt 0 -a "$big_kb" -lt 65536 ]
+check "points.csv: a header and 10^7 rows" [ "$(wc -l < big/points.csv)" -eq 10000001 ]
+awk -F, 'NR > 1 && $6 == "ok" { print $1 }' big/points.csv > ok_rows
+check "the rows with status ok are the points with a marker ($(wc -l < ok_rows))" cmp -s ok_rows done2
+check "summary.json: ok = markers, pending = the rest" \
+  [ "$(jq -r '"\(.ok) \(.pending) \(.points)"' big/summary.json)" = "$(wc -l < done2) $((10000000 - $(wc -l < done2))) 10000000" ]
+check "the map is drawn (plots/safety_map.png)" [ -s big/plots/safety_map.png ]
+rm -f big/points.csv
+cat > mid.cfg <<CFG
+scenario = "$FAKE";
+grid = ( { key = "x"; scale = "linear"; from = 1.0; to = 2.0; n = 1000; },
+         { key = "y"; scale = "linear"; from = 1.0; to = 2.0; n = 1000; } );
+collect = ["f"];
+CFG
+setsid env FLEXODE_FAKE_LOG=$PWD/log_mid "$SWEEP" mid.cfg --out mid --jobs 1 --no-check 2> err3 &
+pid=$!
+for _ in $(seq 1200); do [ "$(grep -c '^end [0-9]' log_mid 2> /dev/null || true)" -ge 3 ] 2> /dev/null && break; sleep 0.1; done
+kill -TERM $pid
+wait $pid
+mid_kb=$(peak_kb "$SWEEP" mid --collect --quiet)
+echo "peak RSS of flexode-sweep --collect, 10^6 points: $mid_kb kB"
+check "--collect: 10^7 points within 16 MB of 10^6 ($big_kb vs $mid_kb kB)" \
+  [ "$mid_kb" -gt 0 -a $((big_kb - mid_kb)) -lt 16384 ]
+check "points.csv of the 10^6 grid: a header and 10^6 rows" [ "$(wc -l < mid/points.csv)" -eq 1000001 ]
+rm -f mid/points.csv
 report

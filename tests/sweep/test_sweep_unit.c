@@ -3,6 +3,7 @@
 #include <cjson/cJSON.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -244,6 +245,69 @@ static void test_errors(void)
     }
 }
 
+/* The plots' accumulator (tools/sweep/plots.c): a map of at most
+ * SW_MAP_CELLS cells per axis is each point's own value, bit for bit; beyond,
+ * block k of n drawn positions covers ceil(k n / b) .. ceil((k + 1) n / b) - 1
+ * and holds their mean and fail fraction (closed form below). The x axis runs
+ * from 1029 down to 0, so it is drawn reversed: position pos has x = pos. */
+static void test_plotacc(void)
+{
+    sw_spec s;
+    fx_err err;
+    int rc = load(&s, "scenario = \"/bin/true\"; collect = [\"f\"];\n"
+                      "grid = ({ key = \"x\"; scale = \"linear\"; from = 1029.0; to = 0.0; n = 1030; },\n"
+                      "        { key = \"y\"; values = [1.0, 2.0]; });", &err);
+    CHECK(rc == 0, "map spec loads: %s", rc ? err.msg : "");
+    if (rc) return;
+    sw_plan p = {0};
+    p.npoints = 1030 * 2;
+    sw_plotacc *a;
+    rc = sw_plotacc_new(&a, &s, &p);
+    CHECK(rc == 0, "accumulator for 1030 x 2");
+    for (int i = 0; !rc && i < p.npoints; i++) { /* x index i / 2, y index i % 2 (the last axis fastest) */
+        double x = 1029 - i / 2, col[2] = {x, 1.0 + i % 2};
+        sw_plotacc_add(a, i, col, x, i % 2 ? -1 : (int)x % 2 == 0);
+    }
+    static double zo[SW_MAP_CELLS * SW_MAP_CELLS], zf[SW_MAP_CELLS * SW_MAP_CELLS];
+    int bx = 0, by = 0, okz = 1, okf = 1, oknan = 1;
+    CHECK(!rc && sw_plotacc_map(a, &bx, &by, zo, zf) == 0 && bx == SW_MAP_CELLS && by == 2,
+          "1030 x values in %d cells, 2 y values in 2 (got %d x %d)", SW_MAP_CELLS, bx, by);
+    for (int k = 0; k < bx && by == 2; k++) {
+        int lo = (k * 1030 + bx - 1) / bx, hi = ((k + 1) * 1030 + bx - 1) / bx - 1, even = 0;
+        for (int q = lo; q <= hi; q++) even += q % 2 == 0;
+        okz &= zo[k] == 0.5 * (lo + hi) && zo[bx + k] == 0.5 * (lo + hi);
+        okf &= fabs(zf[k] - (double)even / (hi - lo + 1)) < 1e-15;
+        oknan &= isnan(zf[bx + k]);
+    }
+    CHECK(okz, "each cell: the mean x of its block ((lo + hi) / 2, exact)");
+    CHECK(okf, "each cell: the fraction of even x in its block");
+    CHECK(oknan, "no fail_if known: NaN");
+    sw_plotacc_free(a);
+    sw_spec_free(&s);
+    /* 7 x 3: every cell one point, its value exactly (values with no short binary form) */
+    rc = load(&s, "scenario = \"/bin/true\"; collect = [\"f\"];\n"
+                  "grid = ({ key = \"x\"; values = [1, 2, 3, 4, 5, 6, 7]; }, { key = \"y\"; values = [3, 2, 1]; });", &err);
+    CHECK(rc == 0, "small map spec loads: %s", rc ? err.msg : "");
+    if (rc) return;
+    p.npoints = 21;
+    rc = sw_plotacc_new(&a, &s, &p);
+    for (int i = 0; !rc && i < 21; i++) {
+        double col[2] = {0, 0};
+        sw_plotacc_add(a, i, col, i == 5 ? NAN : 0.1 * i + 1.0 / 3.0, i % 3 == 1);
+    }
+    int exact = 1;
+    if (!rc && sw_plotacc_map(a, &bx, &by, zo, zf) == 0 && bx == 7 && by == 3)
+        for (int i = 0; i < 21; i++) { /* point i: x index i / 3, y index i % 3, drawn at row 2 - i % 3 (y decreases) */
+            int cell = (2 - i % 3) * 7 + i / 3;
+            exact &= i == 5 ? isnan(zo[cell]) : zo[cell] == 0.1 * i + 1.0 / 3.0;
+            exact &= zf[cell] == (i % 3 == 1);
+        }
+    else exact = 0;
+    CHECK(exact, "7 x 3: every cell is its point's outcome and fail flag, bit for bit; no number: NaN");
+    sw_plotacc_free(a);
+    sw_spec_free(&s);
+}
+
 int main(void)
 {
     test_wilson();
@@ -252,5 +316,6 @@ int main(void)
     test_draws();
     test_plan_file();
     test_errors();
+    test_plotacc();
     return fx_check_report();
 }

@@ -23,33 +23,37 @@ void sw_wilson(int k, int n, double z, double *lo, double *hi)
     *hi = k == n ? 1.0 : c + h;
 }
 
+/* What the collect keeps while it reads the points one by one: counts, the
+ * outcome's running statistics, the plots' accumulator, and one bit per point
+ * (it has a directory) — nothing else per point, so its memory does not grow
+ * with the number of points beyond that bitmap (N / 8 bytes). */
 typedef struct table {
-    double *colnum, *outcome;
-    int *fail, *status;
     unsigned char *seen; /* bit i: point i has a directory (the others are pending, nothing to read) */
-    int counts[4]; /* by SW_* */
+    sw_plotacc *acc;
+    double *colnum;      /* one point's swept numbers */
+    int counts[4];       /* by SW_* */
     int nfail, nknown;
+    int nout, worst;     /* outcome: numbers seen, the first point where it is largest */
+    double lo, hi, sum;
 } table;
 
-static int table_alloc(table *t, const sw_plan *p)
+static int table_alloc(table *t, const sw_spec *s, const sw_plan *p)
 {
     memset(t, 0, sizeof *t);
-    size_t n = (size_t)p->npoints;
-    t->colnum = calloc(n * (size_t)(p->ncols ? p->ncols : 1), sizeof *t->colnum);
-    t->outcome = calloc(n, sizeof *t->outcome);
-    t->fail = calloc(n, sizeof *t->fail);
-    t->status = calloc(n, sizeof *t->status);
-    t->seen = calloc(n / 8 + 1, 1);
-    return t->colnum && t->outcome && t->fail && t->status && t->seen ? FX_OK : FX_ENOMEM;
+    t->worst = -1;
+    t->lo = INFINITY;
+    t->hi = -INFINITY;
+    t->seen = calloc((size_t)p->npoints / 8 + 1, 1);
+    t->colnum = calloc((size_t)(p->ncols ? p->ncols : 1), sizeof *t->colnum);
+    if (!t->seen || !t->colnum) return FX_ENOMEM;
+    return sw_plotacc_new(&t->acc, s, p);
 }
 
 static void table_free(table *t)
 {
-    free(t->colnum);
-    free(t->outcome);
-    free(t->fail);
-    free(t->status);
     free(t->seen);
+    free(t->colnum);
+    sw_plotacc_free(t->acc);
 }
 
 /* One collected output as CSV text: number, empty (null or missing), string, or JSON. */
@@ -93,25 +97,31 @@ static int point_row(const sw_spec *s, const sw_plan *p, const sw_expr *fx, cons
         sw_plan_value(p, i, c, v, sizeof v);
         char *end;
         double x = strtod(v, &end);
-        t->colnum[(size_t)i * p->ncols + c] = (end != v && !*end) ? x : NAN;
+        t->colnum[c] = (end != v && !*end) ? x : NAN;
         if (!(rc = sw_buf_printf(b, ","))) rc = sw_buf_csv(b, v);
     }
-    t->outcome[i] = NAN;
+    double outcome = NAN;
     for (int k = 0; !rc && k < s->ncollect; k++) {
         int bad;
         const cJSON *it = sw_ref_lookup(sum, s->collect[k], &bad);
         cell_text(it, cell, sizeof cell);
-        if (strcmp(s->collect[k], s->outcome) == 0 && cJSON_IsNumber(it)) t->outcome[i] = it->valuedouble;
+        if (strcmp(s->collect[k], s->outcome) == 0 && cJSON_IsNumber(it)) outcome = it->valuedouble;
         if (!(rc = sw_buf_printf(b, ","))) rc = sw_buf_csv(b, cell);
     }
-    t->fail[i] = sum && fx ? sw_expr_eval(fx, sum) : -1;
-    t->status[i] = r.status;
+    int fail = sum && fx ? sw_expr_eval(fx, sum) : -1;
     t->counts[r.status]++;
-    t->nknown += t->fail[i] >= 0;
-    t->nfail += t->fail[i] == 1;
+    t->nknown += fail >= 0;
+    t->nfail += fail == 1;
+    if (outcome == outcome) { /* min, max, mean of the outcome, and the first point where it is largest */
+        t->nout++;
+        t->sum += outcome;
+        t->lo = outcome < t->lo ? outcome : t->lo;
+        if (outcome > t->hi) { t->hi = outcome; t->worst = i; }
+    }
+    sw_plotacc_add(t->acc, i, t->colnum, outcome, fail);
     cJSON_Delete(sum);
     if (rc) return rc;
-    if (t->fail[i] >= 0) rc = sw_buf_printf(b, ",%d", t->fail[i]);
+    if (fail >= 0) rc = sw_buf_printf(b, ",%d", fail);
     else rc = sw_buf_printf(b, ",");
     snprintf(cell, sizeof cell, "%.4f", r.wall_s);
     if (!rc) rc = sw_buf_printf(b, ",%s,", sw_status_name(r.status));
@@ -199,16 +209,8 @@ static cJSON *mc_json(const sw_spec *s)
 /* min, max, mean of the outcome, and the point where it is largest */
 static void outcome_json(cJSON *j, const sw_spec *s, const sw_plan *p, const table *t)
 {
-    int n = 0, worst = -1;
-    double lo = INFINITY, hi = -INFINITY, sum = 0;
-    for (int i = 0; i < p->npoints; i++) {
-        double v = t->outcome[i];
-        if (v != v) continue;
-        n++;
-        sum += v;
-        lo = v < lo ? v : lo;
-        if (v > hi) { hi = v; worst = i; }
-    }
+    int n = t->nout, worst = t->worst;
+    double lo = t->lo, hi = t->hi, sum = t->sum;
     cJSON *o = cJSON_AddObjectToObject(j, "outcome");
     cJSON_AddStringToObject(o, "name", s->outcome);
     cJSON_AddNumberToObject(o, "n", n);
@@ -268,14 +270,11 @@ int sw_collect(const sw_spec *s, const sw_plan *p, const char *dir, int quiet, f
 {
     table t;
     sw_expr *fx = NULL;
-    int rc = table_alloc(&t, p);
+    int rc = table_alloc(&t, s, p);
     if (!rc && s->fail_if[0]) rc = sw_expr_parse(&fx, s->fail_if, err);
     if (!rc) rc = write_csv(s, p, fx, dir, &t, err);
     if (!rc) rc = write_summary(s, p, dir, &t, err);
-    if (!rc) {
-        sw_table tt = {p->npoints, p->ncols, t.colnum, t.outcome, t.fail, t.status};
-        rc = sw_plots(s, p, &tt, dir, err);
-    }
+    if (!rc) rc = sw_plots(s, p, t.acc, dir, err);
     if (!rc && !quiet) {
         fprintf(stderr, "flexode-sweep: %d points: %d ok, %d failed, %d crashed, %d pending", p->npoints,
                 t.counts[SW_OK], t.counts[SW_FAILED], t.counts[SW_CRASHED], t.counts[SW_PENDING]);

@@ -180,15 +180,24 @@ int sw_collect(const sw_spec *s, const sw_plan *p, const char *dir, int quiet, f
 /* Wilson score interval for k of n at z (1.959964 for 95 %). */
 void sw_wilson(int k, int n, double z, double *lo, double *hi);
 
-/* Plots from the collected table (x: swept numbers, y: outcome, fail flags). */
-typedef struct sw_table {
-    int npoints, ncols;
-    const double *colnum;  /* npoints x ncols swept numbers (NaN if not numeric) */
-    const double *outcome; /* npoints; NaN where missing or failed */
-    const int *fail;       /* npoints; 1, 0 or -1 (unknown) */
-    const int *status;     /* npoints; SW_* */
-} sw_table;
-int sw_plots(const sw_spec *s, const sw_plan *p, const sw_table *t, const char *dir, fx_err *err);
+/* What the plots need, gathered point by point while points.csv is written
+ * (plots.c), in memory bounded whatever the number of points: a map keeps at
+ * most SW_MAP_CELLS x SW_MAP_CELLS cells (means over blocks of points beyond
+ * that), a line one entry per axis value, Monte Carlo at most SW_MC_KEEP
+ * draws (every k-th beyond that). sw_plotacc_add: point i (in plan order,
+ * each point once), colnum its ncols swept numbers (NaN if not numeric),
+ * outcome NaN where missing, fail 1, 0 or -1 (unknown). */
+#define SW_MAP_CELLS 512
+#define SW_MC_KEEP (1 << 19)
+typedef struct sw_plotacc sw_plotacc;
+int sw_plotacc_new(sw_plotacc **a, const sw_spec *s, const sw_plan *p);
+void sw_plotacc_add(sw_plotacc *a, int i, const double *colnum, double outcome, int fail);
+void sw_plotacc_free(sw_plotacc *a);
+/* A map's cells (two grid keys; else -1): *bx x *by, in drawing order (row j,
+ * column i at j * bx + i): the mean of the shown outcome (NaN with draws or
+ * no number) and the fail_if fraction (NaN: none known); zo, zf hold bx * by. */
+int sw_plotacc_map(const sw_plotacc *a, int *bx, int *by, double *zo, double *zf);
+int sw_plots(const sw_spec *s, const sw_plan *p, const sw_plotacc *a, const char *dir, fx_err *err);
 
 /* ---- utilities (util.c) ---- */
 
