@@ -81,17 +81,22 @@ check "cmd.sh of point 0 sets x=1 and y=1" grep -q "'x=1' '--set' 'y=1'" big/poi
 # this grid, 65 MB for the 10^6-point grid below. Measured after: 31 MB and
 # 25 MB (libraries, the 8 MB of map cells, the axes' values; the 10^7 grid's
 # bitmap is 1.25 MB). Bounds: 64 MB as for the sweep above, and the 10^7 grid
-# within 16 MB of the 10^6 one (before: 575 MB apart). Peak RSS from
-# getrusage(RUSAGE_CHILDREN).ru_maxrss, in kB; -1 if the collect failed.
+# within 16 MB of the 10^6 one (before: 575 MB apart). Under ASan (make
+# test-asan) its shadow memory and quarantine add a constant: measured 81 MB
+# and 76 MB there, so the absolute bound is 192 MB in that build (the relative
+# one stays). Peak RSS from getrusage(RUSAGE_CHILDREN).ru_maxrss, in kB; -1 if
+# the collect failed.
 peak_kb() {
   python3 -c 'import resource, subprocess, sys
 r = subprocess.run(sys.argv[1:]).returncode
 print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss if r == 0 else -1)' "$@"
 }
+limit_kb=65536
+case "$(ldd "$SWEEP" 2> /dev/null)" in *libasan*) limit_kb=196608 ;; esac
 ls big/points/*/result.json | sed 's|.*/0*\([0-9][0-9]*\)/result.json|\1|' | sort -n > done2
 big_kb=$(peak_kb "$SWEEP" big --collect --quiet)
 echo "peak RSS of flexode-sweep --collect, 10^7 points, $(wc -l < done2) done: $big_kb kB"
-check "--collect of 10^7 points: peak RSS $big_kb kB < 64 MB" [ "$big_kb" -gt 0 -a "$big_kb" -lt 65536 ]
+check "--collect of 10^7 points: peak RSS $big_kb kB < $((limit_kb / 1024)) MB" [ "$big_kb" -gt 0 -a "$big_kb" -lt $limit_kb ]
 check "points.csv: a header and 10^7 rows" [ "$(wc -l < big/points.csv)" -eq 10000001 ]
 awk -F, 'NR > 1 && $6 == "ok" { print $1 }' big/points.csv > ok_rows
 check "the rows with status ok are the points with a marker ($(wc -l < ok_rows))" cmp -s ok_rows done2
