@@ -20,7 +20,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* SSE2 is part of x86-64; elsewhere (or with -DFX_NUMFMT_SCALAR, which the
+ * tests build too) the digits go through put8 and layout(), the same bytes */
+#if defined(__SSE2__) && !defined(FX_NUMFMT_SCALAR)
+#define FX_NUMFMT_SSE2 1
 #include <emmintrin.h>
+#endif
 
 typedef unsigned __int128 u128; /* m 5^s, once */
 
@@ -140,6 +145,7 @@ static const double P10UP[29] = {
     0x1.2309ce5400000p+43, 0x1.6bcc41e900000p+46, 0x1.c6bf526340000p+49, 0x1.1c37937e08000p+53,
     0x1.6345785d8a000p+56};
 
+#ifdef FX_NUMFMT_SSE2
 /* 10^8 H + L (H, L < 10^8) as 16 ASCII digits (SSE2, every x86-64):
  * H and L split into four 4-digit numbers in 16-bit lanes, each into two
  * 2-digit ones (x / 100 = (x 5243) >> 19 for x < 10^4), each of those into
@@ -198,6 +204,8 @@ static inline int layout16(char *o, char a, __m128i V, int n, int X)
     *p = 0;
     return (int)(p - o);
 }
+
+#endif
 
 int fx_fmt_double(char *buf, double v)
 {
@@ -274,6 +282,7 @@ int fx_fmt_double(char *buf, double v)
     int in1 = (d1 >= -below) & (d1 <= above), in2 = (d2 >= -below) & (d2 <= above);
     uint64_t m1 = 0 - (uint64_t)in1, m2 = 0 - (uint64_t)in2, c = C1 ^ ((C1 ^ C2) & m2);
     best ^= (best ^ c) & m1;
+#ifdef FX_NUMFMT_SSE2
     char a0;
     __m128i V;
     int n;
@@ -291,4 +300,22 @@ int fx_fmt_double(char *buf, double v)
         n = nz ? 33 - __builtin_clz(nz) : 1;
     }
     return (int)(o - buf) + layout16(o, a0, V, n, X);
+#else
+    char d[34];
+    memset(d + 17, '0', 17);
+    int n = 17;
+    if (best >= P10[17]) { /* rounded up to 10^17: the decimal 1 x 10^(X+1) */
+        memset(d, '0', 17);
+        d[0] = '1';
+        n = 1;
+        X++;
+    } else { /* 17 digits: 1 + 8 + 8 */
+        uint64_t h9 = best / 100000000u;
+        d[0] = (char)('0' + h9 / 100000000u);
+        put8(d + 1, (uint32_t)(h9 % 100000000u));
+        put8(d + 9, (uint32_t)(best % 100000000u));
+        while (n > 1 && d[n - 1] == '0') n--;
+    }
+    return (int)(o - buf) + layout(o, d, n, X);
+#endif
 }
