@@ -4,6 +4,8 @@
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 #include <math.h>
+#include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -308,8 +310,58 @@ static void test_plotacc(void)
     sw_spec_free(&s);
 }
 
+/* sw_fmt_double against its rule, the loop p = 6..17 of %.*g until strtod
+ * reads back the same double (tools/sweep/util.c; the fast path takes p
+ * from fx_fmt_double's digit count): byte for byte on 2.4e5 doubles of the
+ * kinds a plan formats (normal and lognormal draws, grid values k / 100 and
+ * log-spaced, uniform bit patterns, powers of two and ten and their
+ * neighbours, integers). Negative control: the same comparison against
+ * %.17g finds differences, so the comparison sees the text. */
+static void fmt_rule(char *out, size_t n, double v)
+{
+    for (int prec = 6; prec <= 17; prec++) {
+        snprintf(out, n, "%.*g", prec, v);
+        if (strtod(out, NULL) == v || v != v) return;
+    }
+}
+
+static void test_fmt(void)
+{
+    gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(r, 20261217);
+    long bad = 0, ctl = 0, total = 0;
+    char a[64], b[64];
+    for (long i = 0; i < 240000; i++) {
+        double v;
+        switch (i % 8) {
+        case 0: v = 0.05 + gsl_ran_gaussian(r, 0.02); break;
+        case 1: v = 1840.0 * exp(gsl_ran_gaussian(r, 0.2)); break;
+        case 2: v = (double)(i / 8 % 20001 - 10000) / 100.0; break;
+        case 3: v = pow(10.0, -12.0 + 30.0 * gsl_rng_uniform(r)); break;
+        case 4: {
+            uint64_t u = (uint64_t)gsl_rng_get(r) << 32 ^ (uint64_t)gsl_rng_get(r);
+            memcpy(&v, &u, sizeof v);
+            break;
+        }
+        case 5: v = nextafter(ldexp(1.0, (int)(i / 8 % 200) - 100), (i / 8) % 3 ? INFINITY : 0.0); break;
+        case 6: v = nextafter(pow(10.0, (double)(i / 8 % 40) - 20), (i / 8) % 2 ? INFINITY : -INFINITY); break;
+        default: v = (double)(i / 8) * ((i / 8) % 2 ? 1.0 : -7.0); break;
+        }
+        sw_fmt_double(a, sizeof a, v);
+        fmt_rule(b, sizeof b, v);
+        bad += strcmp(a, b) != 0;
+        snprintf(b, sizeof b, "%.17g", v);
+        ctl += strcmp(a, b) != 0;
+        total++;
+    }
+    gsl_rng_free(r);
+    CHECK(bad == 0, "sw_fmt_double = the loop of %%.*g on %ld doubles (%ld differ)", total, bad);
+    CHECK(ctl > total / 4, "negative control: %%.17g differs on %ld of %ld", ctl, total);
+}
+
 int main(void)
 {
+    test_fmt();
     test_wilson();
     test_expr();
     test_ranges();

@@ -2,7 +2,11 @@
 #define _XOPEN_SOURCE 700
 #include "sweep.h"
 
+#include "numfmt.h"
+
 #include <errno.h>
+#include <math.h>
+#include <stdint.h>
 #include <ftw.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -88,8 +92,46 @@ char *sw_read_file(const char *path, size_t *n)
     return s;
 }
 
+/* Significant digits of fx_fmt_double's text: from the first digit that
+ * is not 0 to the last (its shortest digits have no trailing zero; zeros
+ * before a point, as in 37711262254957720, are the layout's). */
+static int sig_digits(const char *s)
+{
+    int n = 0, last = 0;
+    for (; *s && *s != 'e'; s++) {
+        if (*s < '0' || *s > '9' || (n == 0 && *s == '0')) continue;
+        n++;
+        if (*s != '0') last = n;
+    }
+    return last;
+}
+
+/* The rule: the first p = 6, 7, ..., 17 whose %.*g reads back as v. Each
+ * try is a printf and a strtod (about 1 us), and a Monte Carlo plan formats
+ * every draw, so the answer is found at once where it can be: for a normal
+ * v in numfmt's exact range that is not a power of two, the interval of
+ * decimals reading back as v is symmetric about v, so a p that reads back
+ * makes every larger one read back (the nearest (p+1)-digit decimal is no
+ * farther than the nearest p-digit one), and the smallest such p is the
+ * digit count of fx_fmt_double's shortest text (engine/numfmt.h: it
+ * searches down from 17 to the first failure, and its last success has no
+ * trailing zero). So p = max(6, that count); the loop stays for the rest,
+ * and as the fallback should the round trip ever fail.
+ * test_sweep_unit compares it with the loop on 2.4e5 doubles (1.2e7 once
+ * by hand, 0 differ). */
 void sw_fmt_double(char *out, size_t n, double v)
 {
+    uint64_t bits;
+    memcpy(&bits, &v, sizeof bits);
+    int be = (int)(bits >> 52 & 0x7ff);
+    double a = fabs(v);
+    if (be != 0 && (bits & ((1ull << 52) - 1)) != 0 && a > 1e-11 && a < 1e17) {
+        char s[FX_NUMFMT_MAX];
+        fx_fmt_double(s, v);
+        int p = sig_digits(s);
+        snprintf(out, n, "%.*g", p < 6 ? 6 : p, v);
+        if (strtod(out, NULL) == v) return;
+    }
     for (int prec = 6; prec <= 17; prec++) {
         snprintf(out, n, "%.*g", prec, v);
         if (strtod(out, NULL) == v || v != v) return;
