@@ -192,13 +192,14 @@ static const char *kind_name(int t)
          : t == CONFIG_TYPE_GROUP ? "a group" : t == CONFIG_TYPE_ARRAY || t == CONFIG_TYPE_LIST ? "a list" : "a number";
 }
 
-void fx_config_value_text(const struct config_setting_t *s, char *buf, size_t n)
+const char *fx_config_value_text(const struct config_setting_t *s, char *buf, size_t n)
 {
     int t = config_setting_type(s);
-    if (!num_text(s, buf, n)) return;
+    if (!num_text(s, buf, n)) return buf;
     if (t == CONFIG_TYPE_BOOL) snprintf(buf, n, "%s", config_setting_get_bool(s) ? "true" : "false");
     else if (t == CONFIG_TYPE_STRING) snprintf(buf, n, "\"%s\"", config_setting_get_string(s));
     else snprintf(buf, n, "%s", t == CONFIG_TYPE_GROUP ? "{...}" : "[...]");
+    return buf;
 }
 
 int fx_config_leaf_text(const struct config_setting_t *s, const fx_param_def *d, const char *key, char *buf,

@@ -83,8 +83,8 @@ struct config_setting_t;
 int fx_config_leaf_text(const struct config_setting_t *s, const fx_param_def *d, const char *key, char *buf,
                         size_t n, fx_err *err);
 
-/* A setting as a message shows it: 1.5, true, "text", {...}, [...]. */
-void fx_config_value_text(const struct config_setting_t *s, char *buf, size_t n);
+/* A setting as a message shows it: 1.5, true, "text", {...}, [...]; returns buf. */
+const char *fx_config_value_text(const struct config_setting_t *s, char *buf, size_t n);
 
 /* config_read_file, except that a file libconfig refuses only because an
  * array [ ] mixes types ([1.0, true, 0.0], [0, 1.5, 0]) is read with its

@@ -65,21 +65,6 @@ static int get_num(const config_setting_t *st, double *v)
     }
 }
 
-/* A setting's value as the spec wrote it, for messages: 1.5, "abc", true, [...]. */
-static const char *setting_text(const config_setting_t *st, char *buf, size_t n)
-{
-    switch (config_setting_type(st)) {
-    case CONFIG_TYPE_INT: snprintf(buf, n, "%d", config_setting_get_int(st)); break;
-    case CONFIG_TYPE_INT64: snprintf(buf, n, "%lld", config_setting_get_int64(st)); break;
-    case CONFIG_TYPE_FLOAT: snprintf(buf, n, "%.17g", config_setting_get_float(st)); break;
-    case CONFIG_TYPE_BOOL: snprintf(buf, n, "%s", config_setting_get_bool(st) ? "true" : "false"); break;
-    case CONFIG_TYPE_STRING: snprintf(buf, n, "\"%s\"", config_setting_get_string(st)); break;
-    case CONFIG_TYPE_GROUP: snprintf(buf, n, "{...}"); break;
-    default: snprintf(buf, n, "[...]"); break;
-    }
-    return buf;
-}
-
 /* A required (req) or optional number member of group g; stays NaN when absent. */
 static int member_num(const sw_spec *s, const config_setting_t *g, const char *name, int req,
                       double *v, fx_err *err)
@@ -93,7 +78,7 @@ static int member_num(const sw_spec *s, const config_setting_t *g, const char *n
         return fx_errf(err, FX_EINPUT, "%s: %s.%s: missing (a number)", s->path, w, name);
     }
     char txt[200];
-    if (get_num(m, v) != 0 || !isfinite(*v)) return bad(err, s, m, "%s: must be a finite number", setting_text(m, txt, sizeof txt));
+    if (get_num(m, v) != 0 || !isfinite(*v)) return bad(err, s, m, "%s: must be a finite number", fx_config_value_text(m, txt, sizeof txt));
     return FX_OK;
 }
 
@@ -121,7 +106,7 @@ static int str_list(const sw_spec *s, const config_setting_t *m, char ***out, in
         const config_setting_t *e = config_setting_get_elem(m, (unsigned)i);
         const char *v = config_setting_get_string(e);
         char txt[200];
-        if (!v) return bad(err, s, e, "%s: must be a string", setting_text(e, txt, sizeof txt));
+        if (!v) return bad(err, s, e, "%s: must be a string", fx_config_value_text(e, txt, sizeof txt));
         if (!((*out)[i] = sw_strdup(v))) return FX_ENOMEM;
     }
     return FX_OK;
@@ -176,7 +161,7 @@ static int axis_values(const sw_spec *s, sw_axis *a, const config_setting_t *m, 
             a->num[i] = v;
         } else {
             char txt[200];
-            return bad(err, s, e, "%s: must be a number or a string", setting_text(e, txt, sizeof txt));
+            return bad(err, s, e, "%s: must be a number or a string", fx_config_value_text(e, txt, sizeof txt));
         }
     }
     return FX_OK;
@@ -423,7 +408,7 @@ static int load_top(sw_spec *s, const config_t *cf, fx_err *err)
     if (!rc && config_lookup(cf, "duration") && !(s->duration > 0))
     {
         char txt[200];
-        rc = bad(err, s, config_lookup(cf, "duration"), "%s: must be > 0 (s)", setting_text(config_lookup(cf, "duration"), txt, sizeof txt));
+        rc = bad(err, s, config_lookup(cf, "duration"), "%s: must be > 0 (s)", fx_config_value_text(config_lookup(cf, "duration"), txt, sizeof txt));
     }
     if (!rc) rc = str_list(s, config_lookup(cf, "args"), &s->args, &s->nargs, err);
     if (!rc) rc = str_list(s, config_lookup(cf, "set"), &s->set, &s->nset, err);
