@@ -245,8 +245,8 @@ static void body_shape(piece *p, const fx_body *b, int idx)
     if (b->shape == FX_SHAPE_FRAME || b->shape == FX_SHAPE_FRAME_2D) {
         /* a frame without geoms of its own: its bars as boxes, the builder's
          * (and the renderer's) layout, flex/membrane.c */
-        double m[FX_FRAME_MAX_BARS], c[FX_FRAME_MAX_BARS][3], dm[FX_FRAME_MAX_BARS][3];
-        int nb = fx_membrane_frame_bars(b->shape == FX_SHAPE_FRAME_2D, d[0], d[1], 1, 0, m, c, dm);
+        double c[FX_FRAME_MAX_BARS][3], dm[FX_FRAME_MAX_BARS][3];
+        int nb = fx_membrane_body_bars(b, c, dm);
         for (int k = 0; k < nb; k++) body_box(p, b, c[k], dm[k], idx);
     } else if (b->shape == FX_SHAPE_BOX) {
         static const double o[3] = {0, 0, 0};

@@ -756,6 +756,13 @@ int fx_membrane_frame_bars(int string, double L, double bar, double m_frame, dou
     return 2;
 }
 
+int fx_membrane_body_bars(const fx_body *b, double c_g[FX_FRAME_MAX_BARS][3], double dims[FX_FRAME_MAX_BARS][3])
+{
+    double m[FX_FRAME_MAX_BARS];
+    if (b->shape != FX_SHAPE_FRAME && b->shape != FX_SHAPE_FRAME_2D) return 0;
+    return fx_membrane_frame_bars(b->shape == FX_SHAPE_FRAME_2D, b->dims[0], b->dims[1], 1, 0, m, c_g, dims);
+}
+
 void fx_inertia_add_box(double I[9], double m, const double dims[3], const double d[3])
 {
     double a2 = dims[0] * dims[0], b2 = dims[1] * dims[1], c2 = dims[2] * dims[2], d2 = fx_v3_dot(d, d);

@@ -21,17 +21,10 @@ void rd_bounds_add(rd_bounds *b, const double p[3], double r)
     b->n++;
 }
 
-int rd_frame_bars(const fx_body *b, double c_g[FX_FRAME_MAX_BARS][3], double dims[FX_FRAME_MAX_BARS][3])
-{
-    double m[FX_FRAME_MAX_BARS];
-    if (b->shape != FX_SHAPE_FRAME && b->shape != FX_SHAPE_FRAME_2D) return 0;
-    return fx_membrane_frame_bars(b->shape == FX_SHAPE_FRAME_2D, b->dims[0], b->dims[1], 1, 0, m, c_g, dims);
-}
-
 double rd_body_extent(const fx_body *b)
 {
     double c[FX_FRAME_MAX_BARS][3], d[FX_FRAME_MAX_BARS][3], far = 0;
-    int nb = rd_frame_bars(b, c, d);
+    int nb = fx_membrane_body_bars(b, c, d);
     for (int k = 0; k < nb; k++) { /* the bars are along the body axes: their farthest corner */
         double q[3] = {fabs(c[k][0]) + 0.5 * d[k][0], fabs(c[k][1]) + 0.5 * d[k][1], fabs(c[k][2]) + 0.5 * d[k][2]};
         far = fmax(far, fx_v3_norm(q));
@@ -60,7 +53,7 @@ void rd_world_bounds(const fx_world *w, rd_bounds *b)
     rd_bounds_reset(b);
     for (int i = 0; i < w->nbodies; i++) {
         double c[3], bc[FX_FRAME_MAX_BARS][3], bd[FX_FRAME_MAX_BARS][3];
-        int nb = rd_frame_bars(w->bodies[i], bc, bd);
+        int nb = fx_membrane_body_bars(w->bodies[i], bc, bd);
         for (int k = 0; k < nb; k++) /* a frame is flat: its bars' corners, not a sphere */
             for (int j = 0; j < 8; j++) {
                 double q[3];

@@ -101,10 +101,6 @@ void rd_view_make(rd_view *v, const rd_camera *c, int x, int y, int w, int h);
 int rd_project(const rd_view *v, const double p[3], double *px, double *py);
 /* Radius of the sphere about the geometric origin that holds the body's shape, m. */
 double rd_body_extent(const fx_body *b);
-/* A frame body's bars (FX_SHAPE_FRAME or FX_SHAPE_FRAME_2D) as boxes in its
- * geometric frame, the builder's (fx_membrane_frame_bars): centre c_g, sides
- * dims. Returns how many; 0 for any other shape. */
-int rd_frame_bars(const fx_body *b, double c_g[FX_FRAME_MAX_BARS][3], double dims[FX_FRAME_MAX_BARS][3]);
 
 /* scene.c */
 void rd_scene_init(fx_renderer *r);

@@ -220,7 +220,7 @@ static void draw_body(const fx_renderer *r, const fx_body *b, int aa)
     double c[3], R[9], bc[FX_FRAME_MAX_BARS][3], bd[FX_FRAME_MAX_BARS][3];
     fx_body_point_w(b, org, c); /* shapes are centred on the geometric origin, not the CoM */
     fx_body_rot(b, R);
-    int nb = rd_frame_bars(b, bc, bd);
+    int nb = fx_membrane_body_bars(b, bc, bd);
     for (int k = 0; k < nb; k++) { /* a frame: its bars as boxes, as when they are geoms (draw_geom) */
         double p[3];
         fx_body_point_w(b, bc[k], p);

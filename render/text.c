@@ -176,7 +176,7 @@ static int label_at(const fx_renderer *r, const fx_body *b, double *x, double *y
 {
     static const double org[3] = {0, 0, 0};
     double c[FX_FRAME_MAX_BARS][3], d[FX_FRAME_MAX_BARS][3], p[3];
-    int nb = rd_frame_bars(b, c, d), found = 0;
+    int nb = fx_membrane_body_bars(b, c, d), found = 0;
     for (int k = 0; k < nb; k++) /* a bar's ends: 0.5 d along its long axis */
         for (int e = -1; e <= 1; e += 2) {
             double q[3] = {c[k][0], c[k][1], c[k][2]}, qx, qy;

@@ -54,6 +54,11 @@ typedef struct fx_membrane_params {
 void fx_membrane_frame_layout(fx_membrane_params *p, int string, double L);
 int fx_membrane_frame_bars(int string, double L, double bar, double m_frame, double m_boundary,
                            double m[FX_FRAME_MAX_BARS], double c_g[FX_FRAME_MAX_BARS][3], double dims[FX_FRAME_MAX_BARS][3]);
+/* A frame body's bars (shape FX_SHAPE_FRAME, or FX_SHAPE_FRAME_2D for a
+ * string's posts; dims = side, bar section) as boxes in its geometric frame,
+ * fx_membrane_frame_bars' layout, for drawing and output: returns how many,
+ * 0 for any other shape. */
+int fx_membrane_body_bars(const fx_body *b, double c_g[FX_FRAME_MAX_BARS][3], double dims[FX_FRAME_MAX_BARS][3]);
 void fx_inertia_add_box(double I[9], double m, const double dims[3], const double d[3]);
 
 /* A field of accelerations on the nodes (relative gravity): a[3i] from x, v. */
