@@ -96,7 +96,7 @@ static int layout(char *o, const char *d, int n, int X)
     return (int)(p - o);
 }
 
-/* Subnormals and |v| outside (1e-11, 1e17): glibc's correctly rounded 17
+/* Subnormals and |v| outside [1e-11, 1e17): glibc's correctly rounded 17
  * digits (%.16e), trailing zeros dropped, no search. v > 0, finite. */
 long fx_numfmt_slow_calls;
 
@@ -117,6 +117,14 @@ static __attribute__((noinline, cold)) int slow(char *o, double v)
     return layout(o, d, n, X);
 }
 
+/* The glibc path with the sign: returns the whole length. v finite, not 0. */
+static __attribute__((noinline, cold)) int slow_signed(char *buf, double v)
+{
+    int neg = signbit(v) != 0;
+    buf[0] = '-';
+    return neg + slow(buf + neg, fabs(v));
+}
+
 /* Which C = f + dl (dl a small signed integer) parse back to v, that is,
  * lie in v's interval? The exact value is x = f + rem / 2^k, the ulp
  * g / 2^k (0 <= k <= 62, rem < 2^k, g < 2^63). Above x (dl > 0):
@@ -130,7 +138,7 @@ static inline void limits(uint64_t rem, int k, uint64_t g, int quarter, int incl
 {
     *above = (int64_t)((g + 2 * rem - !incl) >> (k + 1));
     uint64_t t = (rem << (1 + quarter)) + !incl; /* strict a 2^j + t < g is a 2^j + t + 1 <= g */
-    *below = t <= g ? (int64_t)((g - t) >> (k + 1 + quarter)) : -1;
+    *below = (int64_t)(((g - t) >> (k + 1 + quarter)) | (0 - (uint64_t)(t > g))); /* -1 if t > g */
 }
 
 /* The smallest double >= 10^k, k = -11..17 (exact for k >= 0): a positive
@@ -145,109 +153,117 @@ static const double P10UP[29] = {
     0x1.2309ce5400000p+43, 0x1.6bcc41e900000p+46, 0x1.c6bf526340000p+49, 0x1.1c37937e08000p+53,
     0x1.6345785d8a000p+56};
 
+
 #ifdef FX_NUMFMT_SSE2
-/* 10^8 H + L (H, L < 10^8) as 16 ASCII digits (SSE2, every x86-64):
- * H and L split into four 4-digit numbers in 16-bit lanes, each into two
- * 2-digit ones (x / 100 = (x 5243) >> 19 for x < 10^4), each of those into
- * two digits (x / 10 = (x 6554) >> 16 for x < 100), bytes in order.
- * Returns them in one vector (digit i in byte i). */
+/* A vector constant the compiler cannot see: GCC turns a multiplication by
+ * a constant into shifts and adds (six instructions for x 100), one pmullw
+ * does it. */
+static inline __m128i opaque(__m128i c)
+{
+    __asm__("" : "+x"(c));
+    return c;
+}
+
+/* 10^8 H + L (H, L < 10^8) as 16 ASCII digits (SSE2, every x86-64): H and
+ * L in the two 64-bit lanes, each split into two 4-digit numbers (x / 10^4
+ * = (x 3518437209) >> 45 for x < 2^32), the four gathered into 16-bit
+ * lanes, each split into two 2-digit ones (x / 100 = (x 5243) >> 19 for
+ * x < 10^4), each of those into two digits (x / 10 = (x 6554) >> 16 for
+ * x < 100), bytes in order. Returns them in one vector (digit i in byte i). */
 static inline __m128i digits16(uint32_t H, uint32_t L)
 {
-    uint64_t q = (uint64_t)(H / 10000) | (uint64_t)(H % 10000) << 16 | (uint64_t)(L / 10000) << 32 |
-                 (uint64_t)(L % 10000) << 48;
-    __m128i x = _mm_cvtsi64_si128((long long)q);
+    __m128i x = _mm_unpacklo_epi64(_mm_cvtsi32_si128((int)H), _mm_cvtsi32_si128((int)L));
+    __m128i q = _mm_srli_epi64(_mm_mul_epu32(x, _mm_set1_epi32((int)3518437209u)), 45);
+    __m128i r = _mm_sub_epi32(x, _mm_mul_epu32(q, _mm_set1_epi32(10000)));
+    /* 32-bit lanes 0 and 2: q | r << 16; lanes 0, 2 to 0, 1: the 16-bit lanes
+     * H / 10^4, H % 10^4, L / 10^4, L % 10^4 */
+    x = _mm_shuffle_epi32(_mm_or_si128(q, _mm_slli_epi32(r, 16)), _MM_SHUFFLE(3, 1, 2, 0));
     __m128i y = _mm_srli_epi16(_mm_mulhi_epu16(x, _mm_set1_epi16(5243)), 3);
-    __m128i r = _mm_sub_epi16(x, _mm_mullo_epi16(y, _mm_set1_epi16(100)));
+    r = _mm_sub_epi16(x, _mm_mullo_epi16(y, opaque(_mm_set1_epi16(100))));
     __m128i w = _mm_unpacklo_epi16(y, r); /* eight 2-digit numbers, in order */
     __m128i z = _mm_mulhi_epu16(w, _mm_set1_epi16(6554));
-    __m128i u = _mm_sub_epi16(w, _mm_mullo_epi16(z, _mm_set1_epi16(10)));
+    __m128i u = _mm_sub_epi16(w, _mm_mullo_epi16(z, opaque(_mm_set1_epi16(10))));
     __m128i t = _mm_or_si128(z, _mm_slli_epi16(u, 8)); /* tens digit in the low byte: first in memory */
     return _mm_add_epi8(t, _mm_set1_epi8('0'));
 }
 
+/* layout16's byte masks, read at MASK + 16 - X: the first 16 bytes give
+ * 0xff in the bytes i < X; the next 32 (at + 32) '.' in byte X and 0xff
+ * elsewhere (a byte minimum with it puts the point in: every digit is
+ * above '.') */
+static const signed char MASK[64] = {
+    -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+    -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, '.', -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
+    -1, -1, -1, -1};
+/* "e-40" ... "e+17": the exponent X in 4 bytes at EXP4 + 4 (X + 40) */
+static const char EXP4[233] = "e-40e-39e-38e-37e-36e-35e-34e-33e-32e-31e-30e-29e-28e-27e-26e-25e-24e-23e-22e-21"
+                              "e-20e-19e-18e-17e-16e-15e-14e-13e-12e-11e-10e-09e-08e-07e-06e-05e-04e-03e-02e-01"
+                              "e+00e+01e+02e+03e+04e+05e+06e+07e+08e+09e+10e+11e+12e+13e+14e+15e+16e+17";
+
 /* The fast path's layout, as layout() lays it out, written straight into o
  * (stores only: copying from a scratch just written stalls the load):
  * the decimal a.V[0]..V[n-2] x 10^X, a the first digit, V the next 16
- * ('0' past the last digit), |X| < 100. */
+ * ('0' past the last digit), -40 <= X <= 17. Where stores overlap, the
+ * later one wins. */
 static inline int layout16(char *o, char a, __m128i V, int n, int X)
 {
     char *p = o;
-    if (X >= -4 && X < 17) {
-        if (X >= 0) { /* o[1 + i] = V[i] for i < X, '.' at i = X, V[i - 1] after */
-            const __m128i idx = _mm_setr_epi8(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-            __m128i xs = _mm_set1_epi8((char)X), lt = _mm_cmplt_epi8(idx, xs), eq = _mm_cmpeq_epi8(idx, xs);
-            __m128i gt = _mm_cmpgt_epi8(idx, xs), S = _mm_slli_si128(V, 1);
-            __m128i R = _mm_or_si128(_mm_or_si128(_mm_and_si128(V, lt), _mm_and_si128(_mm_set1_epi8('.'), eq)),
-                                     _mm_and_si128(S, gt));
-            p[0] = a;
-            _mm_storeu_si128((__m128i *)(p + 1), R);
-            p[17] = (char)(_mm_extract_epi16(V, 7) >> 8);
-            p += n > X + 1 ? n + 1 : X + 1;
-        } else {
-            memcpy(p, "0.000000", 8);
-            p += 1 - X;
-            p[0] = a;
-            _mm_storeu_si128((__m128i *)(p + 1), V);
-            p += n;
-        }
-    } else {
+    if ((unsigned)X < 17u) { /* plain: o[1 + i] = V[i] for i < X, '.' at i = X, V[i - 1] after */
+        const signed char *mk = MASK + 16 - X;
+        __m128i lt = _mm_loadu_si128((const __m128i *)mk);
+        /* S[i] = V[i - 1], S[0] = '0' (not 0: the minimum below must give '.' at X = 0) */
+        __m128i S = _mm_or_si128(_mm_slli_si128(V, 1), _mm_cvtsi32_si128('0'));
+        __m128i R = _mm_or_si128(_mm_and_si128(lt, V), _mm_andnot_si128(lt, S)); /* V before X, S from X on */
+        R = _mm_min_epu8(R, _mm_loadu_si128((const __m128i *)(mk + 32)));
+        p[0] = a;
+        _mm_storeu_si128((__m128i *)(p + 2), V); /* o[17] = V[15] */
+        _mm_storeu_si128((__m128i *)(p + 1), R);
+        p += n > X + 1 ? n + 1 : X + 1;
+    } else if (X >= -4) { /* 0.000ddd (X < 0) */
+        memcpy(p, "0.000000", 8);
+        p += 1 - X;
+        p[0] = a;
+        _mm_storeu_si128((__m128i *)(p + 1), V);
+        p += n;
+    } else { /* d.ddde-XX (or 1e+17) */
         p[0] = a;
         p[1] = '.';
         _mm_storeu_si128((__m128i *)(p + 2), V);
         p += n > 1 ? n + 1 : 1;
-        *p++ = 'e';
-        *p++ = X < 0 ? '-' : '+';
-        int e = X < 0 ? -X : X;
-        memcpy(p, DIG2 + 2 * e, 2);
-        p += 2;
+        memcpy(p, EXP4 + 4 * (X + 40), 4);
+        p += 4;
     }
     *p = 0;
     return (int)(p - o);
 }
-
 #endif
 
-int fx_fmt_double(char *buf, double v)
+/* Normal doubles with 2^-37 <= |v| < 2^57: the exact path for |v| in
+ * [1e-11, 1e17), slow_signed() for the rest. */
+static __attribute__((noinline)) int fmt_normal(char *buf, double v)
 {
     uint64_t bits;
     memcpy(&bits, &v, sizeof bits);
-    int be = (int)(bits >> 52 & 0x7ff), neg = (int)(bits >> 63);
-    uint64_t fr = bits & ((1ull << 52) - 1);
-    char *o = buf;
-    *o = '-';
-    o += neg;
-    if (be == 0x7ff) { /* as glibc prints them: inf, -inf, nan, -nan */
-        memcpy(o, fr ? "nan" : "inf", 4);
-        return neg + 3;
-    }
-    if (be == 0) {
-        if (fr == 0) {
-            *o++ = '0';
-            *o = 0;
-            return (int)(o - buf);
-        }
-        return (int)(o - buf) + slow(o, fabs(v));
-    }
-    /* v in [2^e2, 2^(e2+1)); |v| in [10^-11, 10^17) needs e2 in [-37, 56] */
-    int e2 = be - 1023;
-    if ((unsigned)(e2 + 37) > 93u) return (int)(o - buf) + slow(o, fabs(v));
+    int be = (int)(bits >> 52 & 0x7ff), e2 = be - 1023;
     /* X = floor(log10 |v|): X0 = floor(e2 log10 2) (78913 / 2^18 = log10(2) -
      * 2.5e-7, exact for |e2| < 1650; the 64 keeps the shifted value
      * positive), then X0 + 1 if |v| >= 10^(X0+1) */
     int X = ((e2 * 78913 + (64 << 18)) >> 18) - 64;
     X += fabs(v) >= P10UP[X + 12];
     int s = 16 - X;
-    if ((unsigned)s > 27u) return (int)(o - buf) + slow(o, fabs(v));
-    uint64_t m = fr | 1ull << 52, g = P5[s];
-    int E = be - 1075; /* v = m 2^E */
-    /* v 10^s = m 5^s 2^-k = f + rem / 2^k in [1e16, 1e17) (f < 2^57): for
-     * k > 0, k <= 62 (m 5^27 < 2^116) and rem < 2^62; for k <= 0 (v above
-     * about 3e15) it is the integer f, and g = 5^s 2^-k with k = 0 below
-     * gives the ulp in the same units. The ulp at this scale is g / 2^k,
-     * below 1e17 / 2^52 = 22.2. */
-    u128 Xn = (u128)m * g;
-    uint64_t xl = (uint64_t)Xn, xh = (uint64_t)(Xn >> 64), f, rem;
-    int k = -(E + s);
+    if ((unsigned)s > 27u) return slow_signed(buf, v);
+    int neg = (int)(bits >> 63);
+    char *o = buf + neg;
+    buf[0] = '-';
+    uint64_t fr = bits & ((1ull << 52) - 1), m = fr | 1ull << 52, g = P5[s];
+    /* v = m 2^E, E = be - 1075; v 10^s = m 5^s 2^-k = f + rem / 2^k in
+     * [1e16, 1e17) (f < 2^57), k = -(E + s): for k > 0, k <= 62
+     * (m 5^27 < 2^116) and rem < 2^62; for k <= 0 (v above about 3e15) it is
+     * the integer f, and g = 5^s 2^-k with k = 0 below gives the ulp in the
+     * same units. The ulp at this scale is g / 2^k, below 1e17 / 2^52 = 22.2. */
+    int k = 1075 - be - s;
+    u128 Pm = (u128)m * g;
+    uint64_t xl = (uint64_t)Pm, xh = (uint64_t)(Pm >> 64), f, rem;
     if (k > 0) {
         f = xh << (64 - k) | xl >> k;
         rem = xl & ((1ull << k) - 1);
@@ -257,9 +273,6 @@ int fx_fmt_double(char *buf, double v)
         rem = 0;
         k = 0;
     }
-    /* the interval of doubles that parse to v: half an ulp above, half (a
-     * quarter below a power of two) below, edges included when m is even */
-    int quarter = (fr == 0) & (be > 1), incl = !(m & 1);
     /* The search p = 17, 16, ...: C_p, the exact value rounded half-even to
      * p digits, while C_p parses back (lies in the interval). Two shortcuts
      * give the same last C_p: (1) when C_p is a multiple of 10^(18-p),
@@ -267,55 +280,90 @@ int fx_fmt_double(char *buf, double v)
      * (2) the interval is narrower than an ulp, at most 22.2 at this scale,
      * so two distinct candidates from p = 15 on (multiples of 100) never
      * both parse back. So after C_16 and C_15 the search only drops the
-     * trailing zeros of the last C_p. */
-    /* rounding half-even without branches: with R twice the part dropped
-     * (plus 1 if anything is left below it), up iff R + odd > twice the half */
-    uint64_t best = f + (2 * rem + (f & 1) > 1ull << k);
-    uint64_t q1 = f / 10, r1 = f - 10 * q1, q2 = f / 100, r2 = f - 100 * q2, nzr = rem != 0;
-    uint64_t C1 = 10 * (q1 + (2 * r1 + nzr + (q1 & 1) > 10));
-    uint64_t C2 = 100 * (q2 + (2 * r2 + nzr + (q2 & 1) > 100));
-    /* C_17, or C_16 if it parses back, then C_15 if it does too (when C_16
-     * is a multiple of 100, C_15 = C_16); selects, not branches */
+     * trailing zeros of the last C_p.
+     * f = 10^8 h9 + l8 (h9 the first nine digits): each candidate is f plus
+     * an offset that changes the last two digits (r2 = f mod 100, r1 =
+     * f mod 10, t the tens digit) and may carry. Rounding half-even without
+     * branches: with R twice the part dropped (plus 1 if anything is left
+     * below it), up iff R + odd > twice the half. */
+    uint64_t h9 = f / 100000000u;
+    uint32_t l8 = (uint32_t)(f - h9 * 100000000u), q2 = l8 / 100, r2 = l8 - 100 * q2, t = r2 / 10, r1 = r2 - 10 * t;
+    uint32_t nzr = rem != 0;
+    int32_t d0 = 2 * rem + (r1 & 1) > 1ull << k;                      /* C_17 - f */
+    int32_t d1 = 10 * (int32_t)(2 * r1 + nzr + (t & 1) > 10) - (int32_t)r1;   /* C_16 - f */
+    int32_t d2 = 100 * (int32_t)(2 * r2 + nzr + (q2 & 1) > 100) - (int32_t)r2; /* C_15 - f */
+    /* the interval of doubles that parse to v: half an ulp above, half (a
+     * quarter below a power of two) below, edges included when m is even;
+     * C = f + d parses back iff -below <= d <= above, one unsigned compare
+     * (above + below >= 0: C_17 always parses back) */
+    int quarter = (fr == 0) & (be > 1), incl = !(m & 1);
     int64_t above, below;
     limits(rem, k, g, quarter, incl, &above, &below);
-    int64_t d1 = (int64_t)(C1 - f), d2 = (int64_t)(C2 - f);
-    int in1 = (d1 >= -below) & (d1 <= above), in2 = (d2 >= -below) & (d2 <= above);
-    uint64_t m1 = 0 - (uint64_t)in1, m2 = 0 - (uint64_t)in2, c = C1 ^ ((C1 ^ C2) & m2);
-    best ^= (best ^ c) & m1;
+    uint64_t span = (uint64_t)(above + below);
+    int in1 = (uint64_t)(d1 + below) <= span, in2 = (uint64_t)(d2 + below) <= span;
+    /* C_17, or C_16 if it parses back, then C_15 if it does too: selects */
+    uint32_t m1 = 0 - (uint32_t)in1, m2 = 0 - (uint32_t)in2, c = (uint32_t)d1 ^ (((uint32_t)d1 ^ (uint32_t)d2) & m2);
+    uint32_t lo = l8 + ((uint32_t)d0 ^ (((uint32_t)d0 ^ c) & m1)); /* in [0, 10^8]: d >= -r2 */
+    uint32_t cy = lo >= 100000000u;
+    h9 += cy;
+    lo -= cy * 100000000u;
 #ifdef FX_NUMFMT_SSE2
     char a0;
     __m128i V;
     int n;
-    if (best >= P10[17]) { /* rounded up to 10^17: the decimal 1 x 10^(X+1) */
+    if (h9 >= 1000000000u) { /* rounded up to 10^17: the decimal 1 x 10^(X+1) */
         a0 = '1';
         V = _mm_set1_epi8('0');
         n = 1;
         X++;
     } else { /* 17 digits: 1 + 16; n without the trailing zeros */
-        uint64_t h9 = best / 100000000u; /* the first 9 digits */
-        a0 = (char)('0' + h9 / 100000000u);
-        V = digits16((uint32_t)(h9 % 100000000u), (uint32_t)(best % 100000000u));
-        /* n: up to the last digit that is not 0 */
+        uint32_t h = (uint32_t)h9, a = h / 100000000u;
+        a0 = (char)('0' + a);
+        V = digits16(h - a * 100000000u, lo);
+        /* n: up to the last digit that is not 0 (2 nz + 1: n = 1 when all are) */
         unsigned nz = ~(unsigned)_mm_movemask_epi8(_mm_cmpeq_epi8(V, _mm_set1_epi8('0'))) & 0xffffu;
-        n = nz ? 33 - __builtin_clz(nz) : 1;
+        n = 32 - __builtin_clz(2 * nz + 1);
     }
-    return (int)(o - buf) + layout16(o, a0, V, n, X);
+    return neg + layout16(o, a0, V, n, X);
 #else
     char d[34];
     memset(d + 17, '0', 17);
     int n = 17;
-    if (best >= P10[17]) { /* rounded up to 10^17: the decimal 1 x 10^(X+1) */
+    if (h9 >= 1000000000u) { /* rounded up to 10^17: the decimal 1 x 10^(X+1) */
         memset(d, '0', 17);
         d[0] = '1';
         n = 1;
         X++;
     } else { /* 17 digits: 1 + 8 + 8 */
-        uint64_t h9 = best / 100000000u;
-        d[0] = (char)('0' + h9 / 100000000u);
-        put8(d + 1, (uint32_t)(h9 % 100000000u));
-        put8(d + 9, (uint32_t)(best % 100000000u));
+        uint32_t h = (uint32_t)h9, a = h / 100000000u;
+        d[0] = (char)('0' + a);
+        put8(d + 1, h - a * 100000000u);
+        put8(d + 9, lo);
         while (n > 1 && d[n - 1] == '0') n--;
     }
-    return (int)(o - buf) + layout(o, d, n, X);
+    return neg + layout(o, d, n, X);
 #endif
+}
+
+int fx_fmt_double(char *buf, double v)
+{
+    uint64_t bits;
+    memcpy(&bits, &v, sizeof bits);
+    int be = (int)(bits >> 52 & 0x7ff);
+    /* v in [2^e2, 2^(e2+1)), e2 = be - 1023; |v| in [10^-11, 10^17) needs e2
+     * in [-37, 56] */
+    if ((unsigned)(be - 986) <= 93u) return fmt_normal(buf, v);
+    int neg = (int)(bits >> 63);
+    uint64_t fr = bits & ((1ull << 52) - 1);
+    char *o = buf + neg;
+    buf[0] = '-';
+    if (be == 0x7ff) { /* as glibc prints them: inf, -inf, nan, -nan */
+        memcpy(o, fr ? "nan" : "inf", 4);
+        return neg + 3;
+    }
+    if ((be | fr) == 0) {
+        memcpy(o, "0", 2);
+        return neg + 1;
+    }
+    return slow_signed(buf, v);
 }
