@@ -29,11 +29,6 @@
 
 typedef unsigned __int128 u128; /* m 5^s, once */
 
-static const uint64_t P10[18] = {1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull, 10000000ull,
-                                 100000000ull, 1000000000ull, 10000000000ull, 100000000000ull, 1000000000000ull,
-                                 10000000000000ull, 100000000000000ull, 1000000000000000ull, 10000000000000000ull,
-                                 100000000000000000ull};
-
 static const uint64_t P5[28] = {1ull, 5ull, 25ull, 125ull, 625ull, 3125ull, 15625ull, 78125ull, 390625ull,
                                 1953125ull, 9765625ull, 48828125ull, 244140625ull, 1220703125ull, 6103515625ull,
                                 30517578125ull, 152587890625ull, 762939453125ull, 3814697265625ull,
@@ -238,6 +233,24 @@ static inline int layout16(char *o, char a, __m128i V, int n, int X)
 }
 #endif
 
+/* C_16 - f and C_15 - f from f mod 200 (the last two digits r2 and the
+ * parity of the third) and whether anything is left below f (nzr): index
+ * 2 (f mod 200) + nzr. r1 = f mod 10, t the tens digit; rounded half-even
+ * (up iff twice the part dropped, plus nzr, plus the parity of what is
+ * kept, exceeds twice the half): C_16 - f = 10 up - r1 with up = 2 r1 +
+ * nzr + (t & 1) > 10, C_15 - f = 100 up - r2 with up = 2 r2 + nzr + par
+ * > 100. The macros compute each entry at compile time. */
+#define CR2(i) ((i) / 2 % 100)
+#define CR1(i) (CR2(i) % 10)
+#define CNZ(i) ((i) % 2)
+#define CAND1(i) (10 * (2 * CR1(i) + CNZ(i) + CR2(i) / 10 % 2 > 10) - CR1(i))
+#define CAND2(i) (100 * (2 * CR2(i) + CNZ(i) + (i) / 200 > 100) - CR2(i))
+#define CAND_2(i) {CAND1(i), CAND2(i)}, {CAND1((i) + 1), CAND2((i) + 1)}
+#define CAND_10(i) CAND_2(i), CAND_2((i) + 2), CAND_2((i) + 4), CAND_2((i) + 6), CAND_2((i) + 8)
+#define CAND_50(i) CAND_10(i), CAND_10((i) + 10), CAND_10((i) + 20), CAND_10((i) + 30), CAND_10((i) + 40)
+static const int8_t CAND[400][2] = {CAND_50(0),   CAND_50(50),  CAND_50(100), CAND_50(150),
+                                    CAND_50(200), CAND_50(250), CAND_50(300), CAND_50(350)};
+
 /* Normal doubles with 2^-37 <= |v| < 2^57: the exact path for |v| in
  * [1e-11, 1e17), slow_signed() for the rest. */
 static __attribute__((noinline)) int fmt_normal(char *buf, double v)
@@ -287,11 +300,8 @@ static __attribute__((noinline)) int fmt_normal(char *buf, double v)
      * branches: with R twice the part dropped (plus 1 if anything is left
      * below it), up iff R + odd > twice the half. */
     uint64_t h9 = f / 100000000u;
-    uint32_t l8 = (uint32_t)(f - h9 * 100000000u), q2 = l8 / 100, r2 = l8 - 100 * q2, t = r2 / 10, r1 = r2 - 10 * t;
-    uint32_t nzr = rem != 0;
-    int32_t d0 = 2 * rem + (r1 & 1) > 1ull << k;                      /* C_17 - f */
-    int32_t d1 = 10 * (int32_t)(2 * r1 + nzr + (t & 1) > 10) - (int32_t)r1;   /* C_16 - f */
-    int32_t d2 = 100 * (int32_t)(2 * r2 + nzr + (q2 & 1) > 100) - (int32_t)r2; /* C_15 - f */
+    uint32_t l8 = (uint32_t)(f - h9 * 100000000u), i = 2 * (l8 % 200) + (rem != 0);
+    int32_t d0 = 2 * rem + (l8 & 1) > 1ull << k, d1 = CAND[i][0], d2 = CAND[i][1]; /* C_17 - f, C_16 - f, C_15 - f */
     /* the interval of doubles that parse to v: half an ulp above, half (a
      * quarter below a power of two) below, edges included when m is even;
      * C = f + d parses back iff -below <= d <= above, one unsigned compare
