@@ -136,18 +136,41 @@ static inline void limits(uint64_t rem, int k, uint64_t g, int quarter, int incl
     *below = (int64_t)(((g - t) >> (k + 1 + quarter)) | (0 - (uint64_t)(t > g))); /* -1 if t > g */
 }
 
-/* The smallest double >= 10^k, k = -11..17 (exact for k >= 0): a positive
- * double a is >= 10^k iff a >= P10UP[k + 11]. */
-static const double P10UP[29] = {
-    0x1.5fd7fe1796496p-37, 0x1.b7cdfd9d7bdbbp-34, 0x1.12e0be826d695p-30, 0x1.5798ee2308c3ap-27,
-    0x1.ad7f29abcaf49p-24, 0x1.0c6f7a0b5ed8ep-20, 0x1.4f8b588e368f1p-17, 0x1.a36e2eb1c432dp-14,
-    0x1.0624dd2f1a9fcp-10, 0x1.47ae147ae147bp-7,  0x1.999999999999ap-4,  0x1.0000000000000p+0,
-    0x1.4000000000000p+3,  0x1.9000000000000p+6,  0x1.f400000000000p+9,  0x1.3880000000000p+13,
-    0x1.86a0000000000p+16, 0x1.e848000000000p+19, 0x1.312d000000000p+23, 0x1.7d78400000000p+26,
-    0x1.dcd6500000000p+29, 0x1.2a05f20000000p+33, 0x1.74876e8000000p+36, 0x1.d1a94a2000000p+39,
-    0x1.2309ce5400000p+43, 0x1.6bcc41e900000p+46, 0x1.c6bf526340000p+49, 0x1.1c37937e08000p+53,
+/* The smallest double >= 10^k, k = -39..17 (exact for k >= 0): a positive
+ * double a is >= 10^k iff a >= P10UP[k + 39]. */
+static const double P10UP[57] = {
+    0x1.5c72fb1552d84p-130, 0x1.b38fb9daa78e5p-127, 0x1.1039d428a8b8fp-123, 0x1.54484932d2e73p-120,
+    0x1.a95a5b7f87a0fp-117, 0x1.09d8792fb4c4ap-113, 0x1.4c4e977ba1f5cp-110, 0x1.9f623d5a8a733p-107,
+    0x1.039d665896880p-103, 0x1.4484bfeebc2a0p-100, 0x1.95a5efea6b348p-97,  0x1.fb0f6be50601ap-94,
+    0x1.3ce9a36f23c10p-90,  0x1.8c240c4aecb14p-87,  0x1.ef2d0f5da7dd9p-84,  0x1.357c299a88ea8p-80,
+    0x1.82db34012b252p-77,  0x1.e392010175ee6p-74,  0x1.2e3b40a0e9b50p-70,  0x1.79ca10c924224p-67,
+    0x1.d83c94fb6d2adp-64,  0x1.2725dd1d243acp-60,  0x1.70ef54646d497p-57,  0x1.cd2b297d889bdp-54,
+    0x1.203af9ee75616p-50,  0x1.6849b86a12b9cp-47,  0x1.c25c268497682p-44,  0x1.19799812dea12p-40,
+    0x1.5fd7fe1796496p-37,  0x1.b7cdfd9d7bdbbp-34,  0x1.12e0be826d695p-30,  0x1.5798ee2308c3ap-27,
+    0x1.ad7f29abcaf49p-24,  0x1.0c6f7a0b5ed8ep-20,  0x1.4f8b588e368f1p-17,  0x1.a36e2eb1c432dp-14,
+    0x1.0624dd2f1a9fcp-10,  0x1.47ae147ae147bp-7,   0x1.999999999999ap-4,   0x1.0000000000000p+0,
+    0x1.4000000000000p+3,   0x1.9000000000000p+6,   0x1.f400000000000p+9,   0x1.3880000000000p+13,
+    0x1.86a0000000000p+16,  0x1.e848000000000p+19,  0x1.312d000000000p+23,  0x1.7d78400000000p+26,
+    0x1.dcd6500000000p+29,  0x1.2a05f20000000p+33,  0x1.74876e8000000p+36,  0x1.d1a94a2000000p+39,
+    0x1.2309ce5400000p+43,  0x1.6bcc41e900000p+46,  0x1.c6bf526340000p+49,  0x1.1c37937e08000p+53,
     0x1.6345785d8a000p+56};
 
+/* 5^s for s = 28..55 (above 2^64, below 2^128) as {high, low} 64-bit words */
+static const uint64_t P5W[28][2] = {
+    {0x2ull, 0x4fce5e3e2502611ull},           {0xaull, 0x18f07d736b90be55ull},
+    {0x32ull, 0x7cb2734119d3b7a9ull},         {0xfcull, 0x6f7c40458122964dull},
+    {0x4eeull, 0x2d6d415b85acef81ull},        {0x18a6ull, 0xe32246c99c60ad85ull},
+    {0x7b42ull, 0x6fab61f00de36399ull},       {0x2684cull, 0x2e58e9b04570f1fdull},
+    {0xc097cull, 0xe7bc90715b34b9f1ull},      {0x3c2f70ull, 0x86aed236c807a1b5ull},
+    {0x12ced32ull, 0xa16a1b11e8262889ull},    {0x5e0a1fdull, 0x2712875988becaadull},
+    {0x1d6329f1ull, 0xc35ca4bfabb9f561ull},   {0x92efd1b8ull, 0xd0cf37be5aa1cae5ull},
+    {0x2deaf189cull, 0x140c16b7c528f679ull},  {0xe596b7b0cull, 0x643c7196d9ccd05dull},
+    {0x47bf19673dull, 0xf52e37f2410011d1ull}, {0x166bb7f0435ull, 0xc9e717bb45005915ull},
+    {0x701a97b150cull, 0xf18376a85901bd69ull}, {0x23084f676940ull, 0xb7915149bd08b30dull},
+    {0xaf298d050e43ull, 0x95d69670b12b7f41ull}, {0x36bcfc1194751ull, 0xed30f03375d97c45ull},
+    {0x111b0ec57e6499ull, 0xa1f4b1014d3f6d59ull}, {0x558749db77f700ull, 0x29c77506823d22bdull},
+    {0x1aba4714957d300ull, 0xd0e549208b31adb1ull}, {0x85a36366eb71f04ull, 0x147a6da2b7f86475ull},
+    {0x29c30f1029939b14ull, 0x6664242d97d9f649ull}, {0xd0cf4b50cfe20765ull, 0xfff4b4e3f741cf6dull}};
 
 #ifdef FX_NUMFMT_SSE2
 /* A vector constant the compiler cannot see: GCC turns a multiplication by
@@ -251,8 +274,83 @@ static inline int layout16(char *o, char a, __m128i V, int n, int X)
 static const int8_t CAND[400][2] = {CAND_50(0),   CAND_50(50),  CAND_50(100), CAND_50(150),
                                     CAND_50(200), CAND_50(250), CAND_50(300), CAND_50(350)};
 
-/* Normal doubles with 2^-37 <= |v| < 2^57: the exact path for |v| in
- * [1e-11, 1e17), slow_signed() for the rest. */
+/* The decimal 10^8 h9 + lo (h9 < 10^9 the first nine of 17 digits, lo <
+ * 10^8 the last eight; or h9 = 10^9, lo = 0: 10^17) times 10^(X - 16), as
+ * text; -40 <= X <= 16. */
+static inline __attribute__((always_inline)) int emit(char *o, uint64_t h9, uint32_t lo, int X)
+{
+#ifdef FX_NUMFMT_SSE2
+    char a0;
+    __m128i V;
+    int n;
+    if (h9 >= 1000000000u) { /* rounded up to 10^17: the decimal 1 x 10^(X+1) */
+        a0 = '1';
+        V = _mm_set1_epi8('0');
+        n = 1;
+        X++;
+    } else { /* 17 digits: 1 + 16; n without the trailing zeros */
+        uint32_t h = (uint32_t)h9, a = h / 100000000u;
+        a0 = (char)('0' + a);
+        V = digits16(h - a * 100000000u, lo);
+        /* n: up to the last digit that is not 0 (2 nz + 1: n = 1 when all are) */
+        unsigned nz = ~(unsigned)_mm_movemask_epi8(_mm_cmpeq_epi8(V, _mm_set1_epi8('0'))) & 0xffffu;
+        n = 32 - __builtin_clz(2 * nz + 1);
+    }
+    return layout16(o, a0, V, n, X);
+#else
+    char d[34];
+    memset(d + 17, '0', 17);
+    int n = 17;
+    if (h9 >= 1000000000u) { /* rounded up to 10^17: the decimal 1 x 10^(X+1) */
+        memset(d, '0', 17);
+        d[0] = '1';
+        n = 1;
+        X++;
+    } else { /* 17 digits: 1 + 8 + 8 */
+        uint32_t h = (uint32_t)h9, a = h / 100000000u;
+        d[0] = (char)('0' + a);
+        put8(d + 1, h - a * 100000000u);
+        put8(d + 9, lo);
+        while (n > 1 && d[n - 1] == '0') n--;
+    }
+    return layout(o, d, n, X);
+#endif
+}
+
+/* 1e-39 <= |v| < 1e-11 (X = -39..-12, s = 16 - X = 28..55): numfmt.h's
+ * rule there is the correctly rounded 17 digits (glibc's %.16e), which the
+ * same exact arithmetic gives with 5^s in two words: m 5^s < 2^181 (three
+ * words), f = m 5^s >> k with k = -(E + s) in [61, 125] (f in [1e16, 1e17)),
+ * rounded half-even on the remainder. A tail of recorded values lives here
+ * (round-off, momenta near 0). */
+static __attribute__((noinline)) int fmt_tiny(char *buf, double v, int X)
+{
+    uint64_t bits;
+    memcpy(&bits, &v, sizeof bits);
+    int be = (int)(bits >> 52 & 0x7ff), neg = (int)(bits >> 63), s = 16 - X, k = 1075 - be - s;
+    uint64_t m = (bits & ((1ull << 52) - 1)) | 1ull << 52;
+    u128 lp = (u128)m * P5W[s - 28][1], hp = (u128)m * P5W[s - 28][0];
+    u128 T = hp + (uint64_t)(lp >> 64); /* m 5^s = 2^64 T + w0 */
+    uint64_t w0 = (uint64_t)lp, f;
+    u128 rem, half;
+    if (k >= 64) {
+        u128 q = T >> (k - 64);
+        f = (uint64_t)q;
+        rem = (T - (q << (k - 64))) << 64 | w0;
+        half = (u128)1 << (k - 1);
+    } else {
+        f = (uint64_t)(T << (64 - k)) | w0 >> k;
+        rem = w0 & ((1ull << k) - 1);
+        half = (u128)1 << (k - 1);
+    }
+    f += rem > half || (rem == half && (f & 1)); /* half-even (a tie needs 60 trailing zero bits in m 5^s: none) */
+    uint64_t h9 = f / 100000000u;
+    buf[0] = '-';
+    return neg + emit(buf + neg, h9, (uint32_t)(f - h9 * 100000000u), X);
+}
+
+/* Normal doubles with 2^-130 <= |v| < 2^57: the exact path for |v| in
+ * [1e-11, 1e17), fmt_tiny() below, slow_signed() for the rest. */
 static __attribute__((noinline)) int fmt_normal(char *buf, double v)
 {
     uint64_t bits;
@@ -262,9 +360,9 @@ static __attribute__((noinline)) int fmt_normal(char *buf, double v)
      * 2.5e-7, exact for |e2| < 1650; the 64 keeps the shifted value
      * positive), then X0 + 1 if |v| >= 10^(X0+1) */
     int X = ((e2 * 78913 + (64 << 18)) >> 18) - 64;
-    X += fabs(v) >= P10UP[X + 12];
+    X += fabs(v) >= P10UP[X + 40];
     int s = 16 - X;
-    if ((unsigned)s > 27u) return slow_signed(buf, v);
+    if ((unsigned)s > 27u) return s >= 28 && s <= 55 ? fmt_tiny(buf, v, X) : slow_signed(buf, v);
     int neg = (int)(bits >> 63);
     char *o = buf + neg;
     buf[0] = '-';
@@ -295,10 +393,9 @@ static __attribute__((noinline)) int fmt_normal(char *buf, double v)
      * both parse back. So after C_16 and C_15 the search only drops the
      * trailing zeros of the last C_p.
      * f = 10^8 h9 + l8 (h9 the first nine digits): each candidate is f plus
-     * an offset that changes the last two digits (r2 = f mod 100, r1 =
-     * f mod 10, t the tens digit) and may carry. Rounding half-even without
-     * branches: with R twice the part dropped (plus 1 if anything is left
-     * below it), up iff R + odd > twice the half. */
+     * an offset (CAND) that changes the last two digits and may carry into
+     * the others. C_17 rounds half-even: up iff twice the fraction plus the
+     * parity of f exceeds 1. */
     uint64_t h9 = f / 100000000u;
     uint32_t l8 = (uint32_t)(f - h9 * 100000000u), i = 2 * (l8 % 200) + (rem != 0);
     int32_t d0 = 2 * rem + (l8 & 1) > 1ull << k, d1 = CAND[i][0], d2 = CAND[i][1]; /* C_17 - f, C_16 - f, C_15 - f */
@@ -313,46 +410,9 @@ static __attribute__((noinline)) int fmt_normal(char *buf, double v)
     int in1 = (uint64_t)(d1 + below) <= span, in2 = (uint64_t)(d2 + below) <= span;
     /* C_17, or C_16 if it parses back, then C_15 if it does too: selects */
     uint32_t m1 = 0 - (uint32_t)in1, m2 = 0 - (uint32_t)in2, c = (uint32_t)d1 ^ (((uint32_t)d1 ^ (uint32_t)d2) & m2);
-    uint32_t lo = l8 + ((uint32_t)d0 ^ (((uint32_t)d0 ^ c) & m1)); /* in [0, 10^8]: d >= -r2 */
+    uint32_t lo = l8 + ((uint32_t)d0 ^ (((uint32_t)d0 ^ c) & m1)); /* in [0, 10^8]: d >= -(f mod 100) */
     uint32_t cy = lo >= 100000000u;
-    h9 += cy;
-    lo -= cy * 100000000u;
-#ifdef FX_NUMFMT_SSE2
-    char a0;
-    __m128i V;
-    int n;
-    if (h9 >= 1000000000u) { /* rounded up to 10^17: the decimal 1 x 10^(X+1) */
-        a0 = '1';
-        V = _mm_set1_epi8('0');
-        n = 1;
-        X++;
-    } else { /* 17 digits: 1 + 16; n without the trailing zeros */
-        uint32_t h = (uint32_t)h9, a = h / 100000000u;
-        a0 = (char)('0' + a);
-        V = digits16(h - a * 100000000u, lo);
-        /* n: up to the last digit that is not 0 (2 nz + 1: n = 1 when all are) */
-        unsigned nz = ~(unsigned)_mm_movemask_epi8(_mm_cmpeq_epi8(V, _mm_set1_epi8('0'))) & 0xffffu;
-        n = 32 - __builtin_clz(2 * nz + 1);
-    }
-    return neg + layout16(o, a0, V, n, X);
-#else
-    char d[34];
-    memset(d + 17, '0', 17);
-    int n = 17;
-    if (h9 >= 1000000000u) { /* rounded up to 10^17: the decimal 1 x 10^(X+1) */
-        memset(d, '0', 17);
-        d[0] = '1';
-        n = 1;
-        X++;
-    } else { /* 17 digits: 1 + 8 + 8 */
-        uint32_t h = (uint32_t)h9, a = h / 100000000u;
-        d[0] = (char)('0' + a);
-        put8(d + 1, h - a * 100000000u);
-        put8(d + 9, lo);
-        while (n > 1 && d[n - 1] == '0') n--;
-    }
-    return neg + layout(o, d, n, X);
-#endif
+    return neg + emit(o, h9 + cy, lo - cy * 100000000u, X);
 }
 
 int fx_fmt_double(char *buf, double v)
@@ -360,9 +420,9 @@ int fx_fmt_double(char *buf, double v)
     uint64_t bits;
     memcpy(&bits, &v, sizeof bits);
     int be = (int)(bits >> 52 & 0x7ff);
-    /* v in [2^e2, 2^(e2+1)), e2 = be - 1023; |v| in [10^-11, 10^17) needs e2
-     * in [-37, 56] */
-    if ((unsigned)(be - 986) <= 93u) return fmt_normal(buf, v);
+    /* v in [2^e2, 2^(e2+1)), e2 = be - 1023; |v| in [10^-39, 10^17) needs
+     * e2 in [-130, 56] */
+    if ((unsigned)(be - 893) <= 186u) return fmt_normal(buf, v);
     int neg = (int)(bits >> 63);
     uint64_t fr = bits & ((1ull << 52) - 1);
     char *o = buf + neg;

@@ -17,6 +17,9 @@
  *   edge     1e-11 and 1e17 (the exact range's ends), +-1000 ulps
  *   m2p52    mantissa 2^52 (a quarter ulp below), 2^52 + 1, 2^53 - 1
  *   sub      subnormals
+ *   tiny     log-uniform in [1e-40, 1e-11), random sign: 17 digits made by
+ *            the exact path (fmt_tiny) down to 1e-39, glibc's below; there
+ *            the reference is glibc's %.17g itself, checked as well
  *   special  +-0, +-inf, NaNs of random payload and sign
  * Usage: test_numfmt_diff [N [SEED]]: N doubles per class (default 150000,
  * about 2 million in all, a few seconds); the long run by hand is
@@ -60,9 +63,9 @@ static double ulps(double v, int n) /* n ulps away from v (towards +-inf) */
     return v;
 }
 
-enum { BITS, LOG, FASTEXP, CENTS, FIFTY, INTS, POW2, POW10, SHORT, EDGE, M2P52, SUB, SPECIAL, NCLASS };
+enum { BITS, LOG, FASTEXP, CENTS, FIFTY, INTS, POW2, POW10, SHORT, EDGE, M2P52, SUB, TINY, SPECIAL, NCLASS };
 static const char *cname[NCLASS] = {"bits", "log", "fastexp", "cents", "fifty", "ints", "pow2",
-                                     "pow10", "short", "edge", "m2p52", "sub", "special"};
+                                     "pow10", "short", "edge", "m2p52", "sub", "tiny", "special"};
 
 static double draw(int c, long i)
 {
@@ -106,6 +109,10 @@ static double draw(int c, long i)
         return from_bits((r & 1ull << 63) | be << 52 | fr);
     }
     case SUB: return from_bits(r & 0x800fffffffffffffull);
+    case TINY: {
+        double v = pow(10.0, -40 + 29 * uniform01());
+        return r & 1 ? -v : v;
+    }
     default:
         switch (i % 4) {
         case 0: return r & 1 ? -0.0 : 0.0;
@@ -123,6 +130,7 @@ int main(int argc, char **argv)
     long total = 0, bad = 0, deep = 0, stop17 = 0, fast = 0;
     for (int c = 0; c < NCLASS; c++) {
         long cbad = 0, cdeep = 0, c17 = 0, cfast = 0, glibc_differs = 0, glibc_n = 0;
+        long tiny_n = 0, tiny_glibc = 0, tiny_short = 0, slow0 = fx_numfmt_slow_calls; /* the TINY class */
         for (long i = 0; i < n; i++) {
             double v = draw(c, i);
             char got[FX_NUMFMT_MAX + 8], want[FX_NUMFMT_MAX + 8];
@@ -147,6 +155,17 @@ int main(int argc, char **argv)
             cfast += in_fast;
             if (in_fast && digits < 15) cdeep++;
             if (in_fast && digits == 17) c17++;
+            if (c == TINY && isfinite(v) && a >= 1e-39 && a < 1e-11) {
+                /* numfmt.h's rule there is %.16e's digits in %.17g's layout: %.17g itself */
+                char g[64];
+                snprintf(g, sizeof g, "%.17g", v);
+                tiny_n++;
+                tiny_glibc += strcmp(g, got) != 0;
+                /* negative control: where 16 digits would parse back, a formatter with the
+                 * shortest rule here prints fewer than the 17 of the reference */
+                snprintf(g, sizeof g, "%.16g", v);
+                tiny_short += strtod(g, NULL) == v && digits == 17;
+            }
             if (in_fast && glibc_n < 2000) {
                 char g[64];
                 snprintf(g, sizeof g, "%.17g", v);
@@ -163,6 +182,17 @@ int main(int argc, char **argv)
         if (c == LOG || c == FASTEXP || c == CENTS || c == FIFTY || c == SHORT)
             CHECK(glibc_differs > glibc_n / 4, "%s: %%.17g differs from the reference on only %ld of %ld", cname[c],
                   glibc_differs, glibc_n);
+        if (c == TINY) {
+            long slow = fx_numfmt_slow_calls - slow0;
+            printf("%-8s %ld in [1e-39, 1e-11): %%.17g differs on %ld; 16 digits would parse back on %ld; "
+                   "%ld glibc-path calls\n", cname[c], tiny_n, tiny_glibc, tiny_short, slow);
+            CHECK(tiny_glibc == 0, "tiny: %%.17g differs from fx_fmt_double on %ld of %ld", tiny_glibc, tiny_n);
+            CHECK(tiny_short > tiny_n / 4, "tiny: only %ld of %ld would print shorter under the shortest rule",
+                  tiny_short, tiny_n);
+            /* the exact path (fmt_tiny) made them, not the glibc fallback */
+            CHECK(tiny_n > n / 2 && slow <= n - tiny_n, "tiny: %ld glibc-path calls for %ld values below 1e-39",
+                  slow, n - tiny_n);
+        }
         total += n;
         bad += cbad;
         deep += cdeep;
