@@ -122,18 +122,19 @@ static __attribute__((noinline, cold)) int slow_signed(char *buf, double v)
 
 /* Which C = f + dl (dl a small signed integer) parse back to v, that is,
  * lie in v's interval? The exact value is x = f + rem / 2^k, the ulp
- * g / 2^k (0 <= k <= 62, rem < 2^k, g < 2^63). Above x (dl > 0):
- * C - x < g / 2^(k+1) is dl 2^(k+1) < g + 2 rem (< 2^64). Below (dl <= 0):
- * x - C < g / 2^(k+1) (or g / 2^(k+2), a quarter ulp, for which k <= 61) is
- * e 2^(k+1) + 2 rem < g (or e 2^(k+2) + 4 rem < g), e = -dl. On the edge
- * when incl. A product a 2^j < W is a <= (W - 1) >> j, a 2^j <= W is
- * a <= W >> j: no product overflows. So C parses back iff
- * -*below <= dl <= *above, with *below = -1 when not even dl = 0 does. */
-static inline void limits(uint64_t rem, int k, uint64_t g, int quarter, int incl, int64_t *above, int64_t *below)
+ * g / 2^k (0 <= k <= 62, rem < 2^k, g < 2^63), tw = 2 rem. Above x
+ * (dl > 0): C - x < g / 2^(k+1) is dl 2^(k+1) < g + tw, or <= on the
+ * edge (incl): dl 2^(k+1) <= W + tw with W = g - !incl (< 2^64). Below
+ * (dl <= 0, e = -dl): x - C < g / 2^(k+1) is e 2^(k+1) + tw <= W; a
+ * quarter ulp (below a power of two), x - C < g / 2^(k+2), is
+ * 2 (e 2^(k+1) + tw) < g (<= when incl), e 2^(k+1) + tw <= W >> 1. So C
+ * parses back iff -*below <= dl <= *above, with *below = -1 when not even
+ * dl = 0 does; no product overflows. */
+static inline void limits(uint64_t tw, int k, uint64_t g, int quarter, int incl, int64_t *above, int64_t *below)
 {
-    *above = (int64_t)((g + 2 * rem - !incl) >> (k + 1));
-    uint64_t t = (rem << (1 + quarter)) + !incl; /* strict a 2^j + t < g is a 2^j + t + 1 <= g */
-    *below = (int64_t)(((g - t) >> (k + 1 + quarter)) | (0 - (uint64_t)(t > g))); /* -1 if t > g */
+    uint64_t W = g - !incl, Wb = W >> quarter;
+    *above = (int64_t)((W + tw) >> (k + 1));
+    *below = (int64_t)(((Wb - tw) >> (k + 1)) | (0 - (uint64_t)(tw > Wb))); /* -1 if tw > Wb */
 }
 
 /* The smallest double >= 10^k, k = -39..17 (exact for k >= 0): a positive
@@ -363,9 +364,6 @@ static __attribute__((noinline)) int fmt_normal(char *buf, double v)
     X += fabs(v) >= P10UP[X + 40];
     int s = 16 - X;
     if ((unsigned)s > 27u) return s >= 28 && s <= 55 ? fmt_tiny(buf, v, X) : slow_signed(buf, v);
-    int neg = (int)(bits >> 63);
-    char *o = buf + neg;
-    buf[0] = '-';
     uint64_t fr = bits & ((1ull << 52) - 1), m = fr | 1ull << 52, g = P5[s];
     /* v = m 2^E, E = be - 1075; v 10^s = m 5^s 2^-k = f + rem / 2^k in
      * [1e16, 1e17) (f < 2^57), k = -(E + s): for k > 0, k <= 62
@@ -377,7 +375,7 @@ static __attribute__((noinline)) int fmt_normal(char *buf, double v)
     uint64_t xl = (uint64_t)Pm, xh = (uint64_t)(Pm >> 64), f, rem;
     if (k > 0) {
         f = xh << (64 - k) | xl >> k;
-        rem = xl & ((1ull << k) - 1);
+        rem = xl - (f << k); /* the low k bits of xl */
     } else {
         f = xl << -k;
         g <<= -k;
@@ -392,27 +390,32 @@ static __attribute__((noinline)) int fmt_normal(char *buf, double v)
      * so two distinct candidates from p = 15 on (multiples of 100) never
      * both parse back. So after C_16 and C_15 the search only drops the
      * trailing zeros of the last C_p.
-     * f = 10^8 h9 + l8 (h9 the first nine digits): each candidate is f plus
+     * The interval of doubles that parse to v first: half an ulp above,
+     * half (a quarter below a power of two) below, edges included when m is
+     * even; C = f + d parses back iff -below <= d <= above, one unsigned
+     * compare (above + below >= 0: C_17 always parses back). */
+    uint64_t tw = 2 * rem;
+    int64_t above, below;
+    limits(tw, k, g, fr == 0, !(m & 1), &above, &below);
+    uint64_t span = (uint64_t)(above + below);
+    /* C_17 - f: half-even, up iff twice the fraction plus the parity of f
+     * exceeds 1 */
+    int32_t d0 = tw + (f & 1) > 1ull << k;
+    /* f = 10^8 h9 + l8 (h9 the first nine digits): C_16 and C_15 are f plus
      * an offset (CAND) that changes the last two digits and may carry into
-     * the others. C_17 rounds half-even: up iff twice the fraction plus the
-     * parity of f exceeds 1. */
+     * the others */
     uint64_t h9 = f / 100000000u;
     uint32_t l8 = (uint32_t)(f - h9 * 100000000u), i = 2 * (l8 % 200) + (rem != 0);
-    int32_t d0 = 2 * rem + (l8 & 1) > 1ull << k, d1 = CAND[i][0], d2 = CAND[i][1]; /* C_17 - f, C_16 - f, C_15 - f */
-    /* the interval of doubles that parse to v: half an ulp above, half (a
-     * quarter below a power of two) below, edges included when m is even;
-     * C = f + d parses back iff -below <= d <= above, one unsigned compare
-     * (above + below >= 0: C_17 always parses back) */
-    int quarter = (fr == 0) & (be > 1), incl = !(m & 1);
-    int64_t above, below;
-    limits(rem, k, g, quarter, incl, &above, &below);
-    uint64_t span = (uint64_t)(above + below);
+    int32_t d1 = CAND[i][0], d2 = CAND[i][1];
     int in1 = (uint64_t)(d1 + below) <= span, in2 = (uint64_t)(d2 + below) <= span;
     /* C_17, or C_16 if it parses back, then C_15 if it does too: selects */
-    uint32_t m1 = 0 - (uint32_t)in1, m2 = 0 - (uint32_t)in2, c = (uint32_t)d1 ^ (((uint32_t)d1 ^ (uint32_t)d2) & m2);
-    uint32_t lo = l8 + ((uint32_t)d0 ^ (((uint32_t)d0 ^ c) & m1)); /* in [0, 10^8]: d >= -(f mod 100) */
+    /* (a mask for the second: as a ?: GCC makes it a branch, mispredicted) */
+    uint32_t c = (uint32_t)(in2 ? d2 : d1), m1 = 0 - (uint32_t)in1;
+    uint32_t lo = l8 + ((uint32_t)d0 ^ (((uint32_t)d0 ^ c) & m1)); /* in [0, 10^8]: the offset >= -(f mod 100) */
     uint32_t cy = lo >= 100000000u;
-    return neg + emit(o, h9 + cy, lo - cy * 100000000u, X);
+    int neg = v < 0; /* v is not 0 here; a compare of the vector register keeps a general one free */
+    buf[0] = '-';
+    return neg + emit(buf + neg, h9 + cy, lo - cy * 100000000u, X);
 }
 
 int fx_fmt_double(char *buf, double v)

@@ -1,11 +1,13 @@
 /* bench/numfmt/bench_numfmt.c — ns per value of fx_fmt_double (engine/numfmt.c),
- * of the formatter it replaced (tests/numfmt_ref.h, a8432f6) and of glibc's
- * %.17g (thread CPU time), on the same values, in interleaved rounds (old, new, old, new, ...)
- * so that a loaded machine slows both alike; prints the median of each and
- * the median and range of the paired ratio old / new. Never pass/fail.
+ * of the formatter before it (bench/numfmt/numfmt_prev.h, b9d34cf), of the one
+ * before that (tests/numfmt_ref.h, a8432f6) and of glibc's %.17g (thread CPU
+ * time), on the same values, in interleaved rounds (old, prev, new, old, prev,
+ * new, ...) so that a loaded machine slows them alike; prints the median of
+ * each and the median and range of the paired ratios old / new and
+ * prev / new. Never pass/fail.
  *
- * Usage: bench-numfmt [--once] [CSV ...] (--once: one pass of the old and
- * the new formatter, for valgrind --tool=callgrind's instruction counts) — with no file, log-uniform random doubles
+ * Usage: bench-numfmt [--once] [CSV ...] (--once: one pass of the old, the prev
+ * and the new formatter, for valgrind --tool=callgrind's instruction counts) — with no file, log-uniform random doubles
  * in [1e-10, 1e16) (random sign: the exact range, no glibc fallback); each CSV (e.g. flexode-tow's
  * timeseries.csv) gives its numeric fields, row by row as the recorder
  * formats them. */
@@ -18,6 +20,7 @@
 #include <time.h>
 
 #include "numfmt.h"
+#include "numfmt_prev.h"
 #include "numfmt_ref.h"
 
 static double now(void)
@@ -43,6 +46,7 @@ static unsigned sink;
 
 /* not inlined, so that callgrind shows each formatter's inclusive cost */
 static __attribute__((noinline)) int old_fmt(char *b, double v) { return ref_fmt_double(b, v); }
+static __attribute__((noinline)) int prev_fmt(char *b, double v) { return prev_fmt_double(b, v); }
 
 static double run(int which, const double *v, long n, int reps)
 {
@@ -50,7 +54,10 @@ static double run(int which, const double *v, long n, int reps)
     double t0 = now();
     for (int r = 0; r < reps; r++)
         for (long i = 0; i < n; i++) {
-            int len = which == 0 ? old_fmt(b, v[i]) : which == 1 ? fx_fmt_double(b, v[i]) : snprintf(b, sizeof b, "%.17g", v[i]);
+            int len = which == 0   ? old_fmt(b, v[i])
+                      : which == 1 ? fx_fmt_double(b, v[i])
+                      : which == 3 ? prev_fmt(b, v[i])
+                                   : snprintf(b, sizeof b, "%.17g", v[i]);
             sink += (unsigned)len + (unsigned char)b[len > 1 ? len - 1 : 0];
         }
     return (now() - t0) / ((double)n * reps) * 1e9;
@@ -62,24 +69,31 @@ static void bench(const char *name, const double *v, long n)
 {
     if (once) {
         run(0, v, n, 1);
+        run(3, v, n, 1);
         run(1, v, n, 1);
         printf("%s: %ld values once each\n", name, n);
         return;
     }
     enum { ROUNDS = 15 };
     int reps = (int)(2000000 / n) + 1;
-    double o[ROUNDS], w[ROUNDS], g[ROUNDS], q[ROUNDS];
+    double o[ROUNDS], p[ROUNDS], w[ROUNDS], g[ROUNDS], q[ROUNDS], qp[ROUNDS];
     for (int r = 0; r < ROUNDS; r++) {
         o[r] = run(0, v, n, reps);
+        p[r] = run(3, v, n, reps);
         w[r] = run(1, v, n, reps);
         g[r] = r < 5 ? run(2, v, n, reps / 8 + 1) : 0;
         q[r] = o[r] / w[r];
+        qp[r] = p[r] / w[r];
     }
-    double qs[ROUNDS];
+    double qs[ROUNDS], qps[ROUNDS];
     memcpy(qs, q, sizeof q);
     qsort(qs, ROUNDS, sizeof *qs, cmpd);
-    printf("%-28s %8ld values: old %.1f ns, new %.1f ns, %%.17g %.0f ns per value; old/new %.2f (min %.2f, max %.2f, %d rounds)\n",
-           name, n, median(o, ROUNDS), median(w, ROUNDS), median(g, 5), median(q, ROUNDS), qs[0], qs[ROUNDS - 1], ROUNDS);
+    memcpy(qps, qp, sizeof qp);
+    qsort(qps, ROUNDS, sizeof *qps, cmpd);
+    printf("%s, %ld values (%d rounds): old %.1f ns, prev %.1f ns, new %.1f ns, %%.17g %.0f ns per value;\n"
+           "  old/new %.2f (min %.2f, max %.2f), prev/new %.2f (min %.2f, max %.2f)\n",
+           name, n, ROUNDS, median(o, ROUNDS), median(p, ROUNDS), median(w, ROUNDS), median(g, 5), median(q, ROUNDS),
+           qs[0], qs[ROUNDS - 1], median(qp, ROUNDS), qps[0], qps[ROUNDS - 1]);
 }
 
 int main(int argc, char **argv)
