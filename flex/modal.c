@@ -55,6 +55,8 @@ typedef struct fx_modal {
     double Kinv[36];        /* inverse Schur complement of the undeformed system */
     double x_prev[6];       /* last step's (A, alpha): lags the O(q) mass terms */
     int np;
+    int n_attached;         /* panels still clamped (refresh_host_mass) */
+    int general_only;       /* 1: no rigid path (fx_modal_set_rigid_path) */
     panel pn[FX_MAX_PANELS];
 } fx_modal;
 
@@ -125,6 +127,8 @@ static void mode_column(const panel *p, int j, double B[6]);
 static void refresh_host_mass(fx_modal *md)
 {
     double com[3], I[9], A[36] = {0};
+    md->n_attached = 0;
+    for (int i = 0; i < md->np; i++) md->n_attached += md->pn[i].attached;
     md->mass = composite(md, com, I);
     memcpy(md->I_rigid, I, sizeof I);
     fx_body_set_mass(md->host, md->mass, I, com);
@@ -331,6 +335,29 @@ static void solve_coupled(fx_modal *md, const host_state *hs, const sums *sm, co
     memcpy(md->x_prev, x, sizeof md->x_prev);
 }
 
+/* solve_coupled with every panel broken off: the host is rigid. host_rhs's
+ * deformation terms are then zeros (c = 0, no W', X', P2, dI), and adding or
+ * subtracting a zero leaves a value as it is; only the sign of a zero result
+ * can differ, and the product with Kinv, a sum started at +0, forgets that.
+ * So x is the general path's bit for bit, at a third of its cost (the tow
+ * spends 70 % of its steps here). */
+static void solve_rigid(fx_modal *md, const host_state *hs, const double F_b[3], const double T_b[3], double x[6])
+{
+    double Iw[3], g[3], rhs[6];
+    fx_m3_mul(Iw, md->I_rigid, hs->w_b);
+    fx_v3_cross(g, hs->w_b, Iw);
+    for (int k = 0; k < 3; k++) {
+        rhs[k] = F_b[k];
+        rhs[3 + k] = T_b[k] - g[k];
+    }
+    for (int a = 0; a < 6; a++) {
+        double s = 0;
+        for (int c = 0; c < 6; c++) s += md->Kinv[6 * a + c] * rhs[c];
+        x[a] = s;
+    }
+    memcpy(md->x_prev, x, sizeof md->x_prev);
+}
+
 /* out = q v q* for a unit quaternion (w, x, y, z). */
 static void quat_rotate(const double q[4], const double v[3], double out[3])
 {
@@ -397,11 +424,15 @@ static int modal_apply(fx_elem *e, fx_world *w)
     const dReal *F = dBodyGetForce(md->host->id), *T = dBodyGetTorque(md->host->id);
     double Fw[3] = {F[0], F[1], F[2]}, Tw[3] = {T[0], T[1], T[2]}, Fb[3], Tb[3], x[6];
     sums sm[FX_MAX_PANELS];
-    for (int i = 0; i < md->np; i++)
-        if (md->pn[i].attached) sm[i] = panel_sums(&md->pn[i], md->pn[i].q, md->pn[i].qd);
     fx_m3_tmul(Fb, hs.R, Fw);
     fx_m3_tmul(Tb, hs.R, Tw);
-    solve_coupled(md, &hs, sm, Fb, Tb, x);
+    if (md->n_attached || md->general_only) {
+        for (int i = 0; i < md->np; i++)
+            if (md->pn[i].attached) sm[i] = panel_sums(&md->pn[i], md->pn[i].q, md->pn[i].qd);
+        solve_coupled(md, &hs, sm, Fb, Tb, x);
+    } else {
+        solve_rigid(md, &hs, Fb, Tb, x);
+    }
     if (!isfinite(x[0] + x[1] + x[2] + x[3] + x[4] + x[5]))
         return fx_errf(&w->err, FX_ENUMERIC, "step %ld (t = %.6g s): element %s: coupled accelerations not finite",
                        w->steps, w->t, e->name);
@@ -415,9 +446,7 @@ static int modal_apply(fx_elem *e, fx_world *w)
     dBodyAddTorque(md->host->id, tw[0] - Tw[0], tw[1] - Tw[1], tw[2] - Tw[2]);
     /* with every panel broken off there is no elastic momentum: the force
      * would be -0.0, and adding it changes no accumulator (a rigid host) */
-    int any = 0;
-    for (int i = 0; i < md->np; i++) any |= md->pn[i].attached;
-    if (!any) return FX_OK;
+    if (!md->n_attached) return FX_OK;
     momentum_force(md, &hs, sm, x + 3, w->h, f);
     dBodyAddForce(md->host->id, f[0], f[1], f[2]);
     return FX_OK;
@@ -669,3 +698,5 @@ double fx_modal_tip(const fx_elem *e, int i)
 
 double fx_modal_break_time(const fx_elem *e, int i) { return ((const fx_modal *)e)->pn[i].t_break; }
 
+
+void fx_modal_set_rigid_path(fx_elem *e, int on) { ((fx_modal *)e)->general_only = !on; }

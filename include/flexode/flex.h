@@ -68,6 +68,10 @@ void fx_modal_set_state(fx_elem *e, int panel, int mode, double q, double qd);
 double fx_modal_q(const fx_elem *e, int panel, int mode);
 double fx_modal_tip(const fx_elem *e, int panel);          /* m, sum of the q */
 double fx_modal_break_time(const fx_elem *e, int panel);   /* s, or NAN */
+/* With every panel broken off the host is rigid, and the element solves it
+ * by a shorter path (on by default) that gives the general coupled solve's
+ * accelerations bit for bit; off runs the general solve (tests compare them). */
+void fx_modal_set_rigid_path(fx_elem *e, int on);
 
 /* ---- tethers: one interface, three models ---- */
 

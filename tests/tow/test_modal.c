@@ -1,5 +1,6 @@
 /* tests/tow/test_modal.c — the modal appendage against docs/model.md §2:
- * constants, fixed-base vibration, the coupled frequency on a free host. */
+ * constants, fixed-base vibration, the coupled frequency on a free host, and
+ * the rigid path (every panel off) against the general solve, bit for bit. */
 #include "util.h"
 
 /* docs/model.md §2 tables; the oracle asks 1e-5 relative */
@@ -102,12 +103,64 @@ static void free_host(void)
     }
 }
 
+/* Bodies' states equal to the bit (position, quaternion, both velocities). */
+static int same_bodies(const fx_world *a, const fx_world *b)
+{
+    if (a->nbodies != b->nbodies) return 0;
+    for (int i = 0; i < a->nbodies; i++) {
+        dBodyID x = a->bodies[i]->id, y = b->bodies[i]->id;
+        if (memcmp(dBodyGetPosition(x), dBodyGetPosition(y), 3 * sizeof(dReal)) ||
+            memcmp(dBodyGetQuaternion(x), dBodyGetQuaternion(y), 4 * sizeof(dReal)) ||
+            memcmp(dBodyGetLinearVel(x), dBodyGetLinearVel(y), 3 * sizeof(dReal)) ||
+            memcmp(dBodyGetAngularVel(x), dBodyGetAngularVel(y), 3 * sizeof(dReal)))
+            return 0;
+    }
+    return 1;
+}
+
+/* The rigid path (flex/modal.c solve_rigid, taken once every panel has broken
+ * off) must step the host exactly as the general coupled solve does: case 2
+ * through both breaks (48.3 and 58.0 s) to 70 s, the tow stepped once with the
+ * rigid path and once without, every body compared bit for bit at every step.
+ * Negative control: a third tow whose host gets one ulp more spin at 60 s
+ * differs at 70 s (the comparison sees a last-bit change, and the tow does not
+ * forget one). */
+static void rigid_path(void)
+{
+    fx_config cfg;
+    fx_tow t[3];
+    fx_err err;
+    test_tow_config(&cfg, 2, NULL);
+    for (int k = 0; k < 3; k++) CHECK(fx_tow_build(&t[k], &cfg, &err) == FX_OK, "%s", err.msg);
+    fx_modal_set_rigid_path(t[1].panels, 0);
+    int rc = 0, same = 1, rigid_steps = 0;
+    while (t[0].w->t < 70.0 - 1e-9 && !rc) {
+        rigid_steps += !isnan(fx_modal_break_time(t[0].panels, 0)) && !isnan(fx_modal_break_time(t[0].panels, 1));
+        for (int k = 0; k < 3; k++) rc |= fx_world_step(t[k].w);
+        same &= same_bodies(t[0].w, t[1].w);
+        if (t[2].w->steps == 30000) { /* 60 s */
+            dBodyID h = t[2].w->bodies[0]->id;
+            for (int i = 0; i < t[2].w->nbodies; i++)
+                if (!strcmp(t[2].w->bodies[i]->name, "debris")) h = t[2].w->bodies[i]->id;
+            const dReal *om = dBodyGetAngularVel(h);
+            dBodySetAngularVel(h, om[0], om[1], nextafter(om[2], INFINITY));
+        }
+    }
+    CHECK(rc == 0, "rigid path: 70 s of case 2 without a numerical error");
+    /* the steps from the second break (the step ending at 57.952 s) to 70 s: 12.048 s / 2 ms */
+    CHECK(rigid_steps == 6024, "rigid path: steps with both panels off (got %d, want 6024)", rigid_steps);
+    CHECK(same, "rigid path: every body bit for bit equal to the general solve's at every step to 70 s");
+    CHECK(!same_bodies(t[0].w, t[2].w), "negative control: one ulp of spin at 60 s shows at 70 s");
+    for (int k = 0; k < 3; k++) fx_tow_free(&t[k]);
+}
+
 int main(void)
 {
     dInitODE2(0);
     constants();
     fixed_base();
     free_host();
+    rigid_path();
     dCloseODE();
     return fx_check_report();
 }
