@@ -9,9 +9,13 @@
  * exactly in 64-bit words. A candidate decimal C (17 digits) parses back to
  * v iff it lies strictly inside that interval, or on its edge when m is even
  * (strtod rounds ties to even). The search needs two candidates at most
- * (see fx_fmt_double), the digits are made 16 at a time (SSE2), and the
- * tests (tests/test_numfmt.c against glibc, tests/test_numfmt_diff.c
- * against the previous formatter) check the bytes. */
+ * (see fmt_normal), the digits are made 16 at a time (SSE2). For
+ * 28 <= s <= 55 (1e-39 <= |v| < 1e-11, where the rule is 17 digits) m 5^s
+ * takes two products (fmt_tiny); subnormals and |v| >= 1e17 go through
+ * glibc (slow). fx_fmt_double itself only sorts the double out: NaN, inf
+ * and 0 there, the rest by a jump. The tests (tests/test_numfmt.c against
+ * glibc, tests/test_numfmt_diff.c against the previous formatter) check
+ * the bytes; docs/performance.md, "The CSV formatter", has the figures. */
 #include "numfmt.h"
 
 #include <math.h>
@@ -91,7 +95,7 @@ static int layout(char *o, const char *d, int n, int X)
     return (int)(p - o);
 }
 
-/* Subnormals and |v| outside [1e-11, 1e17): glibc's correctly rounded 17
+/* Subnormals, |v| < 1e-39 and |v| >= 1e17: glibc's correctly rounded 17
  * digits (%.16e), trailing zeros dropped, no search. v > 0, finite. */
 long fx_numfmt_slow_calls;
 
@@ -396,7 +400,7 @@ static __attribute__((noinline)) int fmt_normal(char *buf, double v)
      * compare (above + below >= 0: C_17 always parses back). */
     uint64_t tw = 2 * rem;
     int64_t above, below;
-    limits(tw, k, g, fr == 0, !(m & 1), &above, &below);
+    limits(tw, k, g, fr == 0, !(m & 1), &above, &below); /* a power of two: fr == 0 (be > 1 here) */
     uint64_t span = (uint64_t)(above + below);
     /* C_17 - f: half-even, up iff twice the fraction plus the parity of f
      * exceeds 1 */
