@@ -365,10 +365,10 @@ static __attribute__((noinline)) int fmt_normal(char *buf, double v)
      * 2.5e-7, exact for |e2| < 1650; the 64 keeps the shifted value
      * positive), then X0 + 1 if |v| >= 10^(X0+1) */
     int X = ((e2 * 78913 + (64 << 18)) >> 18) - 64;
-    X += fabs(v) >= P10UP[X + 40];
+    X += fabs(v) >= P10UP[(unsigned)(X + 40)]; /* (unsigned: no sign extension) */
     int s = 16 - X;
     if ((unsigned)s > 27u) return s >= 28 && s <= 55 ? fmt_tiny(buf, v, X) : slow_signed(buf, v);
-    uint64_t fr = bits & ((1ull << 52) - 1), m = fr | 1ull << 52, g = P5[s];
+    uint64_t fr = bits & ((1ull << 52) - 1), m = fr | 1ull << 52, g = P5[(unsigned)s];
     /* v = m 2^E, E = be - 1075; v 10^s = m 5^s 2^-k = f + rem / 2^k in
      * [1e16, 1e17) (f < 2^57), k = -(E + s): for k > 0, k <= 62
      * (m 5^27 < 2^116) and rem < 2^62; for k <= 0 (v above about 3e15) it is
@@ -404,20 +404,24 @@ static __attribute__((noinline)) int fmt_normal(char *buf, double v)
     uint64_t span = (uint64_t)(above + below);
     /* C_17 - f: half-even, up iff twice the fraction plus the parity of f
      * exceeds 1 */
-    int32_t d0 = tw + (f & 1) > 1ull << k;
+    int64_t d0 = tw + (f & 1) > 1ull << k;
     /* f = 10^8 h9 + l8 (h9 the first nine digits): C_16 and C_15 are f plus
      * an offset (CAND) that changes the last two digits and may carry into
      * the others */
     uint64_t h9 = f / 100000000u;
     uint32_t l8 = (uint32_t)(f - h9 * 100000000u), i = 2 * (l8 % 200) + (rem != 0);
-    int32_t d1 = CAND[i][0], d2 = CAND[i][1];
+    int64_t d1 = CAND[i][0], d2 = CAND[i][1]; /* all offsets 64-bit: one sign extension each */
     int in1 = (uint64_t)(d1 + below) <= span, in2 = (uint64_t)(d2 + below) <= span;
     /* C_17, or C_16 if it parses back, then C_15 if it does too: selects */
     /* (a mask for the second: as a ?: GCC makes it a branch, mispredicted) */
-    uint32_t c = (uint32_t)(in2 ? d2 : d1), m1 = 0 - (uint32_t)in1;
-    uint32_t lo = l8 + ((uint32_t)d0 ^ (((uint32_t)d0 ^ c) & m1)); /* in [0, 10^8]: the offset >= -(f mod 100) */
+    int64_t c = in2 ? d2 : d1, m1 = -(int64_t)in1;
+    uint32_t lo = l8 + (uint32_t)(d0 ^ ((d0 ^ c) & m1)); /* in [0, 10^8]: the offset >= -(f mod 100) */
     uint32_t cy = lo >= 100000000u;
-    int neg = v < 0; /* v is not 0 here; a compare of the vector register keeps a general one free */
+#ifdef FX_NUMFMT_SSE2
+    int neg = _mm_movemask_pd(_mm_set_sd(v)) & 1; /* the sign bit, from the vector register v is in */
+#else
+    int neg = v < 0; /* v is not 0 here */
+#endif
     buf[0] = '-';
     return neg + emit(buf + neg, h9 + cy, lo - cy * 100000000u, X);
 }
