@@ -277,6 +277,8 @@ int fx_scene_out_check(const fx_scene *sc, fx_err *err)
     return FX_OK;
 }
 
+static void make_plan(fx_scene_out *o);
+
 int fx_scene_out_open(fx_scene_out *o, const fx_scene *sc, const fx_built *b, const char *dir, fx_err *err)
 {
     const fx_config *params = o->params;
@@ -291,6 +293,11 @@ int fx_scene_out_open(fx_scene_out *o, const fx_scene *sc, const fx_built *b, co
     o->sc = sc;
     o->b = b;
     o->dir = dir;
+    for (int i = 0; i < sc->ncompliant; i++) { /* each pair's membrane and body, by name */
+        for (int k = 0; k < sc->nmembranes; k++)
+            if (!strcmp(sc->membranes[k].name, sc->compliant[i].a)) o->compliant_mb[i][0] = k;
+        o->compliant_mb[i][1] = fx_scene_body_index(sc, sc->compliant[i].b);
+    }
     char specs[FX_SCENE_MAX_COLS][FX_SCENE_STR], chan[FX_SCENE_STR];
     int n = sc->outputs.ncolumns, rc;
     if (n) memcpy(specs, sc->outputs.columns, sizeof specs);
@@ -315,6 +322,7 @@ int fx_scene_out_open(fx_scene_out *o, const fx_scene *sc, const fx_built *b, co
         if (parse_result(sc, sc->outputs.results[i], alias, &form, refs, &nr, NULL)) o->need_tilt = 1;
         for (int k = 0; k < nr; k++) o->need_tilt |= refs[k].kind == FX_CH_BODY;
     }
+    make_plan(o);
     char path[1200];
     if ((rc = fx_series_open(&o->ts, fx_path(path, sizeof path, dir, "timeseries.csv"), names, n, err))) return rc;
     for (int i = 0; i < n; i++) /* a broken panel's q and tip are nan, by design */
@@ -330,35 +338,13 @@ static double body_tilt(const fx_body *b)
     return acos(c) * 180.0 / M_PI;
 }
 
-/* What one sample reads more than once: each body's position and velocity
- * (x, y, z; vx, vy, vz; a tether's distance), computed on first use. */
-typedef struct sample_cache {
-    unsigned char have_x[FX_SCENE_MAX_BODIES], have_v[FX_SCENE_MAX_BODIES];
-    double x[FX_SCENE_MAX_BODIES][3], v[FX_SCENE_MAX_BODIES][3];
-} sample_cache;
-
-static const double *body_x(const fx_scene_out *o, sample_cache *k, int i)
-{
-    static const double zero[3] = {0, 0, 0};
-    if (!k->have_x[i]) {
-        fx_body_point_w(o->b->bodies[i], zero, k->x[i]);
-        k->have_x[i] = 1;
-    }
-    return k->x[i];
-}
-
 /* Compliant pair i's channel: its membrane's contact force and depth, its body's impulse. */
 static double compliant_value(const fx_scene_out *o, int i, int chan)
 {
-    const fx_scene *sc = o->sc;
-    const fx_scene_compliant *c = &sc->compliant[i];
-    int m = 0;
-    for (int k = 0; k < sc->nmembranes; k++)
-        if (!strcmp(sc->membranes[k].name, c->a)) m = k;
-    const fx_elem *e = o->b->membranes[m];
+    const fx_elem *e = o->b->membranes[o->compliant_mb[i][0]];
     if (chan == 2) {
         double J[3];
-        fx_membrane_contact_impulse(e, o->b->bodies[fx_scene_body_index(sc, c->b)], J);
+        fx_membrane_contact_impulse(e, o->b->bodies[o->compliant_mb[i][1]], J);
         return fx_v3_norm(J);
     }
     fx_membrane_stats st;
@@ -366,51 +352,155 @@ static double compliant_value(const fx_scene_out *o, int i, int chan)
     return chan == 0 ? fx_v3_norm(st.f_contact) : st.depth_max;
 }
 
-static double chan_value(const fx_scene_out *o, const fx_chan *c, const fx_run *r, const double p[3], sample_cache *k)
+/* ---- the sample ----
+ * The plan (make_plan, at open) gives each column a slot of o->val: the
+ * world's, each body's, tether's and panel's channels have a block of slots,
+ * filled once per sample with what the columns of that element need (a body's
+ * position once for x, y, z, a tether's distance and phi); a column of the
+ * other kinds (thrusters, membranes, compliant pairs) has a slot of its own,
+ * filled by chan_value. A row is then a gather. Each value is computed by the
+ * same calls, in the same order of operations, as when every column computed
+ * its own. */
+enum { SLOT_BODY = 6, SLOT_TETHER = SLOT_BODY + 10 * FX_SCENE_MAX_BODIES,
+       SLOT_PANEL = SLOT_TETHER + 7 * FX_SCENE_MAX_TETHERS,
+       SLOT_OTHER = SLOT_PANEL + (FX_MAX_MODES + 1) * FX_SCENE_MAX_PANELS };
+_Static_assert(SLOT_OTHER + FX_SCENE_MAX_COLS == FX_SCENE_OUT_SLOTS, "scene_out.h: FX_SCENE_OUT_SLOTS");
+_Static_assert(PANEL_TIP == 12, "sample_panel: a broken panel's 13 slots");
+_Static_assert(sizeof body_ch / sizeof *body_ch == 10 + 1 && sizeof tether_ch / sizeof *tether_ch == 7 + 1,
+               "a body's and a tether's slots are its channels");
+
+/* body_need bits; tether_need bits (phi's end points at a body's origin are that body's x) */
+enum { NEED_X = 1, NEED_V = 2, NEED_W = 4, NEED_TILT = 8 };
+enum { NEED_PHI = 1, NEED_DIST = 2, PHI_A_AT_X = 4, PHI_B_AT_X = 8 };
+
+static double *body_val(fx_scene_out *o, int i) { return o->val + SLOT_BODY + 10 * i; }
+static double *tether_val(fx_scene_out *o, int i) { return o->val + SLOT_TETHER + 7 * i; }
+static double *panel_val(fx_scene_out *o, int i) { return o->val + SLOT_PANEL + (FX_MAX_MODES + 1) * i; }
+
+static int at_origin(const double p[3])
+{
+    static const double zero[3] = {0, 0, 0};
+    return !memcmp(p, zero, sizeof zero); /* +0.0 only: then the transform is the origin's, bit for bit */
+}
+
+static void make_plan(fx_scene_out *o)
+{
+    const fx_scene *sc = o->sc;
+    for (int i = 0; i < sc->nbodies && o->need_tilt; i++) o->body_need[i] |= NEED_TILT;
+    for (int i = 0; i < o->ncols; i++) {
+        const fx_chan *c = &o->cols[i];
+        int e = c->elem, ch = c->chan;
+        switch (c->kind) {
+        case FX_CH_WORLD:
+            o->slot[i] = (short)ch;
+            if (ch >= 3) o->need_p = 1;
+            break;
+        case FX_CH_BODY:
+            o->slot[i] = (short)(SLOT_BODY + 10 * e + ch);
+            o->body_need[e] |= ch < 3 ? NEED_X : ch < 6 ? NEED_V : ch < 9 ? NEED_W : NEED_TILT;
+            break;
+        case FX_CH_TETHER: {
+            const fx_scene_tether *t = &sc->tethers[e];
+            int a = o->tether_ab[e][0], b = o->tether_ab[e][1];
+            o->slot[i] = (short)(SLOT_TETHER + 7 * e + ch);
+            if (ch == 4) {
+                o->tether_need[e] |= NEED_DIST;
+                o->body_need[a] |= NEED_X;
+                o->body_need[b] |= NEED_X;
+            } else if (ch == 3) {
+                o->tether_need[e] |= NEED_PHI;
+                if (at_origin(t->a_point)) { o->tether_need[e] |= PHI_A_AT_X; o->body_need[a] |= NEED_X; }
+                if (at_origin(t->b_point)) { o->tether_need[e] |= PHI_B_AT_X; o->body_need[b] |= NEED_X; }
+            }
+            break;
+        }
+        case FX_CH_PANEL:
+            o->slot[i] = (short)(SLOT_PANEL + (FX_MAX_MODES + 1) * e + ch);
+            if (ch < PANEL_TIP) o->panel_q[e] |= (unsigned short)(1u << ch);
+            break;
+        default:
+            o->slot[i] = (short)(SLOT_OTHER + o->nother);
+            o->other_col[o->nother++] = (short)i;
+        }
+    }
+}
+
+static void sample_body(fx_scene_out *o, int i, unsigned need)
+{
+    static const double zero[3] = {0, 0, 0};
+    const fx_body *bd = o->b->bodies[i];
+    double *v = body_val(o, i);
+    if (need & NEED_X) fx_body_point_w(bd, zero, v);
+    if (need & NEED_V) fx_body_point_vel_w(bd, zero, v + 3);
+    if (need & NEED_W) {
+        const dReal *w = dBodyGetAngularVel(bd->id);
+        v[6] = w[0]; v[7] = w[1]; v[8] = w[2];
+    }
+    if (need & NEED_TILT) v[9] = body_tilt(bd);
+}
+
+/* The angle between tether i's chord and its body a's x axis, rad, as
+ * fx_built_tether_phi (app/scene_build.c) computes it, with the bodies
+ * resolved at open and an end point at a body's origin read from this
+ * sample's x of that body. */
+static double tether_phi(fx_scene_out *o, int i, unsigned need)
+{
+    const fx_scene_tether *t = &o->sc->tethers[i];
+    int ia = o->tether_ab[i][0], ib = o->tether_ab[i][1];
+    const fx_body *a = o->b->bodies[ia];
+    double A[3], B[3], d[3], R[9], xb[3];
+    if (need & PHI_A_AT_X) fx_v3_copy(A, body_val(o, ia));
+    else fx_body_point_w(a, t->a_point, A);
+    if (need & PHI_B_AT_X) fx_v3_copy(B, body_val(o, ib));
+    else fx_body_point_w(o->b->bodies[ib], t->b_point, B);
+    fx_v3_sub(d, B, A);
+    fx_body_rot(a, R);
+    fx_v3_set(xb, R[0], R[3], R[6]);
+    double c = fx_v3_dot(d, xb) / fx_v3_norm(d);
+    return acos(c > 1 ? 1 : c < -1 ? -1 : c);
+}
+
+/* After the bodies (distance and phi read their x). */
+static void sample_tether(fx_scene_out *o, int i, unsigned need)
+{
+    const fx_tether *t = (const fx_tether *)o->b->tethers[i];
+    double *v = tether_val(o, i);
+    v[0] = t->tension_b;
+    v[1] = t->tension_a;
+    v[2] = t->length;
+    if (need & NEED_PHI) v[3] = tether_phi(o, i, need) * 180.0 / M_PI;
+    if (need & NEED_DIST) {
+        double d[3];
+        fx_v3_sub(d, body_val(o, o->tether_ab[i][1]), body_val(o, o->tether_ab[i][0]));
+        v[4] = fx_v3_norm(d);
+    }
+    v[5] = t->midspan;
+    v[6] = t->slack;
+}
+
+/* Panel i's q and tip (nan after its break), and the largest |tip| while intact. */
+static void sample_panel(fx_scene_out *o, int i)
+{
+    const fx_elem *e = o->b->panel_elem[i];
+    int k = o->b->panel_idx[i];
+    double *v = panel_val(o, i);
+    static const double broken[PANEL_TIP + 1] = {NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
+    if (!isnan(fx_modal_break_time(e, k))) {
+        memcpy(v, broken, sizeof broken);
+        return;
+    }
+    double tip = fx_modal_tip(e, k);
+    v[PANEL_TIP] = tip;
+    for (unsigned q = o->panel_q[i], j = 0; q; q >>= 1, j++)
+        if (q & 1) v[j] = fx_modal_q(e, k, (int)j);
+    if (fabs(tip) > o->max_abs_tip[i]) o->max_abs_tip[i] = fabs(tip);
+}
+
+/* A column of a thruster, membrane or compliant pair. */
+static double chan_value(const fx_scene_out *o, const fx_chan *c)
 {
     const fx_built *b = o->b;
     switch (c->kind) {
-    case FX_CH_WORLD: {
-        const double w[] = {r->w->t, r->energy, r->work, p[0], p[1], p[2]};
-        return w[c->chan];
-    }
-    case FX_CH_BODY: {
-        const fx_body *bd = b->bodies[c->elem];
-        if (c->chan < 3) return body_x(o, k, c->elem)[c->chan];
-        if (c->chan < 6) {
-            if (!k->have_v[c->elem]) {
-                static const double zero[3] = {0, 0, 0};
-                fx_body_point_vel_w(bd, zero, k->v[c->elem]);
-                k->have_v[c->elem] = 1;
-            }
-            return k->v[c->elem][c->chan - 3];
-        }
-        if (c->chan < 9) return dBodyGetAngularVel(bd->id)[c->chan - 6];
-        return body_tilt(bd);
-    }
-    case FX_CH_PANEL: {
-        const fx_elem *e = b->panel_elem[c->elem];
-        int i = b->panel_idx[c->elem];
-        if (!isnan(fx_modal_break_time(e, i))) return NAN;
-        return c->chan == PANEL_TIP ? fx_modal_tip(e, i) : fx_modal_q(e, i, c->chan);
-    }
-    case FX_CH_TETHER: {
-        const fx_tether *t = (const fx_tether *)b->tethers[c->elem];
-        switch (c->chan) {
-        case 0: return t->tension_b;
-        case 1: return t->tension_a;
-        case 2: return t->length;
-        case 3: return fx_built_tether_phi(o->sc, b, c->elem) * 180.0 / M_PI;
-        case 4: {
-            const double *A = body_x(o, k, o->tether_ab[c->elem][0]), *B = body_x(o, k, o->tether_ab[c->elem][1]);
-            double d[3];
-            fx_v3_sub(d, B, A);
-            return fx_v3_norm(d);
-        }
-        case 5: return t->midspan;
-        default: return t->slack;
-        }
-    }
     case FX_CH_MEMBRANE: {
         const fx_elem *e = b->membranes[c->elem];
         if (c->chan == 0) return fx_membrane_max_deflection(e);
@@ -427,15 +517,10 @@ static double chan_value(const fx_scene_out *o, const fx_chan *c, const fx_run *
     }
 }
 
+/* The results tracked over the samples, besides the panels' (sample_panel). */
 static void track(fx_scene_out *o, const fx_run *r)
 {
     const fx_scene *sc = o->sc;
-    for (int i = 0; i < sc->npanels; i++) {
-        const fx_elem *e = o->b->panel_elem[i];
-        int k = o->b->panel_idx[i];
-        double tip = fx_modal_tip(e, k);
-        if (isnan(fx_modal_break_time(e, k)) && fabs(tip) > o->max_abs_tip[i]) o->max_abs_tip[i] = fabs(tip);
-    }
     double t = r->w->t;
     for (int i = 0; i < sc->ntethers; i++) {
         double T = ((const fx_tether *)o->b->tethers[i])->tension_b;
@@ -446,7 +531,7 @@ static void track(fx_scene_out *o, const fx_run *r)
         }
     }
     for (int i = 0; i < sc->nbodies && o->need_tilt; i++) {
-        double a = body_tilt(o->b->bodies[i]);
+        double a = body_val(o, i)[9];
         if (a > o->tilt_max[i]) o->tilt_max[i] = a;
     }
     for (int i = 0; i < sc->nmembranes; i++) {
@@ -462,12 +547,18 @@ static void track(fx_scene_out *o, const fx_run *r)
 
 int fx_scene_out_sample(fx_scene_out *o, fx_run *r)
 {
-    double row[FX_SCENE_MAX_COLS], p[3];
-    fx_world_momentum(r->w, p);
-    sample_cache k;
-    memset(k.have_x, 0, sizeof k.have_x);
-    memset(k.have_v, 0, sizeof k.have_v);
-    for (int i = 0; i < o->ncols; i++) row[i] = chan_value(o, &o->cols[i], r, p, &k);
+    const fx_scene *sc = o->sc;
+    double *v = o->val, row[FX_SCENE_MAX_COLS];
+    v[0] = r->w->t;
+    v[1] = r->energy;
+    v[2] = r->work;
+    if (o->need_p) fx_world_momentum(r->w, v + 3);
+    for (int i = 0; i < sc->nbodies; i++)
+        if (o->body_need[i]) sample_body(o, i, o->body_need[i]);
+    for (int i = 0; i < sc->ntethers; i++) sample_tether(o, i, o->tether_need[i]);
+    for (int i = 0; i < sc->npanels; i++) sample_panel(o, i);
+    for (int j = 0; j < o->nother; j++) v[SLOT_OTHER + j] = chan_value(o, &o->cols[o->other_col[j]]);
+    for (int i = 0; i < o->ncols; i++) row[i] = v[o->slot[i]];
     track(o, r);
     fx_err err;
     int rc = fx_series_add(&o->ts, row, &err);

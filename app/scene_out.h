@@ -35,6 +35,11 @@ typedef struct fx_chan {
 
 enum { FX_CH_WORLD = 0, FX_CH_BODY, FX_CH_PANEL, FX_CH_TETHER, FX_CH_THRUSTER, FX_CH_MEMBRANE, FX_CH_COMPLIANT };
 
+/* A sample's values: a slot per channel of the world (6), of each body (10),
+ * tether (7) and panel (q1 .. q12, tip), and one per column of the other kinds. */
+#define FX_SCENE_OUT_SLOTS (6 + 10 * FX_SCENE_MAX_BODIES + 7 * FX_SCENE_MAX_TETHERS \
+                            + (FX_MAX_MODES + 1) * FX_SCENE_MAX_PANELS + FX_SCENE_MAX_COLS)
+
 typedef struct fx_scene_out fx_scene_out;
 /* A front-end's own plots (the tow's paper figures) instead of the defaults. */
 typedef int (*fx_scene_plots_fn)(const fx_scene_out *o, double e0, void *data, fx_err *err);
@@ -61,6 +66,16 @@ struct fx_scene_out {
     /* resolved at open: each tether's end bodies, whether a result needs the tilt */
     int tether_ab[FX_SCENE_MAX_TETHERS][2];
     int need_tilt;
+    /* the sample plan, made at open (app/scene_out.c "The sample"): what each
+     * element computes per sample, into val; column i is val[slot[i]] */
+    double val[FX_SCENE_OUT_SLOTS];
+    short slot[FX_SCENE_MAX_COLS];
+    unsigned char body_need[FX_SCENE_MAX_BODIES], tether_need[FX_SCENE_MAX_TETHERS];
+    unsigned short panel_q[FX_SCENE_MAX_PANELS]; /* bit j: column q<j+1> */
+    int need_p;
+    int nother;                        /* columns of the other kinds, by chan_value */
+    short other_col[FX_SCENE_MAX_COLS];
+    int compliant_mb[FX_SCENE_MAX_COMPLIANT][2]; /* each pair's membrane and body */
     /* set by the caller before open */
     const fx_config *params;   /* summary "parameters": a front-end's flat keys; NULL: the scene */
     fx_scene_plots_fn plots;   /* NULL: default plots per element kind */
