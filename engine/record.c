@@ -2,41 +2,54 @@
 #include "record.h"
 
 #include <errno.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "numfmt.h"
 
+enum { CSV_BUF = 1 << 18 };
+
 int fx_csv_open(fx_csv *c, const char *path, const char *const *cols, int ncols, fx_err *err)
 {
+    c->buf = NULL;
+    c->len = 0;
     snprintf(c->path, sizeof c->path, "%s", path);
     c->f = fopen(path, "w");
     if (!c->f) return fx_errf(err, FX_EIO, "%s: cannot write (%s)", path, strerror(errno));
-    /* one big buffer, written when full and at the close (fx_csv_close: the
-     * callers close on every path, failed and interrupted runs included) */
-    setvbuf(c->f, NULL, _IOFBF, 1 << 18);
     c->ncols = ncols;
+    c->row_max = (size_t)(ncols > 0 ? ncols : 1) * (FX_NUMFMT_MAX + 1) + 1; /* values, commas, newline */
+    c->cap = c->row_max > CSV_BUF ? c->row_max : CSV_BUF;
+    if (!(c->buf = malloc(c->cap))) return fx_errf(err, FX_ENOMEM, "%s: out of memory for its buffer", path);
     for (int i = 0; i < ncols; i++) fprintf(c->f, "%s%s", i ? "," : "", cols[i]);
     fputc('\n', c->f);
     if (ferror(c->f)) return fx_errf(err, FX_EIO, "%s: write failed (%s)", path, strerror(errno));
     return FX_OK;
 }
 
+/* The buffered rows into the stream; nonzero (errno set) when that failed. */
+static int csv_drain(fx_csv *c)
+{
+    size_t n = c->len;
+    c->len = 0;
+    return (n && fwrite(c->buf, 1, n, c->f) != n) || ferror(c->f);
+}
+
 /* The one write path of a row: the shortest round-trip text of each value
- * (engine/numfmt.h) into a line, one fwrite into the stream's buffer. */
+ * (engine/numfmt.h), straight into the buffer. */
 int fx_csv_row(fx_csv *c, const double *v)
 {
-    char line[4096], *p = line, *end = line + sizeof line - FX_NUMFMT_MAX - 2;
-    for (int i = 0; i < c->ncols; i++) {
-        if (p > end) { /* a very wide table: hand over what is there */
-            fwrite(line, 1, (size_t)(p - line), c->f);
-            p = line;
+    if (c->cap - c->len < c->row_max && csv_drain(c)) return FX_EIO;
+    char *p = c->buf + c->len;
+    if (c->ncols > 0) {
+        p += fx_fmt_double(p, v[0]);
+        for (int i = 1; i < c->ncols; i++) {
+            *p++ = ',';
+            p += fx_fmt_double(p, v[i]);
         }
-        if (i) *p++ = ',';
-        p += fx_fmt_double(p, v[i]);
     }
     *p++ = '\n';
-    fwrite(line, 1, (size_t)(p - line), c->f);
-    return ferror(c->f) ? FX_EIO : FX_OK;
+    c->len = (size_t)(p - c->buf);
+    return FX_OK;
 }
 
 /* fclose's result, and ferror's before it: errno from whichever failed. */
@@ -52,7 +65,17 @@ static int close_checked(FILE *f, const char *path, fx_err *err)
 
 int fx_csv_close(fx_csv *c, fx_err *err)
 {
-    int rc = c->f ? close_checked(c->f, c->path, err) : FX_OK;
+    int rc = FX_OK;
+    if (c->f) {
+        errno = 0;
+        int bad = csv_drain(c), e = errno;
+        if (bad && e) { /* the last rows' write failed: its reason (the close would not know it) */
+            close_checked(c->f, c->path, NULL);
+            rc = fx_errf(err, FX_EIO, "%s: write failed (%s)", c->path, strerror(e));
+        } else rc = close_checked(c->f, c->path, err);
+    }
+    free(c->buf);
+    c->buf = NULL;
     c->f = NULL;
     return rc;
 }

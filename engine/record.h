@@ -1,8 +1,9 @@
 /* engine/record.h — recorders: timeseries.csv, events.csv, summary.json.
- * CSV rows go through one large stdio buffer, written when it fills and at
- * fx_csv_close, which every caller reaches on every path (a failed run, and
- * one stopped by a signal, close their files too), so a run that stops early
- * keeps every row it recorded. Numbers are the shortest decimals that parse
+ * CSV rows are formatted straight into one large buffer of the fx_csv,
+ * written (one fwrite) when the next row might not fit and at fx_csv_close,
+ * which every caller reaches on every path (a failed run, and one stopped by
+ * a signal, close their files too), so a run that stops early keeps every
+ * row it recorded. Numbers are the shortest decimals that parse
  * back to the doubles computed (engine/numfmt.h): the same run gives the
  * same bytes. */
 #ifndef FX_RECORD_H
@@ -18,11 +19,15 @@
 typedef struct fx_csv {
     FILE *f;
     int ncols;
+    char *buf;            /* rows not yet handed to f: len bytes of cap */
+    size_t len, cap, row_max;
     char path[1100]; /* for messages */
 } fx_csv;
 
 int fx_csv_open(fx_csv *c, const char *path, const char *const *cols, int ncols, fx_err *err);
-/* FX_EIO when the row could not be written (errno says why; c->path names the file). */
+/* FX_EIO when the rows could not be written (errno says why; c->path names
+ * the file): rows are written a buffer at a time, so the error shows at the
+ * row that fills it or at fx_csv_close. */
 int fx_csv_row(fx_csv *c, const double *vals);
 /* Closes; FX_EIO naming the file and the system's reason when anything written
  * since the open was lost (a full disk shows at the flush or the close). */
