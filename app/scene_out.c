@@ -558,6 +558,7 @@ int fx_scene_out_sample(fx_scene_out *o, fx_run *r)
     for (int i = 0; i < sc->ntethers; i++) sample_tether(o, i, o->tether_need[i]);
     for (int i = 0; i < sc->npanels; i++) sample_panel(o, i);
     for (int j = 0; j < o->nother; j++) v[SLOT_OTHER + j] = chan_value(o, &o->cols[o->other_col[j]]);
+#pragma GCC unroll 4
     for (int i = 0; i < o->ncols; i++) row[i] = v[o->slot[i]];
     track(o, r);
     fx_err err;
