@@ -343,17 +343,3 @@ void fx_built_free(fx_built *b)
     if (b->w) fx_world_destroy(b->w);
     b->w = NULL;
 }
-
-double fx_built_tether_phi(const fx_scene *sc, const fx_built *b, int i)
-{
-    const fx_scene_tether *t = &sc->tethers[i];
-    const fx_body *a = b->bodies[fx_scene_body_index(sc, t->a)], *bb = b->bodies[fx_scene_body_index(sc, t->b)];
-    double A[3], B[3], d[3], R[9], xb[3];
-    fx_body_point_w(a, t->a_point, A);
-    fx_body_point_w(bb, t->b_point, B);
-    fx_v3_sub(d, B, A);
-    fx_body_rot(a, R);
-    fx_v3_set(xb, R[0], R[3], R[6]);
-    double c = fx_v3_dot(d, xb) / fx_v3_norm(d);
-    return acos(c > 1 ? 1 : c < -1 ? -1 : c);
-}

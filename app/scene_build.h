@@ -42,7 +42,5 @@ void fx_built_free(fx_built *b);
 void fx_scene_solid_inertia(const char *shape, double m, const double d[3], double J[3]);
 /* Index of a body by name, -1 if none. */
 int fx_scene_body_index(const fx_scene *sc, const char *name);
-/* Angle between tether i's chord (a point -> b point) and body a's x axis, rad. */
-double fx_built_tether_phi(const fx_scene *sc, const fx_built *b, int i);
 
 #endif

@@ -439,10 +439,9 @@ static void sample_body(fx_scene_out *o, int i, unsigned need)
     if (need & NEED_TILT) v[9] = body_tilt(bd);
 }
 
-/* The angle between tether i's chord and its body a's x axis, rad, as
- * fx_built_tether_phi (app/scene_build.c) computes it, with the bodies
- * resolved at open and an end point at a body's origin read from this
- * sample's x of that body. */
+/* The angle between tether i's chord (a point -> b point) and its body a's
+ * x axis, rad, with the bodies resolved at open and an end point at a body's
+ * origin read from this sample's x of that body. */
 static double tether_phi(fx_scene_out *o, int i, unsigned need)
 {
     const fx_scene_tether *t = &o->sc->tethers[i];
