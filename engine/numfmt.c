@@ -210,10 +210,10 @@ static inline __m128i digits16(uint32_t H, uint32_t L)
     return _mm_add_epi8(t, _mm_set1_epi8('0'));
 }
 
-/* layout16's byte masks, read at MASK + 16 - X: the first 16 bytes give
- * 0xff in the bytes i < X; the next 32 (at + 32) '.' in byte X and 0xff
- * elsewhere (a byte minimum with it puts the point in: every digit is
- * above '.') */
+/* layout16's byte masks for 0 <= X <= 16, 16 bytes read at MASK + 16 - X:
+ * 0xff in the bytes i < X, 0 in the rest; 32 bytes further on, '.' in byte
+ * X and 0xff elsewhere (a byte minimum with it puts the point in: every
+ * digit is above '.') */
 static const signed char MASK[64] = {
     -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
     -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, '.', -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
