@@ -37,7 +37,7 @@ if command -v valgrind > /dev/null; then
     rm -f "$out"
   done
 fi
-echo "== numfmt: the CSV formatter, old (tests/numfmt_ref.h) vs new vs %.17g (CPU ns per value, interleaved)"
+echo "== numfmt: the CSV formatter, old (tests/numfmt_ref.h), prev (bench/numfmt/numfmt_prev.h) and new vs %.17g (CPU ns per value, interleaved)"
 "$B/bin/bench-numfmt"
 echo "== tether: the lumped chain vs the plain-C floor and the ODE-body chain (CPU, one run)"
 "$B/bin/bench-tether" 50 200

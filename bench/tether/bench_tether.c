@@ -370,7 +370,7 @@ static void auto_table(int argc, char **argv)
 }
 
 #define TOW_DUR 20.0 /* s simulated per tow run */
-#define TOW_ROUNDS 3
+#define TOW_ROUNDS 11 /* the added cost is a difference of two times: its noise is the sum of theirs */
 
 /* The tow with the lumped chain minus the tow with the spring, per simulated
  * second, best of TOW_ROUNDS interleaved rounds. */
@@ -416,6 +416,11 @@ static double ode_ladder(int N, const result *ref, result *best)
         if (isfinite(best->err)) break;
         free(best->T);
         best->T = NULL;
+    }
+    for (int r = 0; r < 2 && best->T; r++) { /* the CPU time: best of three runs at the step found */
+        result again = run_ode(N, best->h, dur, 10 * tmax);
+        if (again.cpu < best->cpu) { best->cpu = again.cpu; best->wall = again.wall; }
+        free(again.T);
     }
     int n = (int)(dur / DT_S + 0.5) - 1;
     best->err = n > 100 ? ma_err(best->T, ref->T, n) : NAN; /* over its own (short) run */
