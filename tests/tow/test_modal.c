@@ -152,6 +152,7 @@ static void rigid_path(void)
     CHECK(same, "rigid path: every body bit for bit equal to the general solve's at every step to 70 s");
     CHECK(!same_bodies(t[0].w, t[2].w), "negative control: one ulp of spin at 60 s shows at 70 s");
     for (int k = 0; k < 3; k++) fx_tow_free(&t[k]);
+    fx_config_free(&cfg);
 }
 
 int main(void)
