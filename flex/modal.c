@@ -303,6 +303,17 @@ static void mode_rhs(const panel *p, const double w[3], double *r)
     }
 }
 
+/* x = (A, alpha) = Kinv rhs, kept as the next step's x_prev. */
+static void host_solve(fx_modal *md, const double rhs[6], double x[6])
+{
+    for (int a = 0; a < 6; a++) {
+        double s = 0;
+        for (int c = 0; c < 6; c++) s += md->Kinv[6 * a + c] * rhs[c];
+        x[a] = s;
+    }
+    memcpy(md->x_prev, x, sizeof md->x_prev);
+}
+
 /* Solves for (A, alpha) and every q'' (Schur complement on the diagonal mode block). */
 static void solve_coupled(fx_modal *md, const host_state *hs, const sums *sm, const double F_b[3],
                           const double T_b[3], double x[6])
@@ -318,11 +329,7 @@ static void solve_coupled(fx_modal *md, const host_state *hs, const sums *sm, co
             for (int a = 0; a < 6; a++) rhs[a] -= p->B[j][a] * f;
         }
     }
-    for (int a = 0; a < 6; a++) {
-        double s = 0;
-        for (int c = 0; c < 6; c++) s += md->Kinv[6 * a + c] * rhs[c];
-        x[a] = s;
-    }
+    host_solve(md, rhs, x);
     for (int i = 0; i < md->np; i++) {
         panel *p = &md->pn[i];
         if (!p->attached) continue;
@@ -332,7 +339,6 @@ static void solve_coupled(fx_modal *md, const host_state *hs, const sums *sm, co
             p->qdd[j] = (r[i][j] - s) * p->invM[j];
         }
     }
-    memcpy(md->x_prev, x, sizeof md->x_prev);
 }
 
 /* solve_coupled with every panel broken off: the host is rigid. host_rhs's
@@ -350,12 +356,7 @@ static void solve_rigid(fx_modal *md, const host_state *hs, const double F_b[3],
         rhs[k] = F_b[k];
         rhs[3 + k] = T_b[k] - g[k];
     }
-    for (int a = 0; a < 6; a++) {
-        double s = 0;
-        for (int c = 0; c < 6; c++) s += md->Kinv[6 * a + c] * rhs[c];
-        x[a] = s;
-    }
-    memcpy(md->x_prev, x, sizeof md->x_prev);
+    host_solve(md, rhs, x);
 }
 
 /* out = q v q* for a unit quaternion (w, x, y, z). */
@@ -697,6 +698,5 @@ double fx_modal_tip(const fx_elem *e, int i)
 }
 
 double fx_modal_break_time(const fx_elem *e, int i) { return ((const fx_modal *)e)->pn[i].t_break; }
-
 
 void fx_modal_set_rigid_path(fx_elem *e, int on) { ((fx_modal *)e)->general_only = !on; }
