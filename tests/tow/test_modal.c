@@ -1,6 +1,7 @@
 /* tests/tow/test_modal.c — the modal appendage against docs/model.md §2:
  * constants, fixed-base vibration, the coupled frequency on a free host, and
  * the rigid path (every panel off) against the general solve, bit for bit. */
+#include "same_state.h"
 #include "util.h"
 
 /* docs/model.md §2 tables; the oracle asks 1e-5 relative */
@@ -103,18 +104,12 @@ static void free_host(void)
     }
 }
 
-/* Bodies' states equal to the bit (position, quaternion, both velocities). */
+/* Every body of two worlds in the same state to the bit (tests/same_state.h). */
 static int same_bodies(const fx_world *a, const fx_world *b)
 {
     if (a->nbodies != b->nbodies) return 0;
-    for (int i = 0; i < a->nbodies; i++) {
-        dBodyID x = a->bodies[i]->id, y = b->bodies[i]->id;
-        if (memcmp(dBodyGetPosition(x), dBodyGetPosition(y), 3 * sizeof(dReal)) ||
-            memcmp(dBodyGetQuaternion(x), dBodyGetQuaternion(y), 4 * sizeof(dReal)) ||
-            memcmp(dBodyGetLinearVel(x), dBodyGetLinearVel(y), 3 * sizeof(dReal)) ||
-            memcmp(dBodyGetAngularVel(x), dBodyGetAngularVel(y), 3 * sizeof(dReal)))
-            return 0;
-    }
+    for (int i = 0; i < a->nbodies; i++)
+        if (!fx_test_same_body(a->bodies[i]->id, b->bodies[i]->id)) return 0;
     return 1;
 }
 

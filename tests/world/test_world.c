@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "same_state.h"
 #include "world.h"
 
 static fx_body *body(fx_world *w, double m, double J, const double pos[3])
@@ -133,11 +134,7 @@ int main(void)
         }
         CHECK(rc == FX_OK, "500 steps");
         for (int i = 0; i < 3; i++) {
-            CHECK(!memcmp(dBodyGetPosition(bs[i]->id), dBodyGetPosition(alone[i]), 3 * sizeof(dReal)) &&
-                      !memcmp(dBodyGetQuaternion(bs[i]->id), dBodyGetQuaternion(alone[i]), 4 * sizeof(dReal)) &&
-                      !memcmp(dBodyGetLinearVel(bs[i]->id), dBodyGetLinearVel(alone[i]), 3 * sizeof(dReal)) &&
-                      !memcmp(dBodyGetAngularVel(bs[i]->id), dBodyGetAngularVel(alone[i]), 3 * sizeof(dReal)),
-                  "body %d in the linked world is bit for bit the body stepped alone", i);
+            CHECK(fx_test_same_body(bs[i]->id, alone[i]), "body %d in the linked world is bit for bit the body stepped alone", i);
             dWorldDestroy(bare[i]);
         }
         CHECK(fabs(dBodyGetAngularVel(bs[1]->id)[1] - dBodyGetAngularVel(bs[0]->id)[1]) > 1e-3,
