@@ -361,21 +361,26 @@ static double compliant_value(const fx_scene_out *o, int i, int chan)
  * filled by chan_value. A row is then a gather. Each value is computed by the
  * same calls, in the same order of operations, as when every column computed
  * its own. */
-enum { SLOT_BODY = 6, SLOT_TETHER = SLOT_BODY + 10 * FX_SCENE_MAX_BODIES,
-       SLOT_PANEL = SLOT_TETHER + 7 * FX_SCENE_MAX_TETHERS,
-       SLOT_OTHER = SLOT_PANEL + (FX_MAX_MODES + 1) * FX_SCENE_MAX_PANELS };
+enum { BODY_SLOTS = 10, TETHER_SLOTS = 7, PANEL_SLOTS = FX_MAX_MODES + 1 }; /* an element's channels */
+enum { SLOT_BODY = 6, SLOT_TETHER = SLOT_BODY + BODY_SLOTS * FX_SCENE_MAX_BODIES,
+       SLOT_PANEL = SLOT_TETHER + TETHER_SLOTS * FX_SCENE_MAX_TETHERS,
+       SLOT_OTHER = SLOT_PANEL + PANEL_SLOTS * FX_SCENE_MAX_PANELS };
 _Static_assert(SLOT_OTHER + FX_SCENE_MAX_COLS == FX_SCENE_OUT_SLOTS, "scene_out.h: FX_SCENE_OUT_SLOTS");
 _Static_assert(PANEL_TIP == 12, "sample_panel: a broken panel's 13 slots");
-_Static_assert(sizeof body_ch / sizeof *body_ch == 10 + 1 && sizeof tether_ch / sizeof *tether_ch == 7 + 1,
+_Static_assert(sizeof body_ch / sizeof *body_ch == BODY_SLOTS + 1 && sizeof tether_ch / sizeof *tether_ch == TETHER_SLOTS + 1,
                "a body's and a tether's slots are its channels");
 
 /* body_need bits; tether_need bits (phi's end points at a body's origin are that body's x) */
 enum { NEED_X = 1, NEED_V = 2, NEED_W = 4, NEED_TILT = 8 };
 enum { NEED_PHI = 1, NEED_DIST = 2, PHI_A_AT_X = 4, PHI_B_AT_X = 8 };
 
-static double *body_val(fx_scene_out *o, int i) { return o->val + SLOT_BODY + 10 * i; }
-static double *tether_val(fx_scene_out *o, int i) { return o->val + SLOT_TETHER + 7 * i; }
-static double *panel_val(fx_scene_out *o, int i) { return o->val + SLOT_PANEL + (FX_MAX_MODES + 1) * i; }
+/* where body, tether or panel i's block of slots starts */
+static int body_slot(int i) { return SLOT_BODY + BODY_SLOTS * i; }
+static int tether_slot(int i) { return SLOT_TETHER + TETHER_SLOTS * i; }
+static int panel_slot(int i) { return SLOT_PANEL + PANEL_SLOTS * i; }
+static double *body_val(fx_scene_out *o, int i) { return o->val + body_slot(i); }
+static double *tether_val(fx_scene_out *o, int i) { return o->val + tether_slot(i); }
+static double *panel_val(fx_scene_out *o, int i) { return o->val + panel_slot(i); }
 
 static int at_origin(const double p[3])
 {
@@ -396,13 +401,13 @@ static void make_plan(fx_scene_out *o)
             if (ch >= 3) o->need_p = 1;
             break;
         case FX_CH_BODY:
-            o->slot[i] = (short)(SLOT_BODY + 10 * e + ch);
+            o->slot[i] = (short)(body_slot(e) + ch);
             o->body_need[e] |= ch < 3 ? NEED_X : ch < 6 ? NEED_V : ch < 9 ? NEED_W : NEED_TILT;
             break;
         case FX_CH_TETHER: {
             const fx_scene_tether *t = &sc->tethers[e];
             int a = o->tether_ab[e][0], b = o->tether_ab[e][1];
-            o->slot[i] = (short)(SLOT_TETHER + 7 * e + ch);
+            o->slot[i] = (short)(tether_slot(e) + ch);
             if (ch == 4) {
                 o->tether_need[e] |= NEED_DIST;
                 o->body_need[a] |= NEED_X;
@@ -415,7 +420,7 @@ static void make_plan(fx_scene_out *o)
             break;
         }
         case FX_CH_PANEL:
-            o->slot[i] = (short)(SLOT_PANEL + (FX_MAX_MODES + 1) * e + ch);
+            o->slot[i] = (short)(panel_slot(e) + ch);
             if (ch < PANEL_TIP) o->panel_q[e] |= (unsigned short)(1u << ch);
             break;
         default:
