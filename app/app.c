@@ -187,6 +187,7 @@ int fx_app_main(const fx_app_def *def, fx_app *a, int argc, char **argv)
         .frame_dt = a->frames ? 1.0 / a->cli.fps : 0,
         .quiet = a->cli.quiet,
         .blowup = a->sc.run.blowup,
+        .want_p = !a->ctl && a->out.need_p, /* the momentum columns from the audit's pass */
         .sample = sample_cb,
         .frame = a->frames ? frame_cb : NULL,
         .stop = a->ctl ? stop_cb : NULL,

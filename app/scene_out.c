@@ -556,7 +556,8 @@ int fx_scene_out_sample(fx_scene_out *o, fx_run *r)
     v[0] = r->w->t;
     v[1] = r->energy;
     v[2] = r->work;
-    if (o->need_p) fx_world_momentum(r->w, v + 3);
+    if (o->need_p && r->want_p) fx_v3_copy(v + 3, r->p); /* the audit's (fx_run.want_p) */
+    else if (o->need_p) fx_world_momentum(r->w, v + 3);
     for (int i = 0; i < sc->nbodies; i++)
         if (o->body_need[i]) sample_body(o, i, o->body_need[i]);
     for (int i = 0; i < sc->ntethers; i++) sample_tether(o, i, o->tether_need[i]);

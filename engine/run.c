@@ -78,7 +78,7 @@ int fx_run_check_finite(const fx_world *w, fx_err *err)
  * recorder writes it. */
 static int audit(fx_run *r)
 {
-    r->energy = fx_world_energy(r->w);
+    r->energy = r->want_p ? fx_world_energy_momentum(r->w, r->p) : fx_world_energy(r->w);
     r->work = fx_run_thrust_work(r->w);
     double E = r->energy, W = r->work;
     if (!isfinite(E) || !isfinite(W)) {

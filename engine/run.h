@@ -21,10 +21,15 @@ typedef struct fx_run {
     int (*frame)(struct fx_run *r, void *data);   /* called at t = 0 and every frame_dt */
     int (*stop)(struct fx_run *r, void *data);    /* optional: nonzero ends the run early (ok) */
     void *data;
+    /* 1: the audit at a sample also sums the world's momentum into p, in the
+     * same pass as the energy (fx_world_energy_momentum: the values of
+     * fx_world_momentum); for a sample callback that records it */
+    int want_p;
     const char *vtk_dir; /* --vtk: ParaView files in vtk_dir/vtk/ at every sample (engine/vtk.h); NULL: none */
     /* outputs */
     double e0;          /* J, energy at t = 0 */
     double energy, work;/* J, fx_world_energy and thrust work at the current sample (set before sample()) */
+    double p[3];        /* kg m/s, with want_p: fx_world_momentum at the current sample (set before sample()) */
     double wall_s;      /* s, wall time of the loop */
     fx_err err;
 } fx_run;

@@ -250,7 +250,9 @@ void fx_body_set_mass(fx_body *b, double mass, const double I[9], const double c
     if (b->geom) dGeomSetOffsetPosition(b->geom, -com_g[0], -com_g[1], -com_g[2]);
 }
 
-double fx_body_energy(const fx_body *b)
+/* The body's kinetic energy and, when p is not NULL, its linear momentum:
+ * the mass and velocity read once (fx_world_energy_momentum). */
+static double body_audit(const fx_body *b, double p[3])
 {
     dMass m;
     dBodyGetMass(b->id, &m);
@@ -263,8 +265,11 @@ double fx_body_energy(const fx_body *b)
         m.I[4] * ob[0] + m.I[5] * ob[1] + m.I[6] * ob[2],
         m.I[8] * ob[0] + m.I[9] * ob[1] + m.I[10] * ob[2],
     };
+    if (p) fx_v3_set(p, m.mass * v[0], m.mass * v[1], m.mass * v[2]);
     return 0.5 * m.mass * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) + 0.5 * fx_v3_dot(ob, Iw);
 }
+
+double fx_body_energy(const fx_body *b) { return body_audit(b, NULL); }
 
 void fx_body_momentum(const fx_body *b, double p[3])
 {
@@ -428,6 +433,29 @@ double fx_world_energy(const fx_world *w)
     double e = 0;
     for (int i = 0; i < w->nbodies; i++) e += fx_body_energy(w->bodies[i]);
     for (int i = 0; i < w->nelems; i++) e += w->elems[i]->ops->energy(w->elems[i]);
+    return e;
+}
+
+double fx_world_energy_momentum(const fx_world *w, double p[3])
+{
+    double e = 0;
+    fx_v3_set(p, 0, 0, 0);
+    for (int i = 0; i < w->nbodies; i++) {
+        double pb[3];
+        e += body_audit(w->bodies[i], pb);
+        fx_v3_add(p, p, pb);
+    }
+    for (int i = 0; i < w->nelems; i++) {
+        const fx_elem *el = w->elems[i];
+        double pe[3];
+        if (el->ops->energy_momentum) e += el->ops->energy_momentum(el, pe);
+        else {
+            e += el->ops->energy(el);
+            if (!el->ops->momentum) continue;
+            el->ops->momentum(el, pe);
+        }
+        fx_v3_add(p, p, pe);
+    }
     return e;
 }
 

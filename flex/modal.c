@@ -539,9 +539,13 @@ static int modal_advance(fx_elem *e, fx_world *w, double h)
     return FX_OK;
 }
 
-static double modal_energy(const fx_elem *e)
+/* The energy beyond the host's rigid kinetic energy and, when p_w is not
+ * NULL, the elastic momentum (world axes): the momentum's w x c + sum n W'
+ * (elastic_momentum_b) is a term of the energy, so the audit at a sample
+ * (fx_world_energy_momentum) gets both from one pass, the same values as
+ * modal_energy and modal_momentum. */
+static double modal_audit(const fx_modal *md, double p_w[3])
 {
-    const fx_modal *md = (const fx_modal *)e;
     host_state hs;
     read_host(md->host, &hs);
     double Vb[3], c[3] = {0, 0, 0}, pw[3] = {0, 0, 0}, dI[9] = {0}, Iw[3], t[3];
@@ -558,17 +562,22 @@ static double modal_energy(const fx_elem *e)
         fx_v3_axpy(c, s.W, p->p.bend_b);
         fx_v3_axpy(pw, s.Wd, p->p.bend_b);
         fx_v3_cross(t, rho, p->p.bend_b); E += s.Wd * fx_v3_dot(w, t);
-        fx_v3_cross(t, p->p.span_b, p->p.bend_b); E += s.Xd * fx_v3_dot(w, t);
+        E += s.Xd * fx_v3_dot(w, p->wdir); /* wdir = span x bend (init_panel) */
         for (int j = 0; j < p->p.modes; j++)
             E += 0.5 * p->M[j] * p->qd[j] * p->qd[j] + 0.5 * p->K[j] * p->q[j] * p->q[j];
     }
     fx_v3_cross(t, w, c);
-    fx_v3_add(t, t, pw);
+    fx_v3_add(t, t, pw); /* the elastic momentum, host axes */
     E += fx_v3_dot(Vb, t);
     fx_m3_mul(Iw, dI, w);
     E += 0.5 * fx_v3_dot(w, Iw);
+    if (p_w) fx_m3_mul(p_w, hs.R, t);
     return E;
 }
+
+static double modal_energy(const fx_elem *e) { return modal_audit((const fx_modal *)e, NULL); }
+
+static double modal_energy_momentum(const fx_elem *e, double p_w[3]) { return modal_audit((const fx_modal *)e, p_w); }
 
 static void modal_momentum(const fx_elem *e, double p_w[3])
 {
@@ -614,6 +623,7 @@ static const fx_elem_ops modal_ops = {
     .advance = modal_advance,
     .energy = modal_energy,
     .momentum = modal_momentum,
+    .energy_momentum = modal_energy_momentum,
     .draw = modal_draw,
 };
 

@@ -118,7 +118,8 @@ __attribute__((noinline)) static double flexode_run(double h, double T, int all_
     if (all_in && fx_scene_out_open(&out, &sc, &b, dir, &err)) { fprintf(stderr, "%s\n", err.msg); exit(1); }
     fx_run run = {.w = tow.w, .label = "bench", .duration = T, .quiet = 1,
                   .sample_dt = all_in ? fx_cfg_d(&cfg, "run.sample_dt") : 0,
-                  .blowup = all_in ? 10 : 0, .sample = all_in ? out_sample : NULL, .data = &out};
+                  .blowup = all_in ? 10 : 0, .sample = all_in ? out_sample : NULL, .data = &out,
+                  .want_p = all_in && out.need_p}; /* as flexode-tow (app/app.c) */
     double t0 = cpu_now();
     if (fx_run_loop(&run)) { fprintf(stderr, "%s\n", run.err.msg); exit(1); }
     if (all_in) {

@@ -121,6 +121,10 @@ typedef struct fx_elem_ops {
     double (*energy)(const fx_elem *e);
     /* (optional) linear momentum the element holds beyond its bodies', world. */
     void (*momentum)(const fx_elem *e, double p_w[3]);
+    /* (optional, with momentum) both at once: returns energy()'s value and
+     * sets p_w to momentum()'s, bit for bit, sharing what the two compute
+     * alike (fx_world_energy_momentum, the audit at a sample). */
+    double (*energy_momentum)(const fx_elem *e, double p_w[3]);
     /* (optional) geometry for the renderer; see fx_draw. */
     void (*draw)(const fx_elem *e, fx_draw *out);
     /* (optional) frees the element's own memory (the world frees e itself). */
@@ -229,6 +233,11 @@ int fx_world_step(fx_world *w);
 /* Energy of everything (rigid kinetic + elements), J, and total linear momentum. */
 double fx_world_energy(const fx_world *w);
 void fx_world_momentum(const fx_world *w, double p_w[3]);
+/* Both in one pass: returns fx_world_energy's value and sets p_w to
+ * fx_world_momentum's, bit for bit (the same operations in the same order;
+ * a body's mass and velocity read once, an element's energy_momentum when it
+ * has one). */
+double fx_world_energy_momentum(const fx_world *w, double p_w[3]);
 
 /* Lets a renderer walk the elements' geometry. */
 void fx_world_draw(const fx_world *w, fx_draw *out);

@@ -114,12 +114,56 @@ static void energy(void)
     printf("info: oscillation RMS / E0: %.3g (2 ms), %.3g (1 ms)\n", o1, o2);
 }
 
+/* fx_world_energy_momentum (the audit's one pass at a sample) against
+ * fx_world_energy and fx_world_momentum called apart: the same bits
+ * (world.h) at every step of the tow of case 2 with each tether model, the
+ * spring's through both panel breaks (the modal element's pass with one and
+ * with no panel attached). Controls: the momentum is not zero, and both
+ * panels did break. */
+static void audit_pass(const char *model, double T)
+{
+    char m[40];
+    snprintf(m, sizeof m, "tether.model=%s", model);
+    const char *const sets[] = {m, NULL};
+    fx_config cfg;
+    fx_tow tow;
+    fx_err err;
+    test_tow_config(&cfg, 2, sets);
+    CHECK(fx_tow_build(&tow, &cfg, &err) == FX_OK, "%s", err.msg);
+    long steps = 0, differ = 0;
+    double pmax = 0;
+    int rc = 0;
+    while (tow.w->t < T - 1e-9 && !rc) {
+        rc = fx_world_step(tow.w);
+        double E1 = fx_world_energy(tow.w), P1[3], P2[3];
+        fx_world_momentum(tow.w, P1);
+        double E2 = fx_world_energy_momentum(tow.w, P2);
+        differ += memcmp(&E1, &E2, sizeof E1) != 0 || memcmp(P1, P2, sizeof P1) != 0;
+        if (fx_v3_norm(P1) > pmax) pmax = fx_v3_norm(P1);
+        steps++;
+    }
+    int breaks = 0;
+    for (int i = 0; i < tow.npanels; i++) breaks += !isnan(fx_modal_break_time(tow.panels, i));
+    printf("info: audit pass, %s: %ld steps, %ld differ, |P| up to %.6g kg m/s, %d panels broke\n", model, steps, differ,
+           pmax, breaks);
+    CHECK(rc == 0, "%s: %g s without a numerical error (%s)", model, T, rc ? tow.w->err.msg : "");
+    CHECK(differ == 0, "%s: energy or momentum of the one pass differ from apart at %ld of %ld steps", model, differ,
+          steps);
+    CHECK(pmax > 1, "%s: the momentum reached %g kg m/s (not zero: the comparison saw values)", model, pmax);
+    if (T > 58) CHECK(breaks == 2, "%s: both panels broke within %g s (got %d)", model, T, breaks);
+    fx_tow_free(&tow);
+    fx_config_free(&cfg);
+}
+
 int main(void)
 {
     dInitODE2(0);
     momentum_free();
     momentum_thrust();
     energy();
+    audit_pass("spring", 60); /* the breaks: 48.3 s and 58.0 s (case 2) */
+    audit_pass("lumped", 4);
+    audit_pass("modal", 4);
     dCloseODE();
     return fx_check_report();
 }
