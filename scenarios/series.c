@@ -3,6 +3,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,12 +22,38 @@ void fx_series_allow_nan(fx_series *s, int col)
     if (col >= 0 && col < s->ncols) s->nan_ok[col] = 1;
 }
 
+/* 1 when no value of row[0..n) is NaN or infinite, read as bits: their
+ * exponent field is all ones, and adding one to it carries into the sign
+ * bit, which no finite value's does. Two values a vector (GCC's vector
+ * extension: SSE2 on x86-64), for the row of every sample. */
+typedef uint64_t u64x2 __attribute__((vector_size(16)));
+static int all_finite(const double *row, int n)
+{
+    const uint64_t EXP = 0x7ffull << 52, ONE = 1ull << 52;
+    const u64x2 ev = {EXP, EXP}, ov = {ONE, ONE};
+    u64x2 acc = {0, 0};
+    int c = 0;
+    for (; c + 2 <= n; c += 2) {
+        u64x2 b;
+        memcpy(&b, row + c, sizeof b);
+        acc |= (b & ev) + ov;
+    }
+    uint64_t a = acc[0] | acc[1];
+    for (; c < n; c++) {
+        uint64_t b;
+        memcpy(&b, row + c, sizeof b);
+        a |= (b & EXP) + ONE;
+    }
+    return !(a >> 63);
+}
+
 int fx_series_add(fx_series *s, const double *row, fx_err *err)
 {
-    for (int c = 0; c < s->ncols; c++)
-        if (!isfinite(row[c]) && !(isnan(row[c]) && s->nan_ok[c]))
-            return fx_errf(err, FX_ENUMERIC, "t = %.6g s: timeseries.csv column %s is %s", row[0], s->names[c],
-                           isnan(row[c]) ? "NaN" : row[c] > 0 ? "inf" : "-inf");
+    if (!all_finite(row, s->ncols)) /* which column, and whether its NaN is a value */
+        for (int c = 0; c < s->ncols; c++)
+            if (!isfinite(row[c]) && !(isnan(row[c]) && s->nan_ok[c]))
+                return fx_errf(err, FX_ENUMERIC, "t = %.6g s: timeseries.csv column %s is %s", row[0], s->names[c],
+                               isnan(row[c]) ? "NaN" : row[c] > 0 ? "inf" : "-inf");
     if (s->nrows == s->cap) {
         int nc = s->cap ? 2 * s->cap : 1024;
         double *p = realloc(s->data, (size_t)nc * s->ncols * sizeof *p);
