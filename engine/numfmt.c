@@ -356,7 +356,7 @@ static __attribute__((noinline)) int fmt_tiny(char *buf, double v, int X)
 
 /* Normal doubles with 2^-130 <= |v| < 2^57: the exact path for |v| in
  * [1e-11, 1e17), fmt_tiny() below, slow_signed() for the rest. */
-static __attribute__((noinline)) int fmt_normal(char *buf, double v)
+static inline __attribute__((always_inline)) int fmt_normal_body(char *buf, double v)
 {
     uint64_t bits;
     memcpy(&bits, &v, sizeof bits);
@@ -426,6 +426,9 @@ static __attribute__((noinline)) int fmt_normal(char *buf, double v)
     return neg + emit(buf + neg, h9 + cy, lo - cy * 100000000u, X);
 }
 
+/* fx_fmt_double's call of it: out of line, its fast path a jump */
+static __attribute__((noinline)) int fmt_normal(char *buf, double v) { return fmt_normal_body(buf, v); }
+
 int fx_fmt_double(char *buf, double v)
 {
     uint64_t bits;
@@ -447,4 +450,25 @@ int fx_fmt_double(char *buf, double v)
         return neg + 1;
     }
     return slow_signed(buf, v);
+}
+
+/* The rest of fx_fmt_double for fx_fmt_row: NaN, inf, 0, subnormal, huge */
+static __attribute__((noinline)) int fmt_other(char *buf, double v) { return fx_fmt_double(buf, v); }
+
+/* fx_fmt_double's cases in a loop, the exact path inlined in it: no call and
+ * no saved registers per value of the row (fmt_normal_body is the code
+ * fx_fmt_double jumps to, the same bytes). */
+size_t fx_fmt_row(char *buf, const double *v, int n)
+{
+    char *p = buf;
+    for (int i = 0; i < n; i++) {
+        uint64_t bits;
+        memcpy(&bits, &v[i], sizeof bits);
+        int be = (int)(bits >> 52 & 0x7ff);
+        p += (unsigned)(be - 893) <= 186u ? fmt_normal_body(p, v[i]) : fmt_other(p, v[i]);
+        *p++ = ',';
+    }
+    if (n > 0) p--; /* the last value's comma */
+    *p++ = '\n';
+    return (size_t)(p - buf);
 }

@@ -16,11 +16,19 @@
 #ifndef FX_NUMFMT_H
 #define FX_NUMFMT_H
 
+#include <stddef.h>
+
 #define FX_NUMFMT_MAX 48 /* bytes a buffer needs (the text is at most 24; fixed-size copies use the rest) */
 
 /* Writes v into buf (>= FX_NUMFMT_MAX bytes), NUL-terminated; returns the
  * length without the NUL. */
 int fx_fmt_double(char *buf, double v);
+
+/* A CSV row: v[0], ..., v[n-1] each as fx_fmt_double writes it, ','
+ * between them and '\n' after the last (n = 0: "\n" alone), into buf (at
+ * least n (FX_NUMFMT_MAX + 1) + 1 bytes), not NUL-terminated; returns its
+ * length. The same bytes as fx_fmt_double value by value, faster. */
+size_t fx_fmt_row(char *buf, const double *v, int n);
 
 /* How many calls took the glibc path (the unit test checks the exact path
  * did the rest). */

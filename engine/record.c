@@ -35,20 +35,11 @@ static int csv_drain(fx_csv *c)
 }
 
 /* The one write path of a row: the shortest round-trip text of each value
- * (engine/numfmt.h), straight into the buffer. */
+ * (engine/numfmt.h, fx_fmt_row), straight into the buffer. */
 int fx_csv_row(fx_csv *c, const double *v)
 {
     if (c->cap - c->len < c->row_max && csv_drain(c)) return FX_EIO;
-    char *p = c->buf + c->len;
-    if (c->ncols > 0) {
-        p += fx_fmt_double(p, v[0]);
-        for (int i = 1; i < c->ncols; i++) {
-            *p++ = ',';
-            p += fx_fmt_double(p, v[i]);
-        }
-    }
-    *p++ = '\n';
-    c->len = (size_t)(p - c->buf);
+    c->len += fx_fmt_row(c->buf + c->len, v, c->ncols);
     return FX_OK;
 }
 

@@ -24,6 +24,8 @@
  * Usage: test_numfmt_diff [N [SEED]]: N doubles per class (default 150000,
  * about 2 million in all, a few seconds); the long run by hand is
  * test_numfmt_diff 8000000 (1.04e8 doubles, a few minutes).
+ * fx_fmt_row (the CSV row) is checked against the same reference on every
+ * one of those doubles, in rows of 0 .. 40 values.
  * Negative controls: glibc's %.17g differs from the reference on most
  * values of the exact-range classes (a formatter with another rule is
  * caught), and the classes reach the deep search (fewer than 15 digits) and
@@ -122,6 +124,44 @@ static double draw(int c, long i)
     }
 }
 
+/* fx_fmt_row against the reference value by value: rows of 0 .. ROW_MAX
+ * values, in turn, of each class's doubles; the reference row is the
+ * values' reference texts joined by ',' with '\n' after (record.c's CSV
+ * row before fx_fmt_row). */
+enum { ROW_MAX = 40, ROW_BYTES = ROW_MAX * (FX_NUMFMT_MAX + 1) + 1 };
+static double row_v[ROW_MAX];
+static char row_want[ROW_BYTES + 8];
+static int row_n, row_len, row_target;
+static long rows, row_values, row_bad;
+
+static void row_flush(void)
+{
+    char got[ROW_BYTES + 8];
+    memset(got, 'x', sizeof got);
+    if (row_n > 0) row_len--; /* the last comma */
+    row_want[row_len++] = '\n';
+    long slow0 = fx_numfmt_slow_calls;
+    size_t lg = fx_fmt_row(got, row_v, row_n);
+    fx_numfmt_slow_calls = slow0; /* the single values' glibc-path calls are counted, below */
+    if (lg != (size_t)row_len || memcmp(got, row_want, (size_t)row_len)) {
+        if (row_bad++ < 5) printf("row of %d: got \"%.*s\" (%zu) want \"%.*s\" (%d)\n", row_n,
+                                  lg <= ROW_BYTES ? (int)lg : 0, got, lg, row_len, row_want, row_len);
+    }
+    rows++;
+    row_values += row_n;
+    row_n = row_len = 0;
+    row_target = (int)(rows % (ROW_MAX + 1));
+}
+
+static void row_add(double v, const char *want, int lw)
+{
+    while (row_n == row_target) row_flush();
+    row_v[row_n++] = v;
+    memcpy(row_want + row_len, want, (size_t)lw);
+    row_len += lw;
+    row_want[row_len++] = ',';
+}
+
 int main(int argc, char **argv)
 {
     long n = argc > 1 ? atol(argv[1]) : 150000;
@@ -142,6 +182,7 @@ int main(int argc, char **argv)
                     printf("%s: %a (%.17g): got \"%.*s\" (%d) want \"%s\" (%d)\n", cname[c], v, v,
                            lg >= 0 && lg < FX_NUMFMT_MAX ? lg : 0, got, lg, want, lw);
             }
+            row_add(v, want, lw);
             /* digits the reference printed (mantissa digits, sign, point and exponent aside) */
             int digits = 0;
             for (const char *p = want; *p && *p != 'e'; p++) digits += *p >= '0' && *p <= '9';
@@ -199,8 +240,13 @@ int main(int argc, char **argv)
         stop17 += c17;
         fast += cfast;
     }
+    row_flush();
     printf("%ld doubles, %ld in the exact range, %ld under 15 digits, %ld of 17 digits, %ld differ\n", total, fast,
            deep, stop17, bad);
+    printf("fx_fmt_row: %ld rows of 0 .. %d values, %ld values, %ld rows differ\n", rows, ROW_MAX, row_values, row_bad);
+    CHECK(row_bad == 0, "%ld of %ld rows differ from the values' reference texts", row_bad, rows);
+    /* every value went through a row (else the row check saw fewer than the single one) */
+    CHECK(row_values == total, "rows held %ld values of %ld", row_values, total);
     /* coverage: both ends of the search are reached (else a shortcut in either could go unseen) */
     CHECK(deep > total / 20, "only %ld of %ld reached the deep search", deep, total);
     CHECK(stop17 > total / 40, "only %ld of %ld stopped at 17 digits", stop17, total);
