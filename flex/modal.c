@@ -189,9 +189,21 @@ static void add_delta_inertia(double I[9], const double rho[3], const panel *p, 
     fx_v3_scale(v, rho, s->W);
     fx_v3_axpy(v, s->X, tau);
     double tr = 2 * fx_v3_dot(n, v) + s->Q2;
-    for (int r = 0; r < 3; r++)
-        for (int c = 0; c < 3; c++)
-            I[3 * r + c] += (r == c ? tr : 0) - (n[r] * v[c] + v[r] * n[c]) - s->Q2 * n[r] * n[c];
+    /* I[3r + c] += ((r == c ? tr : 0) - (n[r] v[c] + v[r] n[c])) - (Q2 n[r]) n[c],
+     * each entry with these operations: the middle term is symmetric (its
+     * products and its sum commute, exactly), Q2 n[r] is one product per row */
+    double a00 = n[0] * v[0] + v[0] * n[0], a11 = n[1] * v[1] + v[1] * n[1], a22 = n[2] * v[2] + v[2] * n[2];
+    double a01 = n[0] * v[1] + v[0] * n[1], a02 = n[0] * v[2] + v[0] * n[2], a12 = n[1] * v[2] + v[1] * n[2];
+    double q0 = s->Q2 * n[0], q1 = s->Q2 * n[1], q2 = s->Q2 * n[2];
+    I[0] += (tr - a00) - q0 * n[0];
+    I[1] += (0.0 - a01) - q0 * n[1];
+    I[2] += (0.0 - a02) - q0 * n[2];
+    I[3] += (0.0 - a01) - q1 * n[0];
+    I[4] += (tr - a11) - q1 * n[1];
+    I[5] += (0.0 - a12) - q1 * n[2];
+    I[6] += (0.0 - a02) - q2 * n[0];
+    I[7] += (0.0 - a12) - q2 * n[1];
+    I[8] += (tr - a22) - q2 * n[2];
 }
 
 /* inv = A^-1 by Gauss-Jordan with partial pivoting; -1 if singular. */
@@ -698,6 +710,8 @@ double fx_modal_q(const fx_elem *e, int i, int j)
     const fx_modal *md = (const fx_modal *)e;
     return md->pn[i].q[j];
 }
+
+const double *fx_modal_qs(const fx_elem *e, int i) { return ((const fx_modal *)e)->pn[i].q; }
 
 double fx_modal_tip(const fx_elem *e, int i)
 {
