@@ -356,7 +356,8 @@ static double compliant_value(const fx_scene_out *o, int i, int chan)
  * The plan (make_plan, at open) gives each column a slot of o->val: the
  * world's, each body's, tether's and panel's channels have a block of slots,
  * filled once per sample with what the columns of that element need (a body's
- * position once for x, y, z, a tether's distance and phi); a column of the
+ * position once for x, y, z, a tether's distance and phi; a panel's q, all
+ * of them, in one copy); a column of the
  * other kinds (thrusters, membranes, compliant pairs) has a slot of its own,
  * filled by chan_value. A row is then a gather. Each value is computed by the
  * same calls, in the same order of operations, as when every column computed
@@ -421,7 +422,6 @@ static void make_plan(fx_scene_out *o)
         }
         case FX_CH_PANEL:
             o->slot[i] = (short)(panel_slot(e) + ch);
-            if (ch < PANEL_TIP) o->panel_q[e] |= (unsigned short)(1u << ch);
             break;
         default:
             o->slot[i] = (short)(SLOT_OTHER + o->nother);
@@ -430,12 +430,26 @@ static void make_plan(fx_scene_out *o)
     }
 }
 
+/* fx_body_point_w's operations in the same order, ODE's rotation read in
+ * place instead of copied (fx_body_rot): the same bits, a few instructions
+ * fewer at each sample. */
+static void point_w(const fx_body *b, const double p_g[3], double out[3])
+{
+    double r[3];
+    fx_v3_sub(r, p_g, b->com_g);
+    const dReal *R = dBodyGetRotation(b->id), *x = dBodyGetPosition(b->id);
+    double o0 = R[0] * r[0] + R[1] * r[1] + R[2] * r[2];
+    double o1 = R[4] * r[0] + R[5] * r[1] + R[6] * r[2];
+    double o2 = R[8] * r[0] + R[9] * r[1] + R[10] * r[2];
+    out[0] = o0 + x[0]; out[1] = o1 + x[1]; out[2] = o2 + x[2];
+}
+
 static void sample_body(fx_scene_out *o, int i, unsigned need)
 {
     static const double zero[3] = {0, 0, 0};
     const fx_body *bd = o->b->bodies[i];
     double *v = body_val(o, i);
-    if (need & NEED_X) fx_body_point_w(bd, zero, v);
+    if (need & NEED_X) point_w(bd, zero, v);
     if (need & NEED_V) fx_body_point_vel_w(bd, zero, v + 3);
     if (need & NEED_W) {
         const dReal *w = dBodyGetAngularVel(bd->id);
@@ -452,14 +466,14 @@ static double tether_phi(fx_scene_out *o, int i, unsigned need)
     const fx_scene_tether *t = &o->sc->tethers[i];
     int ia = o->tether_ab[i][0], ib = o->tether_ab[i][1];
     const fx_body *a = o->b->bodies[ia];
-    double A[3], B[3], d[3], R[9], xb[3];
+    double A[3], B[3], d[3], xb[3];
     if (need & PHI_A_AT_X) fx_v3_copy(A, body_val(o, ia));
-    else fx_body_point_w(a, t->a_point, A);
+    else point_w(a, t->a_point, A);
     if (need & PHI_B_AT_X) fx_v3_copy(B, body_val(o, ib));
-    else fx_body_point_w(o->b->bodies[ib], t->b_point, B);
+    else point_w(o->b->bodies[ib], t->b_point, B);
     fx_v3_sub(d, B, A);
-    fx_body_rot(a, R);
-    fx_v3_set(xb, R[0], R[3], R[6]);
+    const dReal *R = dBodyGetRotation(a->id); /* ODE's rows of 4: the x axis is R[0], R[4], R[8] */
+    fx_v3_set(xb, R[0], R[4], R[8]);
     double c = fx_v3_dot(d, xb) / fx_v3_norm(d);
     return acos(c > 1 ? 1 : c < -1 ? -1 : c);
 }
@@ -494,9 +508,8 @@ static void sample_panel(fx_scene_out *o, int i)
         return;
     }
     double tip = fx_modal_tip(e, k);
+    memcpy(v, fx_modal_qs(e, k), FX_MAX_MODES * sizeof *v); /* every q: a fixed-size copy (the columns read theirs) */
     v[PANEL_TIP] = tip;
-    for (unsigned q = o->panel_q[i], j = 0; q; q >>= 1, j++)
-        if (q & 1) v[j] = fx_modal_q(e, k, (int)j);
     if (fabs(tip) > o->max_abs_tip[i]) o->max_abs_tip[i] = fabs(tip);
 }
 

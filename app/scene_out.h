@@ -71,7 +71,6 @@ struct fx_scene_out {
     double val[FX_SCENE_OUT_SLOTS];
     short slot[FX_SCENE_MAX_COLS];
     unsigned char body_need[FX_SCENE_MAX_BODIES], tether_need[FX_SCENE_MAX_TETHERS];
-    unsigned short panel_q[FX_SCENE_MAX_PANELS]; /* bit j: column q<j+1> */
     int need_p;                        /* a column of px, py, pz: the caller sets fx_run.want_p from it */
     int nother;                        /* columns of the other kinds, by chan_value */
     short other_col[FX_SCENE_MAX_COLS];

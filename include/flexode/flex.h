@@ -67,6 +67,9 @@ void fx_modal_set_state(fx_elem *e, int panel, int mode, double q, double qd);
  * break, the value at the break. */
 double fx_modal_q(const fx_elem *e, int panel, int mode);
 double fx_modal_tip(const fx_elem *e, int panel);          /* m, sum of the q */
+/* Panel i's FX_MAX_MODES modal coordinates at once (fx_modal_q of each
+ * mode; 0 past its modes), m: the recorder's sample copies them. */
+const double *fx_modal_qs(const fx_elem *e, int panel);
 double fx_modal_break_time(const fx_elem *e, int panel);   /* s, or NAN */
 /* With every panel broken off the host is rigid, and the element solves it
  * by a shorter path (on by default) that gives the general coupled solve's
