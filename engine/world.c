@@ -256,10 +256,14 @@ static double body_audit(const fx_body *b, double p[3])
 {
     dMass m;
     dBodyGetMass(b->id, &m);
-    const dReal *v = dBodyGetLinearVel(b->id), *om = dBodyGetAngularVel(b->id);
-    double Rm[9], ob[3], o[3] = {om[0], om[1], om[2]};
-    fx_body_rot(b, Rm);
-    fx_m3_tmul(ob, Rm, o);
+    const dReal *v = dBodyGetLinearVel(b->id), *om = dBodyGetAngularVel(b->id), *R = dBodyGetRotation(b->id);
+    double o[3] = {om[0], om[1], om[2]};
+    /* fx_m3_tmul of fx_body_rot's matrix, ODE's read in place (rows of 4) */
+    double ob[3] = {
+        R[0] * o[0] + R[4] * o[1] + R[8] * o[2],
+        R[1] * o[0] + R[5] * o[1] + R[9] * o[2],
+        R[2] * o[0] + R[6] * o[1] + R[10] * o[2],
+    };
     double Iw[3] = {
         m.I[0] * ob[0] + m.I[1] * ob[1] + m.I[2] * ob[2],
         m.I[4] * ob[0] + m.I[5] * ob[1] + m.I[6] * ob[2],
