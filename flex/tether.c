@@ -36,20 +36,29 @@ void fx_tether_update_slack(fx_tether *t, fx_world *w, int slack_now)
 static int spring_apply(fx_elem *e, fx_world *w)
 {
     fx_tether *t = (fx_tether *)e;
-    dVector3 A, B, vA, vB;
+    dVector3 A, B;
     /* ODE's own point queries: the body origin is the CoM, so shift by com_g */
     const double *ca = t->a->com_g, *cb = t->b->com_g, *pa = t->pa_g, *pb = t->pb_g;
     dBodyGetRelPointPos(t->a->id, pa[0] - ca[0], pa[1] - ca[1], pa[2] - ca[2], A);
     dBodyGetRelPointPos(t->b->id, pb[0] - cb[0], pb[1] - cb[1], pb[2] - cb[2], B);
-    dBodyGetRelPointVel(t->a->id, pa[0] - ca[0], pa[1] - ca[1], pa[2] - ca[2], vA);
-    dBodyGetRelPointVel(t->b->id, pb[0] - cb[0], pb[1] - cb[1], pb[2] - cb[2], vB);
-    double d[3] = {B[0] - A[0], B[1] - A[1], B[2] - A[2]}, dv[3] = {vB[0] - vA[0], vB[1] - vA[1], vB[2] - vA[2]};
+    double d[3] = {B[0] - A[0], B[1] - A[1], B[2] - A[2]};
     double l = fx_v3_norm(d), T = 0;
     t->length = l;
     if (l > t->p.l0) {
-        double ldot = fx_v3_dot(d, dv) / l;
-        T = t->p.ct * (l - t->p.l0) + t->p.dt * ldot;
-        if (T < 0) T = 0; /* a damper cannot push a string */
+        T = t->p.ct * (l - t->p.l0);
+        /* Without damping (tether.dt = 0, the default) the rate is not needed:
+         * ct (l - l0) > 0 here, and adding the +-0 that 0 * ldot gives leaves
+         * it as it is, so skipping the two point-velocity queries changes no
+         * bit (the world has checked every velocity finite after each step). */
+        if (t->p.dt != 0) {
+            dVector3 vA, vB;
+            dBodyGetRelPointVel(t->a->id, pa[0] - ca[0], pa[1] - ca[1], pa[2] - ca[2], vA);
+            dBodyGetRelPointVel(t->b->id, pb[0] - cb[0], pb[1] - cb[1], pb[2] - cb[2], vB);
+            double dv[3] = {vB[0] - vA[0], vB[1] - vA[1], vB[2] - vA[2]};
+            double ldot = fx_v3_dot(d, dv) / l;
+            T += t->p.dt * ldot;
+            if (T < 0) T = 0; /* a damper cannot push a string */
+        }
     }
     t->tension_a = t->tension_b = T;
     /* slack is geometric: shorter than the free length. At exactly l0 the line is
