@@ -323,6 +323,18 @@ void fx_world_event(fx_world *w, const char *kind, const char *fmt, ...)
     va_end(ap);
 }
 
+/* A thruster at its body's centre of mass (the tow's tug) pushes no torque and
+ * moves at the body's velocity. Its torque r x f would be zeros (r = +0 exactly
+ * and f finite), and ODE's accumulators, zeroed to +0 after each step, are
+ * never -0, so adding those zeros changes no bit; its work h f.v at v + 0
+ * neither: a zero's sign matters only to a zero sum, and work, started at +0,
+ * stays +0 under zeros. */
+static int at_com(const fx_thruster *t)
+{
+    const double *p = t->point_g, *c = t->body->com_g;
+    return p[0] - c[0] == 0 && p[1] - c[1] == 0 && p[2] - c[2] == 0;
+}
+
 static void apply_thrusters(fx_world *w)
 {
     for (int i = 0; i < w->nthrusters; i++) {
@@ -341,7 +353,8 @@ static void apply_thrusters(fx_world *w)
             fx_v3_copy(t->f_w, t->force);
         }
         if (t->shaper) fx_v3_scale(t->f_w, t->f_w, scale);
-        fx_body_add_force_at(t->body, t->f_w, t->point_g);
+        if (at_com(t)) dBodyAddForce(t->body->id, t->f_w[0], t->f_w[1], t->f_w[2]);
+        else fx_body_add_force_at(t->body, t->f_w, t->point_g);
     }
 }
 
@@ -352,7 +365,12 @@ static void account_thrusters(fx_world *w)
     for (int i = 0; i < w->nthrusters; i++) {
         fx_thruster *t = w->thrusters[i];
         double v[3];
-        fx_body_point_vel_w(t->body, t->point_g, v);
+        if (at_com(t)) {
+            const dReal *vb = dBodyGetLinearVel(t->body->id);
+            fx_v3_set(v, vb[0], vb[1], vb[2]);
+        } else {
+            fx_body_point_vel_w(t->body, t->point_g, v);
+        }
         fx_v3_axpy(t->impulse, w->h, t->f_w);
         t->work += w->h * fx_v3_dot(t->f_w, v);
     }
