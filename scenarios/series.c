@@ -19,37 +19,44 @@ int fx_series_open(fx_series *s, const char *path, const char *const *names, int
 
 void fx_series_allow_nan(fx_series *s, int col)
 {
-    if (col >= 0 && col < s->ncols) s->nan_ok[col] = 1;
+    if (col >= 0 && col < s->ncols) {
+        s->nan_ok[col] = 1;
+        s->nan_mask[col] = ~0ull;
+    }
 }
 
-/* 1 when no value of row[0..n) is NaN or infinite, read as bits: their
- * exponent field is all ones, and adding one to it carries into the sign
- * bit, which no finite value's does. Two values a vector (GCC's vector
- * extension: SSE2 on x86-64), for the row of every sample. */
+/* 1 when no value of row[0..n) is infinite, nor NaN where mask[c] is 0,
+ * read as bits: the exponent field of a NaN or an inf is all ones, and
+ * adding one to it carries into the sign bit; an inf's magnitude bits are
+ * exactly the exponent's, and their difference less one is all ones only
+ * then. Two values a vector (GCC's vector extension: SSE2 on x86-64), for
+ * the row of every sample. */
 typedef uint64_t u64x2 __attribute__((vector_size(16)));
-static int all_finite(const double *row, int n)
+static int all_finite(const double *row, const uint64_t *mask, int n)
 {
-    const uint64_t EXP = 0x7ffull << 52, ONE = 1ull << 52;
-    const u64x2 ev = {EXP, EXP}, ov = {ONE, ONE};
+    const uint64_t EXP = 0x7ffull << 52, ONE = 1ull << 52, MAG = ~(1ull << 63);
+    const u64x2 ev = {EXP, EXP}, ov = {ONE, ONE}, mv = {MAG, MAG}, one = {1, 1};
     u64x2 acc = {0, 0};
     int c = 0;
     for (; c + 2 <= n; c += 2) {
-        u64x2 b;
+        u64x2 b, m;
         memcpy(&b, row + c, sizeof b);
-        acc |= (b & ev) + ov;
+        memcpy(&m, mask + c, sizeof m);
+        u64x2 nonfinite = (b & ev) + ov, inf = ((b & mv) ^ ev) - one;
+        acc |= (nonfinite & ~m) | (inf & m);
     }
     uint64_t a = acc[0] | acc[1];
     for (; c < n; c++) {
         uint64_t b;
         memcpy(&b, row + c, sizeof b);
-        a |= (b & EXP) + ONE;
+        a |= (((b & EXP) + ONE) & ~mask[c]) | ((((b & MAG) ^ EXP) - 1) & mask[c]);
     }
     return !(a >> 63);
 }
 
 int fx_series_add(fx_series *s, const double *row, fx_err *err)
 {
-    if (!all_finite(row, s->ncols)) /* which column, and whether its NaN is a value */
+    if (!all_finite(row, s->nan_mask, s->ncols)) /* which column, and what it is */
         for (int c = 0; c < s->ncols; c++)
             if (!isfinite(row[c]) && !(isnan(row[c]) && s->nan_ok[c]))
                 return fx_errf(err, FX_ENUMERIC, "t = %.6g s: timeseries.csv column %s is %s", row[0], s->names[c],

@@ -3,6 +3,8 @@
 #ifndef FX_SERIES_H
 #define FX_SERIES_H
 
+#include <stdint.h>
+
 #include "plot.h"
 #include "record.h"
 
@@ -15,6 +17,7 @@ typedef struct fx_series {
     int nrows, cap;
     fx_csv csv;
     unsigned char nan_ok[FX_SERIES_MAX_COLS]; /* NaN is a value here (a broken-off panel's q) */
+    uint64_t nan_mask[FX_SERIES_MAX_COLS];    /* the same, all bits set: the row check's */
 } fx_series;
 
 /* Names must outlive the series (string literals or a caller's buffer). */

@@ -61,6 +61,34 @@ int main(void)
     CHECK(rc == FX_ENUMERIC && strstr(err.msg, "column tension is NaN"), "%s", err.msg);
     CHECK(s.nrows == 1, "only the good row kept: %d", s.nrows);
     CHECK(fx_series_close(&s, &err) == FX_OK, "%s", err.msg);
+    /* every column, in a vector's first and second lane and the odd tail
+     * (series.c checks two values at once): inf and -inf refused in each,
+     * declared NaN or not; NaN (either sign) only in the declared ones */
+    enum { NC = 7 };
+    const char *wide[NC] = {"t", "a", "b", "c", "d", "e", "f"};
+    CHECK(fx_series_open(&s, path, wide, NC, &err) == FX_OK, "%s", err.msg);
+    fx_series_allow_nan(&s, 2);
+    fx_series_allow_nan(&s, 5);
+    fx_series_allow_nan(&s, 6);
+    int kept = 0, refused_ok = 0;
+    const double vals[4] = {INFINITY, -INFINITY, NAN, -NAN};
+    const char *what[4] = {"inf", "-inf", "NaN", "NaN"};
+    for (int c = 1; c < NC; c++)
+        for (int k = 0; k < 4; k++) {
+            double row[NC] = {1.0, 2.0, -3.0, 4.5, 1e-300, 0.0, -0.0};
+            row[c] = vals[k];
+            rc = fx_series_add(&s, row, &err);
+            int declared = c == 2 || c == 5 || c == 6, want_ok = k >= 2 && declared;
+            char want[80];
+            snprintf(want, sizeof want, "column %s is %s", wide[c], what[k]);
+            if (want_ok) kept += rc == FX_OK;
+            else refused_ok += rc == FX_ENUMERIC && strstr(err.msg, want) != NULL;
+        }
+    CHECK(kept == 6, "NaN of either sign kept in the 3 declared columns: %d of 6", kept);
+    CHECK(refused_ok == 18, "inf, -inf everywhere and NaN in undeclared columns refused naming them: %d of 18",
+          refused_ok);
+    CHECK(s.nrows == 6, "the kept rows only: %d", s.nrows);
+    CHECK(fx_series_close(&s, &err) == FX_OK, "%s", err.msg);
     remove(path);
 
     /* one line, reason kept */
