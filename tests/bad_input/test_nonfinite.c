@@ -39,6 +39,12 @@ int main(void)
     CHECK(rc == FX_ENUMERIC, "run loop rc %d", rc);
     CHECK(strstr(run.err.msg, "body tug") && strstr(run.err.msg, "step 0"), "%s", run.err.msg);
     CHECK(tow.w->steps == 0, "stopped before stepping: %ld steps", tow.w->steps);
+    /* the audit's one pass with the momentum (fx_run.want_p, for a recorder
+     * of px, py, pz) stops the same way, with the same message */
+    fx_run run_p = {.w = tow.w, .label = "test", .duration = 1, .sample_dt = 0.02, .quiet = 1, .blowup = 10, .want_p = 1};
+    rc = fx_run_loop(&run_p);
+    CHECK(rc == FX_ENUMERIC && !strcmp(run_p.err.msg, run.err.msg), "want_p: rc %d, \"%s\" (without: \"%s\")", rc,
+          run_p.err.msg, run.err.msg);
     fx_tow_free(&tow);
 
     /* the time series: inf refused naming the column; NaN only where declared */
