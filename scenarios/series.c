@@ -13,7 +13,10 @@ int fx_series_open(fx_series *s, const char *path, const char *const *names, int
     memset(s, 0, sizeof *s);
     if (ncols > FX_SERIES_MAX_COLS) return fx_errf(err, FX_EINPUT, "too many columns (%d)", ncols);
     s->ncols = ncols;
-    for (int i = 0; i < ncols; i++) s->names[i] = names[i];
+    for (int i = 0; i < ncols; i++) {
+        s->names[i] = names[i];
+        s->span[i] = (1ull << 52) - 1; /* NaN and inf refused */
+    }
     return fx_csv_open(&s->csv, path, names, ncols, err);
 }
 
@@ -21,42 +24,44 @@ void fx_series_allow_nan(fx_series *s, int col)
 {
     if (col >= 0 && col < s->ncols) {
         s->nan_ok[col] = 1;
-        s->nan_mask[col] = ~0ull;
+        s->span[col] = 0;
     }
 }
 
-/* 1 when no value of row[0..n) is infinite, nor NaN where mask[c] is 0,
- * read as bits: the exponent field of a NaN or an inf is all ones, and
- * adding one to it carries into the sign bit; an inf's magnitude bits are
- * exactly the exponent's, and their difference less one is all ones only
- * then. Two values a vector (GCC's vector extension: SSE2 on x86-64), for
- * the row of every sample. */
+/* A value is refused when d = |bits| - EXP (its magnitude bits less an
+ * inf's, as a 64-bit difference) lies in [0, span[c]]: d < 0 for every
+ * finite value, 0 for an inf, 1 .. 2^52 - 1 for a NaN; span is 2^52 - 1, or
+ * 0 where NaN is a value. So a value passes iff d or span - d is negative:
+ * the sign bit of d | (span - d). 1 when every value of row[0..n) passes;
+ * two values a vector (GCC's vector extension: SSE2 on x86-64), at every
+ * sample. */
 typedef uint64_t u64x2 __attribute__((vector_size(16)));
-static int all_finite(const double *row, const uint64_t *mask, int n)
+static int row_passes(const double *row, const uint64_t *span, int n)
 {
-    const uint64_t EXP = 0x7ffull << 52, ONE = 1ull << 52, MAG = ~(1ull << 63);
-    const u64x2 ev = {EXP, EXP}, ov = {ONE, ONE}, mv = {MAG, MAG}, one = {1, 1};
-    u64x2 acc = {0, 0};
+    const uint64_t EXP = 0x7ffull << 52, MAG = ~(1ull << 63);
+    const u64x2 ev = {EXP, EXP}, mv = {MAG, MAG};
+    u64x2 acc = {~0ull, ~0ull};
     int c = 0;
     for (; c + 2 <= n; c += 2) {
-        u64x2 b, m;
+        u64x2 b, sp;
         memcpy(&b, row + c, sizeof b);
-        memcpy(&m, mask + c, sizeof m);
-        u64x2 nonfinite = (b & ev) + ov, inf = ((b & mv) ^ ev) - one;
-        acc |= (nonfinite & ~m) | (inf & m);
+        memcpy(&sp, span + c, sizeof sp);
+        u64x2 d = (b & mv) - ev;
+        acc &= d | (sp - d);
     }
-    uint64_t a = acc[0] | acc[1];
+    uint64_t a = acc[0] & acc[1];
     for (; c < n; c++) {
         uint64_t b;
         memcpy(&b, row + c, sizeof b);
-        a |= (((b & EXP) + ONE) & ~mask[c]) | ((((b & MAG) ^ EXP) - 1) & mask[c]);
+        uint64_t d = (b & MAG) - EXP;
+        a &= d | (span[c] - d);
     }
-    return !(a >> 63);
+    return (int)(a >> 63);
 }
 
 int fx_series_add(fx_series *s, const double *row, fx_err *err)
 {
-    if (!all_finite(row, s->nan_mask, s->ncols)) /* which column, and what it is */
+    if (!row_passes(row, s->span, s->ncols)) /* which column, and what it is */
         for (int c = 0; c < s->ncols; c++)
             if (!isfinite(row[c]) && !(isnan(row[c]) && s->nan_ok[c]))
                 return fx_errf(err, FX_ENUMERIC, "t = %.6g s: timeseries.csv column %s is %s", row[0], s->names[c],

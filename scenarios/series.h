@@ -17,7 +17,7 @@ typedef struct fx_series {
     int nrows, cap;
     fx_csv csv;
     unsigned char nan_ok[FX_SERIES_MAX_COLS]; /* NaN is a value here (a broken-off panel's q) */
-    uint64_t nan_mask[FX_SERIES_MAX_COLS];    /* the same, all bits set: the row check's */
+    uint64_t span[FX_SERIES_MAX_COLS];        /* the row check's: 2^52 - 1, or 0 where NaN is a value (series.c) */
 } fx_series;
 
 /* Names must outlive the series (string literals or a caller's buffer). */

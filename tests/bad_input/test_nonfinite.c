@@ -6,6 +6,7 @@
  * message on one line with its reason. Oracles: the exact texts of
  * engine/run.c, scenarios/series.c and engine/fx.c. Negative controls: the
  * untouched world passes the check, a declared-NaN column takes NaN. */
+#include <float.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -81,7 +82,7 @@ int main(void)
     const char *what[4] = {"inf", "-inf", "NaN", "NaN"};
     for (int c = 1; c < NC; c++)
         for (int k = 0; k < 4; k++) {
-            double row[NC] = {1.0, 2.0, -3.0, 4.5, 1e-300, 0.0, -0.0};
+            double row[NC] = {1.0, DBL_MAX, -DBL_MAX, 4.5, 5e-324, 0.0, -0.0}; /* finite to the edges */
             row[c] = vals[k];
             rc = fx_series_add(&s, row, &err);
             int declared = c == 2 || c == 5 || c == 6, want_ok = k >= 2 && declared;
