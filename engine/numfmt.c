@@ -429,14 +429,10 @@ static inline __attribute__((always_inline)) int fmt_normal_body(char *buf, doub
 /* fx_fmt_double's call of it: out of line, its fast path a jump */
 static __attribute__((noinline)) int fmt_normal(char *buf, double v) { return fmt_normal_body(buf, v); }
 
-int fx_fmt_double(char *buf, double v)
+/* A double outside the exact range (be the biased exponent): NaN, inf and
+ * 0 as glibc prints them, the rest (subnormal, tiny, huge) by glibc. */
+static inline __attribute__((always_inline)) int fmt_rest(char *buf, double v, uint64_t bits, int be)
 {
-    uint64_t bits;
-    memcpy(&bits, &v, sizeof bits);
-    int be = (int)(bits >> 52 & 0x7ff);
-    /* v in [2^e2, 2^(e2+1)), e2 = be - 1023; |v| in [10^-39, 10^17) needs
-     * e2 in [-130, 56] */
-    if ((unsigned)(be - 893) <= 186u) return fmt_normal(buf, v);
     int neg = (int)(bits >> 63);
     uint64_t fr = bits & ((1ull << 52) - 1);
     char *o = buf + neg;
@@ -452,12 +448,21 @@ int fx_fmt_double(char *buf, double v)
     return slow_signed(buf, v);
 }
 
-/* The rest of fx_fmt_double for fx_fmt_row: NaN, inf, 0, subnormal, huge */
-static __attribute__((noinline)) int fmt_other(char *buf, double v) { return fx_fmt_double(buf, v); }
+int fx_fmt_double(char *buf, double v)
+{
+    uint64_t bits;
+    memcpy(&bits, &v, sizeof bits);
+    int be = (int)(bits >> 52 & 0x7ff);
+    /* v in [2^e2, 2^(e2+1)), e2 = be - 1023; |v| in [10^-39, 10^17) needs
+     * e2 in [-130, 56] */
+    if ((unsigned)(be - 893) <= 186u) return fmt_normal(buf, v);
+    return fmt_rest(buf, v, bits, be);
+}
 
-/* fx_fmt_double's cases in a loop, the exact path inlined in it: no call and
- * no saved registers per value of the row (fmt_normal_body is the code
- * fx_fmt_double jumps to, the same bytes). */
+/* fx_fmt_double's cases in a loop, the exact path and the rest inlined in
+ * it: no call and no saved registers per value of the row (fmt_normal_body
+ * is the code fx_fmt_double jumps to, fmt_rest its other cases: the same
+ * bytes). A broken panel's NaN columns take fmt_rest's first case. */
 size_t fx_fmt_row(char *buf, const double *v, int n)
 {
     char *p = buf;
@@ -465,7 +470,7 @@ size_t fx_fmt_row(char *buf, const double *v, int n)
         uint64_t bits;
         memcpy(&bits, &v[i], sizeof bits);
         int be = (int)(bits >> 52 & 0x7ff);
-        p += (unsigned)(be - 893) <= 186u ? fmt_normal_body(p, v[i]) : fmt_other(p, v[i]);
+        p += (unsigned)(be - 893) <= 186u ? fmt_normal_body(p, v[i]) : fmt_rest(p, v[i], bits, be);
         *p++ = ',';
     }
     if (n > 0) p--; /* the last value's comma */
