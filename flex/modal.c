@@ -33,14 +33,17 @@ typedef struct panel {
     double L[FX_MAX_MODES]; /* kg m,   mu int f */
     double S[FX_MAX_MODES]; /* kg m^2, mu int xi f */
     double M[FX_MAX_MODES]; /* kg,     mu int f^2 (modal mass) */
-    double invM[FX_MAX_MODES]; /* 1/kg, 1 / M: the hot loop multiplies */
+    double invM[FX_MAX_MODES]; /* 1/kg, 1 / M */
     double K[FX_MAX_MODES]; /* N/m,    omega^2 M */
     double C[FX_MAX_MODES]; /* N s/m,  2 zeta omega M */
+    /* the same divided by M, as the step uses them: K/M, C/M (1/s^2, 1/s), L/M (m), S/M (m^2) */
+    double kM[FX_MAX_MODES], cM[FX_MAX_MODES], Lm[FX_MAX_MODES], Sm[FX_MAX_MODES];
     double q[FX_MAX_MODES], qd[FX_MAX_MODES], qdd[FX_MAX_MODES];
     double wdir[3];         /* width direction span x bend */
-    double rho[3];          /* m, root from the host CoM (host axes), refreshed with the mass */
-    double B[FX_MAX_MODES][6]; /* coupling column of each mode with (A, alpha), host axes */
-    double rho_n, tau_n;    /* rho . n, tau . n: constant while attached (refresh_host_mass) */
+    /* refreshed with the host's mass (refresh_host_mass), constant while attached: */
+    double rho[3];          /* m, root from the host CoM (host axes) */
+    double nr[3], nt[3];    /* rho x n, tau x n: a mode's coupling column is [n L; nr L + nt S] */
+    double rho_n, tau_n;    /* rho . n, tau . n */
     int attached;
     double t_break;
     fx_body *free_body;
@@ -142,10 +145,13 @@ static void refresh_host_mass(fx_modal *md)
         fx_v3_sub(p->rho, p->p.root_g, com);
         p->rho_n = fx_v3_dot(p->p.bend_b, p->rho);
         p->tau_n = fx_v3_dot(p->p.bend_b, p->p.span_b);
+        fx_v3_cross(p->nr, p->rho, p->p.bend_b);
+        fx_v3_cross(p->nt, p->p.span_b, p->p.bend_b);
         for (int j = 0; j < p->p.modes; j++) {
-            mode_column(p, j, p->B[j]);
+            double B[6];
+            mode_column(p, j, B);
             for (int a = 0; a < 6; a++)
-                for (int c = 0; c < 6; c++) A[6 * a + c] -= p->B[j][a] * p->B[j][c] / p->M[j];
+                for (int c = 0; c < 6; c++) A[6 * a + c] -= B[a] * B[c] / p->M[j];
         }
     }
     invert6(A, md->Kinv);
@@ -224,83 +230,9 @@ static int invert6(const double A0[36], double inv[36])
  * host's (A, alpha), constant in host axes while the panel is attached. */
 static void mode_column(const panel *p, int j, double B[6])
 {
-    const double *n = p->p.bend_b;
-    double t[3];
-    fx_v3_scale(B, n, p->L[j]);
-    fx_v3_cross(t, p->rho, n);
-    fx_v3_scale(B + 3, t, p->L[j]);
-    fx_v3_cross(t, p->p.span_b, n);
-    fx_v3_axpy(B + 3, p->S[j], t);
-}
-
-/* Right-hand side of the 6 host equations (host axes): external force and
- * torque minus the velocity bias and the deformation mass terms,
- *   A rows:     F - w x (w x c) - 2 sum w x n W' + [c]x alpha_prev
- *   alpha rows: T - w x (I_def w) - 2 sum [rho x (w x n) W' + tau x (w x n) X'
- *               + n x (w x n) P2] - [c]x A_prev - dI alpha_prev
- * with c = sum n W the first moment of the deformation. The O(q) mass terms
- * ride on the previous step's accelerations: they are ~1e-4 of the rigid ones. */
-static void host_rhs(const fx_modal *md, const host_state *hs, const sums *sm, const double F_b[3],
-                     const double T_b[3], double rhs[6])
-{
-    const double *w = hs->w_b, *xa = md->x_prev, *xw = md->x_prev + 3;
-    double c[3] = {0, 0, 0}, bA[3] = {0, 0, 0}, bw[3] = {0, 0, 0}, t1[3], t2[3];
-    double Iw[3];
-    fx_m3_mul(Iw, md->I_rigid, w);
-    double dIw[3] = {0, 0, 0}, dIa[3] = {0, 0, 0};
-    for (int i = 0; i < md->np; i++) {
-        const panel *p = &md->pn[i];
-        if (!p->attached) continue;
-        const double *n = p->p.bend_b;
-        const sums *s = &sm[i];
-        fx_v3_axpy(c, s->W, n);
-        double wn[3];
-        fx_v3_cross(wn, w, n);
-        fx_v3_axpy(bA, 2 * s->Wd, wn);
-        /* 2 [rho x (w x n) W' + tau x (w x n) X' + n x (w x n) P2] by a x (b x c) =
-         * b (a.c) - c (a.b), with tau . n = 0 and n . n = 1 */
-        double nw = fx_v3_dot(n, w);
-        fx_v3_axpy(bw, 2 * (s->Wd * p->rho_n + s->P2), w);
-        fx_v3_axpy(bw, -2 * (s->Wd * fx_v3_dot(p->rho, w) + s->Xd * fx_v3_dot(p->p.span_b, w) + s->P2 * nw), n);
-        /* dI y = tr y - n (v.y) - v (n.y) - Q2 n (n.y), v = rho W + tau X */
-        double v[3];
-        fx_v3_scale(v, p->rho, s->W);
-        fx_v3_axpy(v, s->X, p->p.span_b);
-        double tr = 2 * fx_v3_dot(n, v) + s->Q2;
-        const double *ys[2] = {w, xw};
-        double *outs[2] = {dIw, dIa};
-        for (int k = 0; k < 2; k++) {
-            double ny = fx_v3_dot(n, ys[k]), vy = fx_v3_dot(v, ys[k]);
-            fx_v3_axpy(outs[k], tr, ys[k]);
-            fx_v3_axpy(outs[k], -vy - s->Q2 * ny, n);
-            fx_v3_axpy(outs[k], -ny, v);
-        }
-    }
-    fx_v3_cross(t1, w, c); fx_v3_cross(t2, w, t1); fx_v3_add(bA, bA, t2);
-    fx_v3_add(Iw, Iw, dIw);
-    fx_v3_cross(t2, w, Iw); fx_v3_add(bw, bw, t2);
-    double ca[3], cA[3];
-    fx_v3_cross(ca, c, xw); /* [c]x alpha */
-    fx_v3_cross(cA, c, xa); /* [c]x A */
-    for (int k = 0; k < 3; k++) {
-        rhs[k] = F_b[k] - bA[k] + ca[k];
-        rhs[3 + k] = T_b[k] - bw[k] - cA[k] - dIa[k];
-    }
-}
-
-/* r_j, each mode's own right-hand side: stiffness, damping and the rotation
- * bias n . (w x (w x s)) integrated with f_j (centrifugal softening included). */
-static void mode_rhs(const panel *p, const double w[3], double *r)
-{
-    const double *n = p->p.bend_b, *tau = p->p.span_b;
-    double nw = fx_v3_dot(n, w), w2 = fx_v3_dot(w, w);
-    double a_L = nw * fx_v3_dot(w, p->rho) - w2 * p->rho_n;
-    double a_S = nw * fx_v3_dot(w, tau) - w2 * p->tau_n;
-    double soft = nw * nw - w2;
-    for (int j = 0; j < p->p.modes; j++) {
-        double b = a_L * p->L[j] + a_S * p->S[j] + p->M[j] * p->q[j] * soft;
-        r[j] = -p->K[j] * p->q[j] - p->C[j] * p->qd[j] - b;
-    }
+    fx_v3_scale(B, p->p.bend_b, p->L[j]);
+    fx_v3_scale(B + 3, p->nr, p->L[j]);
+    fx_v3_axpy(B + 3, p->S[j], p->nt);
 }
 
 /* x = (A, alpha) = Kinv rhs, kept as the next step's x_prev. */
@@ -314,44 +246,108 @@ static void host_solve(fx_modal *md, const double rhs[6], double x[6])
     memcpy(md->x_prev, x, sizeof md->x_prev);
 }
 
-/* Solves for (A, alpha) and every q'' (Schur complement on the diagonal mode block). */
-static void solve_coupled(fx_modal *md, const host_state *hs, const sums *sm, const double F_b[3],
-                          const double T_b[3], double x[6])
+/* The coupled solve of one step (host axes). With c = sum n W and d = sum n W'
+ * (the deformation's first moment and its rate), v = rho W + tau X, and
+ * dI y = tr y - (v.y + Q2 n.y) n - (n.y) v (tr = 2 n.v + Q2) the deformation
+ * part of the inertia, the six host equations' right-hand side is
+ *   A rows:     F - w x (w x c + 2 d) + c x alpha_prev
+ *   alpha rows: T - w x (I + dI) w - sum [2 (W' rho.n + P2) w
+ *               - 2 (W' rho.w + X' tau.w + P2 n.w) n] - c x A_prev - dI alpha_prev
+ * (the velocity bias, and the O(q) mass terms riding on the previous step's
+ * accelerations: they are ~1e-4 of the rigid ones). w x (tr w) = 0, so
+ * w x dI w = -w x u with u = sum (v.w + Q2 n.w) n + (n.w) v. Each mode's own
+ * equation, divided by its modal mass M:
+ *   f_j = -(K/M + s) q - (C/M) q' - a_L L/M - a_S S/M,
+ *   a_L = (n.w)(rho.w) - |w|^2 rho.n, a_S = (n.w)(tau.w) - |w|^2 tau.n,
+ *   s = (n.w)^2 - |w|^2 (the rotation bias n . (w x (w x s)) integrated with
+ * f_j; s is the centrifugal softening). The mode block is diagonal, and a
+ * mode's coupling column is [n L; nr L + nt S], so the Schur complement's
+ * right-hand side takes two sums per panel, FL = sum L f and FS = sum S f:
+ *   rhs -= [n FL; nr FL + nt FS],  (A, alpha) = Kinv rhs,
+ *   q''_j = f_j - (L/M)(n.A + nr.alpha) - (S/M)(nt.alpha).
+ * g = w x I w (rigid inertia) is the caller's: the torque needs it too. The
+ * first moments for momentum_force come out as well: c and d now, and cn, dn
+ * as modal_advance will step them (W'+ = W' + h sum L q'', W+ = W + h W'+). */
+typedef struct moments { double c[3], d[3], cn[3], dn[3]; } moments;
+
+static void solve_coupled(fx_modal *md, const host_state *hs, const double g[3], const double F_b[3],
+                          const double T_b[3], double h, double x[6], moments *mo)
 {
-    double rhs[6], r[FX_MAX_PANELS][FX_MAX_MODES];
-    host_rhs(md, hs, sm, F_b, T_b, rhs);
+    const double *w = hs->w_b, *Ap = md->x_prev, *ap = md->x_prev + 3;
+    double w2 = fx_v3_dot(w, w);
+    double *c = mo->c, *d = mo->d, u[3] = {0, 0, 0}, z[3] = {0, 0, 0};
+    sums sm[FX_MAX_PANELS];
+    memset(mo, 0, sizeof *mo);
+    double eA[3] = {0, 0, 0}, ea[3] = {0, 0, 0};
+    double sw = 0, str = 0; /* sum 2 (W' rho.n + P2), sum tr */
     for (int i = 0; i < md->np; i++) {
         panel *p = &md->pn[i];
         if (!p->attached) continue;
-        mode_rhs(p, hs->w_b, r[i]);
+        const double *n = p->p.bend_b, *tau = p->p.span_b, *rho = p->rho;
+        sums s = sm[i] = panel_sums(p, p->q, p->qd);
+        double nw = fx_v3_dot(n, w), rw = fx_v3_dot(rho, w), tw = fx_v3_dot(tau, w);
+        double na = fx_v3_dot(n, ap), ra = fx_v3_dot(rho, ap), ta = fx_v3_dot(tau, ap);
+        fx_v3_axpy(c, s.W, n);
+        fx_v3_axpy(d, s.Wd, n);
+        sw += 2 * (s.Wd * p->rho_n + s.P2);
+        str += 2 * (s.W * p->rho_n + s.X * p->tau_n) + s.Q2;
+        /* u: the n and v parts of dI w; z: the bias's n part and -dI alpha_prev's */
+        fx_v3_axpy(u, s.W * rw + s.X * tw + s.Q2 * nw, n);
+        fx_v3_axpy(u, nw * s.W, rho);
+        fx_v3_axpy(u, nw * s.X, tau);
+        fx_v3_axpy(z, 2 * (s.Wd * rw + s.Xd * tw + s.P2 * nw) + s.W * ra + s.X * ta + s.Q2 * na, n);
+        fx_v3_axpy(z, na * s.W, rho);
+        fx_v3_axpy(z, na * s.X, tau);
+        /* the modes' own equations and their two Schur sums */
+        double a_L = nw * rw - w2 * p->rho_n, a_S = nw * tw - w2 * p->tau_n, soft = nw * nw - w2;
+        double FL = 0, FS = 0;
         for (int j = 0; j < p->p.modes; j++) {
-            double f = r[i][j] * p->invM[j];
-            for (int a = 0; a < 6; a++) rhs[a] -= p->B[j][a] * f;
+            double f = -(p->kM[j] + soft) * p->q[j] - p->cM[j] * p->qd[j] - a_L * p->Lm[j] - a_S * p->Sm[j];
+            p->qdd[j] = f; /* f_j until the host's accelerations are known */
+            FL += p->L[j] * f;
+            FS += p->S[j] * f;
         }
+        fx_v3_axpy(eA, FL, n);
+        fx_v3_axpy(ea, FL, p->nr);
+        fx_v3_axpy(ea, FS, p->nt);
+    }
+    double t1[3], t2[3], rhs[6];
+    fx_v3_scale(t1, d, 2);
+    fx_v3_cross(t2, w, c);
+    fx_v3_add(t1, t1, t2);
+    fx_v3_cross(t2, w, t1); /* w x (w x c + 2 d) */
+    double ca[3], cA[3], wu[3];
+    fx_v3_cross(ca, c, ap);
+    fx_v3_cross(cA, c, Ap);
+    fx_v3_cross(wu, w, u);
+    for (int k = 0; k < 3; k++) {
+        rhs[k] = F_b[k] - t2[k] + ca[k] - eA[k];
+        rhs[3 + k] = T_b[k] - g[k] - sw * w[k] - str * ap[k] + wu[k] - cA[k] + z[k] - ea[k];
     }
     host_solve(md, rhs, x);
     for (int i = 0; i < md->np; i++) {
         panel *p = &md->pn[i];
         if (!p->attached) continue;
+        double sA = fx_v3_dot(p->p.bend_b, x) + fx_v3_dot(p->nr, x + 3), sa = fx_v3_dot(p->nt, x + 3), QL = 0;
         for (int j = 0; j < p->p.modes; j++) {
-            double s = 0;
-            for (int a = 0; a < 6; a++) s += p->B[j][a] * x[a];
-            p->qdd[j] = (r[i][j] - s) * p->invM[j];
+            p->qdd[j] -= p->Lm[j] * sA + p->Sm[j] * sa;
+            QL += p->L[j] * p->qdd[j];
         }
+        double Wdn = sm[i].Wd + h * QL, Wn = sm[i].W + h * Wdn;
+        fx_v3_axpy(mo->cn, Wn, p->p.bend_b);
+        fx_v3_axpy(mo->dn, Wdn, p->p.bend_b);
     }
 }
 
-/* solve_coupled with every panel broken off: the host is rigid. host_rhs's
- * deformation terms are then zeros (c = 0, no W', X', P2, dI), and adding or
- * subtracting a zero leaves a value as it is; only the sign of a zero result
- * can differ, and the product with Kinv, a sum started at +0, forgets that.
- * So x is the general path's bit for bit, at a third of its cost (the tow
- * spends 70 % of its steps here). */
-static void solve_rigid(fx_modal *md, const host_state *hs, const double F_b[3], const double T_b[3], double x[6])
+/* solve_coupled with every panel broken off: the host is rigid. Every
+ * deformation term is then a zero (c = d = u = z = 0, no W', P2, tr), and
+ * adding or subtracting a zero leaves a value as it is; only the sign of a
+ * zero result can differ, and the product with Kinv, a sum started at +0,
+ * forgets that. So x is the general path's bit for bit, at a fraction of its
+ * cost (the tow spends 70 % of its steps here). */
+static void solve_rigid(fx_modal *md, const double g[3], const double F_b[3], const double T_b[3], double x[6])
 {
-    double Iw[3], g[3], rhs[6];
-    fx_m3_mul(Iw, md->I_rigid, hs->w_b);
-    fx_v3_cross(g, hs->w_b, Iw);
+    double rhs[6];
     for (int k = 0; k < 3; k++) {
         rhs[k] = F_b[k];
         rhs[3 + k] = T_b[k] - g[k];
@@ -370,33 +366,18 @@ static void quat_rotate(const double q[4], const double v[3], double out[3])
 }
 
 /* The force that changes the host's momentum by the external impulse minus
- * the change of the panels' elastic momentum E = w x (R c) + R d (c = sum n W,
- * d = sum n W') from now to the predicted next step. The next orientation is
- * ODE's own (dxStepBody: q' = normalize(q + h dq(w', q))), so the prediction
- * error is round-off. */
-static void momentum_force(const fx_modal *md, const host_state *hs, const sums *sm, const double alpha_b[3],
+ * the change of the panels' elastic momentum E = R (w x c + d) (c = sum n W,
+ * d = sum n W', host axes) from now to the predicted next step (cn, dn:
+ * solve_coupled). The next orientation is ODE's own (dxStepBody:
+ * q' = normalize(q + h dq(w', q))), so the prediction error is round-off. */
+static void momentum_force(const fx_modal *md, const host_state *hs, const moments *mo, const double alpha_b[3],
                            double h, double f[3])
 {
-    double c[3] = {0, 0, 0}, d[3] = {0, 0, 0}, cn[3] = {0, 0, 0}, dn[3] = {0, 0, 0};
-    for (int i = 0; i < md->np; i++) {
-        const panel *p = &md->pn[i];
-        if (!p->attached) continue;
-        double Wn = 0, Wdn = 0;
-        for (int j = 0; j < p->p.modes; j++) {
-            double qd = p->qd[j] + h * p->qdd[j];
-            Wdn += p->L[j] * qd;
-            Wn += p->L[j] * (p->q[j] + h * qd);
-        }
-        fx_v3_axpy(c, sm[i].W, p->p.bend_b);
-        fx_v3_axpy(d, sm[i].Wd, p->p.bend_b);
-        fx_v3_axpy(cn, Wn, p->p.bend_b);
-        fx_v3_axpy(dn, Wdn, p->p.bend_b);
-    }
-    double E[3], Rc[3], Rd[3], wn[3], dw[3];
-    fx_m3_mul(Rc, hs->R, c);
-    fx_m3_mul(Rd, hs->R, d);
-    fx_v3_cross(E, hs->w_w, Rc);
-    fx_v3_add(E, E, Rd);
+    const double *c = mo->c, *d = mo->d, *cn = mo->cn, *dn = mo->dn;
+    double E[3], Eb[3], Rc[3], Rd[3], wn[3], dw[3];
+    fx_v3_cross(Eb, hs->w_b, c);
+    fx_v3_add(Eb, Eb, d);
+    fx_m3_mul(E, hs->R, Eb);
     fx_m3_mul(dw, hs->R, alpha_b);
     fx_v3_copy(wn, hs->w_w);
     fx_v3_axpy(wn, h, dw);
@@ -409,12 +390,12 @@ static void momentum_force(const fx_modal *md, const host_state *hs, const sums 
     };
     double l = 1.0 / sqrt(qn[0] * qn[0] + qn[1] * qn[1] + qn[2] * qn[2] + qn[3] * qn[3]);
     for (int k = 0; k < 4; k++) qn[k] *= l;
-    double En[3];
+    double En[3], ih = 1.0 / h;
     quat_rotate(qn, cn, Rc);
     quat_rotate(qn, dn, Rd);
     fx_v3_cross(En, wn, Rc);
     fx_v3_add(En, En, Rd);
-    for (int k = 0; k < 3; k++) f[k] = -(En[k] - E[k]) / h;
+    for (int k = 0; k < 3; k++) f[k] = (E[k] - En[k]) * ih;
 }
 
 static int modal_apply(fx_elem *e, fx_world *w)
@@ -424,31 +405,27 @@ static int modal_apply(fx_elem *e, fx_world *w)
     read_host(md->host, &hs);
     const dReal *F = dBodyGetForce(md->host->id), *T = dBodyGetTorque(md->host->id);
     double Fw[3] = {F[0], F[1], F[2]}, Tw[3] = {T[0], T[1], T[2]}, Fb[3], Tb[3], x[6];
-    sums sm[FX_MAX_PANELS];
+    moments mo;
     fx_m3_tmul(Fb, hs.R, Fw);
     fx_m3_tmul(Tb, hs.R, Tw);
-    if (md->n_attached || md->general_only) {
-        for (int i = 0; i < md->np; i++)
-            if (md->pn[i].attached) sm[i] = panel_sums(&md->pn[i], md->pn[i].q, md->pn[i].qd);
-        solve_coupled(md, &hs, sm, Fb, Tb, x);
-    } else {
-        solve_rigid(md, &hs, Fb, Tb, x);
-    }
+    double Iw[3], g[3];
+    fx_m3_mul(Iw, md->I_rigid, hs.w_b);
+    fx_v3_cross(g, hs.w_b, Iw);
+    if (md->n_attached || md->general_only) solve_coupled(md, &hs, g, Fb, Tb, w->h, x, &mo);
+    else solve_rigid(md, g, Fb, Tb, x);
     if (!isfinite(x[0] + x[1] + x[2] + x[3] + x[4] + x[5]))
         return fx_errf(&w->err, FX_ENUMERIC, "step %ld (t = %.6g s): element %s: coupled accelerations not finite",
                        w->steps, w->t, e->name);
     /* torque: what ODE's rigid Euler step (explicit gyroscopic term) needs for alpha */
-    double Iw[3], t1[3], tb[3], tw[3], f[3];
+    double tb[3], tw[3], f[3];
     fx_m3_mul(tb, md->I_rigid, x + 3);
-    fx_m3_mul(Iw, md->I_rigid, hs.w_b);
-    fx_v3_cross(t1, hs.w_b, Iw);
-    fx_v3_add(tb, tb, t1);
+    fx_v3_add(tb, tb, g);
     fx_m3_mul(tw, hs.R, tb);
     dBodyAddTorque(md->host->id, tw[0] - Tw[0], tw[1] - Tw[1], tw[2] - Tw[2]);
     /* with every panel broken off there is no elastic momentum: the force
      * would be -0.0, and adding it changes no accumulator (a rigid host) */
     if (!md->n_attached) return FX_OK;
-    momentum_force(md, &hs, sm, x + 3, w->h, f);
+    momentum_force(md, &hs, &mo, x + 3, w->h, f);
     dBodyAddForce(md->host->id, f[0], f[1], f[2]);
     return FX_OK;
 }
@@ -646,6 +623,10 @@ static int init_panel(panel *p, const fx_panel_params *pp, fx_err *err)
         p->invM[j] = 1.0 / p->M[j];
         p->K[j] = p->bm.omega[j] * p->bm.omega[j] * p->M[j];
         p->C[j] = 2 * pp->zeta * p->bm.omega[j] * p->M[j];
+        p->kM[j] = p->K[j] * p->invM[j];
+        p->cM[j] = p->C[j] * p->invM[j];
+        p->Lm[j] = p->L[j] * p->invM[j];
+        p->Sm[j] = p->S[j] * p->invM[j];
     }
     p->attached = 1;
     p->t_break = NAN;

@@ -117,9 +117,11 @@ static int same_bodies(const fx_world *a, const fx_world *b)
  * off) must step the host exactly as the general coupled solve does: case 2
  * through both breaks (48.3 and 58.0 s) to 70 s, the tow stepped once with the
  * rigid path and once without, every body compared bit for bit at every step.
- * Negative control: a third tow whose host gets one ulp more spin at 60 s
- * differs at 70 s (the comparison sees a last-bit change, and the tow does not
- * forget one). */
+ * Negative control: a third tow whose host gets one ulp more spin about x
+ * (the tow's 0.05 rad/s) at 60 s differs at 70 s: the comparison sees a
+ * last-bit change. (An ulp can also be rounded away by a later w + h alpha:
+ * one ulp of the z spin, 3e-3 rad/s, is gone by 70 s with the rounding of
+ * flex/modal.c's solve_coupled.) */
 static void rigid_path(void)
 {
     fx_config cfg;
@@ -138,7 +140,7 @@ static void rigid_path(void)
             for (int i = 0; i < t[2].w->nbodies; i++)
                 if (!strcmp(t[2].w->bodies[i]->name, "debris")) h = t[2].w->bodies[i]->id;
             const dReal *om = dBodyGetAngularVel(h);
-            dBodySetAngularVel(h, om[0], om[1], nextafter(om[2], INFINITY));
+            dBodySetAngularVel(h, nextafter(om[0], INFINITY), om[1], om[2]);
         }
     }
     CHECK(rc == 0, "rigid path: 70 s of case 2 without a numerical error");
