@@ -42,6 +42,9 @@ endforeach()
 # The membrane's edge and node loops vectorize only at -O3, its sqrt only
 # without errno (never read; results unchanged to the bit): docs/sweeper.md, benchmark.
 set_source_files_properties(membrane.c PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+# The lumped tether's chain (flex/tether_lumped.c): the same, for its node
+# loops and the block-tridiagonal solve (same bits: docs/performance.md).
+set_source_files_properties(tether_lumped.c PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 # The step's own code in every tow (the coupled modal solve, the spring
 # tether, the world's force and state passes): -O3 unrolls the short fixed
 # loops, -fno-math-errno makes sqrt one instruction. Neither changes a result

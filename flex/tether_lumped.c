@@ -447,20 +447,44 @@ static galpha galpha_for(double h, double rho)
     return g;
 }
 
+/* The generalized-alpha step's passes over the chain are fused: the
+ * prediction with the active set of the predicted y (ga_predict); each
+ * segment's linearization, the residual and the forward sweep of the block
+ * Thomas solve (ga_pass, one node at a time, the tangents kept in locals);
+ * the back substitution with the active set after the solve; the final rates,
+ * sums, x' and active set (ga_finish). Every value is computed by the same
+ * operations in the same order as by the separate loops they replace
+ * (seg_linearize, thomas_solve, seg_taut_after), so the results are the same
+ * to the bit (docs/performance.md). */
+
+static inline int taut_d(double dx, double dy, double dz, double ls2) { return dx * dx + dy * dy + dz * dz > ls2; }
+
 /* Save x, v; y~ = af x + (1-af) x~ with x~ = x + h v + h^2 (1/2 - beta) a,
  * the Newmark part known at the step's start (then x' - x~ = (y - y~)/(1-af)
- * and a' = (y - y~) / ((1-af) beta h^2)); the iterate y starts at a' = a. */
-static void ga_predict(lumped *L, const galpha *g, double *yt, double *xo, double *vo)
+ * and a' = (y - y~) / ((1-af) beta h^2)); the iterate y starts at a' = a.
+ * The ends must be at y already: the active set of the predicted y too. */
+static void ga_predict(lumped *L, const galpha *g, double *restrict yt, double *restrict xo, double *restrict vo)
 {
-    double h = g->h, c = h * h * (0.5 - g->beta), b = (1 - g->af) * g->beta * h * h;
-    double *p[3] = {L->px, L->py, L->pz}, *v[3] = {L->vx, L->vy, L->vz}, *a[3] = {L->ax, L->ay, L->az};
-    for (int i = 1; i < L->n; i++)
-        for (int k = 0; k < 3; k++) {
-            xo[3 * i + k] = p[k][i];
-            vo[3 * i + k] = v[k][i];
-            yt[3 * i + k] = p[k][i] + (1 - g->af) * (h * v[k][i] + c * a[k][i]);
-            p[k][i] = yt[3 * i + k] + b * a[k][i];
-        }
+    const int n = L->n;
+    const double h = g->h, c = h * h * (0.5 - g->beta), b = (1 - g->af) * g->beta * h * h, w = 1 - g->af;
+    const double ls2 = L->ls * L->ls;
+    double *restrict px = L->px, *restrict py = L->py, *restrict pz = L->pz;
+    const double *restrict vx = L->vx, *restrict vy = L->vy, *restrict vz = L->vz;
+    const double *restrict ax = L->ax, *restrict ay = L->ay, *restrict az = L->az;
+    unsigned char *restrict act = L->act;
+    for (int i = 1; i < n; i++) {
+        double *restrict y = yt + 3 * i;
+        xo[3 * i] = px[i]; xo[3 * i + 1] = py[i]; xo[3 * i + 2] = pz[i];
+        vo[3 * i] = vx[i]; vo[3 * i + 1] = vy[i]; vo[3 * i + 2] = vz[i];
+        y[0] = px[i] + w * (h * vx[i] + c * ax[i]);
+        y[1] = py[i] + w * (h * vy[i] + c * ay[i]);
+        y[2] = pz[i] + w * (h * vz[i] + c * az[i]);
+        px[i] = y[0] + b * ax[i];
+        py[i] = y[1] + b * ay[i];
+        pz[i] = y[2] + b * az[i];
+        act[i - 1] = (unsigned char)taut_d(px[i] - px[i - 1], py[i] - py[i - 1], pz[i] - pz[i - 1], ls2);
+    }
+    act[n - 1] = (unsigned char)taut_d(px[n] - px[n - 1], py[n] - py[n - 1], pz[n] - pz[n - 1], ls2);
 }
 
 /* a' of the iterate y into an (NULL: not kept); node velocities: v' if
@@ -478,31 +502,105 @@ static void ga_rates(lumped *L, const galpha *g, const double *yt, const double 
         }
 }
 
-/* ck times the residual of M a'_(1-am) = F(y): r_i = ck (f_i - f_{i-1}) -
- * m (y_i - y~_i) - ck am m a_i (f: the segment forces at y). */
-static void ga_residual(const lumped *L, const galpha *g, const double *yt, double *r)
-{
-    double wa = g->ck * g->am * L->m;
-    const double *f[3] = {L->fx, L->fy, L->fz}, *p[3] = {L->px, L->py, L->pz}, *a[3] = {L->ax, L->ay, L->az};
-    for (int i = 1; i < L->n; i++)
-        for (int k = 0; k < 3; k++)
-            r[3 * i + k] = g->ck * (f[k][i] - f[k][i - 1]) - L->m * (p[k][i] - yt[3 * i + k]) - wa * a[k][i];
-}
-
 static inline int seg_taut(const lumped *L, int i)
 {
     double dx = L->px[i + 1] - L->px[i], dy = L->py[i + 1] - L->py[i], dz = L->pz[i + 1] - L->pz[i];
     return dx * dx + dy * dy + dz * dz > L->ls * L->ls;
 }
 
-/* Is segment i taut with its nodes moved by dx (ends fixed)? */
-static inline int seg_taut_after(const lumped *L, int i, const double *dx)
+/* Segment i for the Newton system: its bilateral force into f (zero if
+ * inactive) and the tangent K, seg_linearize's Kd (with h = hd), the same
+ * operations. Without damping (c = +0) Kd is Kr plus zeros: kc = +0, so each
+ * kc term is a zero with the sign of the matching ka term when ka >= +0, and
+ * x + z = x for such a zero z (the diagonal's kt >= +0 keeps it from -0);
+ * then Kr is K, bit for bit, and the kc terms are skipped (nokc: c is +0). */
+static inline void ga_lin(const double *restrict px, const double *restrict py, const double *restrict pz,
+                          const double *restrict vx, const double *restrict vy, const double *restrict vz, double k,
+                          double c, double ls, double hd, int nokc, int i, int active, sym3 *K, double f[3])
 {
-    int j = i + 1;
-    double d[3] = {L->px[j] - L->px[i], L->py[j] - L->py[i], L->pz[j] - L->pz[i]};
-    if (j < L->n) fx_v3_axpy(d, 1.0, dx + 3 * j);
-    if (i > 0) fx_v3_axpy(d, -1.0, dx + 3 * i);
-    return fx_v3_dot(d, d) > L->ls * L->ls;
+    double d0 = px[i + 1] - px[i], d1 = py[i + 1] - py[i], d2 = pz[i + 1] - pz[i];
+    double l2 = d0 * d0 + d1 * d1 + d2 * d2;
+    *K = (sym3){0, 0, 0, 0, 0, 0};
+    f[0] = f[1] = f[2] = 0;
+    if (!active || !(l2 > 0)) return;
+    double l = sqrt(l2), il = 1.0 / l, T = k * (l - ls);
+    if (c > 0) T += c * ((vx[i + 1] - vx[i]) * d0 + (vy[i + 1] - vy[i]) * d1 + (vz[i + 1] - vz[i]) * d2) * il;
+    f[0] = T * il * d0; f[1] = T * il * d1; f[2] = T * il * d2;
+    double kt = T > 0 ? T * il : 0.0, ka = (k - kt) * il * il;
+    K->xx = ka * d0 * d0 + kt; K->yy = ka * d1 * d1 + kt; K->zz = ka * d2 * d2 + kt;
+    K->xy = ka * d0 * d1; K->xz = ka * d0 * d2; K->yz = ka * d1 * d2;
+    if (!nokc || signbit(ka)) {
+        double kc = c / hd * il * il;
+        K->xx += kc * d0 * d0; K->yy += kc * d1 * d1; K->zz += kc * d2 * d2;
+        K->xy += kc * d0 * d1; K->xz += kc * d0 * d2; K->yz += kc * d1 * d2;
+    }
+}
+
+/* One active-set pass of a Newton iteration from the base y: linearize the
+ * segments (act), r = ck times the residual of M a'_(1-am) = F(y) (r_i = ck
+ * (f_i - f_{i-1}) - m (y_i - y~_i) - ck am m a_i), solve (M + ck Lap K) dx =
+ * r by the block Thomas algorithm of thomas_solve, then the active set of y
+ * + dx (ends fixed). Returns 1 if that set differs from act (act updated), 0
+ * if not, -1 on a singular pivot. */
+static int ga_pass(lumped *L, const galpha *g, double hd, const double *restrict yt, double *restrict X,
+                   double *restrict dx)
+{
+    const int n = L->n;
+    const double k = L->k, c = L->c, ls = L->ls, m = L->m, A = g->ck, AA = -A * A, wa = g->ck * g->am * L->m;
+    const double ls2 = ls * ls;
+    const int nokc = c == 0 && !signbit(c);
+    const double *restrict px = L->px, *restrict py = L->py, *restrict pz = L->pz;
+    const double *restrict vx = L->vx, *restrict vy = L->vy, *restrict vz = L->vz;
+    const double *restrict ax = L->ax, *restrict ay = L->ay, *restrict az = L->az;
+    unsigned char *restrict act = L->act;
+    sym3 Kp, Kc; /* the tangents of segments i - 1 and i */
+    double fp[3], f[3]; /* their forces (not stored: ga_finish computes the forces at the final y) */
+    ga_lin(px, py, pz, vx, vy, vz, k, c, ls, hd, nokc, 0, act[0], &Kp, fp);
+    /* forward: D'_i = D_i - A^2 K_{i-1} D'^-1_{i-1} K_{i-1}, X_i = D'^-1_i K_i,
+     * d'_i = D'^-1_i (r_i + A K_{i-1} d'_{i-1}) into dx */
+    for (int i = 1; i < n; i++) {
+        ga_lin(px, py, pz, vx, vy, vz, k, c, ls, hd, nokc, i, act[i], &Kc, f);
+        double ri[3] = {A * (f[0] - fp[0]) - m * (px[i] - yt[3 * i]) - wa * ax[i],
+                        A * (f[1] - fp[1]) - m * (py[i] - yt[3 * i + 1]) - wa * ay[i],
+                        A * (f[2] - fp[2]) - m * (pz[i] - yt[3 * i + 2]) - wa * az[i]};
+        sym3 D = {m + A * (Kp.xx + Kc.xx), m + A * (Kp.yy + Kc.yy), m + A * (Kp.zz + Kc.zz),
+                  A * (Kp.xy + Kc.xy), A * (Kp.xz + Kc.xz), A * (Kp.yz + Kc.yz)}, Di;
+        if (i > 1) {
+            double a[3];
+            sym_add_bx(&D, AA, &Kp, X + 9 * (i - 1));
+            sym_mv(&Kp, dx + 3 * (i - 1), a);
+            fx_v3_axpy(ri, A, a);
+        }
+        if (sym_inv(&D, &Di)) return -1;
+        sym_mm(&Di, &Kc, X + 9 * i);
+        sym_mv(&Di, ri, dx + 3 * i);
+        Kp = Kc;
+        fx_v3_copy(fp, f);
+    }
+    /* back: dx_i = d'_i + A X_i dx_{i+1}; segment i's state as soon as dx_i is final */
+    int changed = 0;
+#define GA_ACT(i, ex, ey, ez)                                                                             \
+    do {                                                                                                  \
+        unsigned char a_ = (unsigned char)taut_d(ex, ey, ez, ls2);                                        \
+        changed |= a_ != act[i];                                                                          \
+        act[i] = a_;                                                                                      \
+    } while (0)
+    if (n == 1) {
+        GA_ACT(0, px[1] - px[0], py[1] - py[0], pz[1] - pz[0]);
+        return changed;
+    }
+    const double *e = dx + 3 * (n - 1);
+    GA_ACT(n - 1, px[n] - px[n - 1] - e[0], py[n] - py[n - 1] - e[1], pz[n] - pz[n - 1] - e[2]);
+    for (int i = n - 2; i >= 1; i--) {
+        double u[3], *o = dx + 3 * i;
+        const double *o1 = o + 3;
+        fx_m3_mul(u, X + 9 * i, o1);
+        fx_v3_axpy(o, A, u);
+        GA_ACT(i, px[i + 1] - px[i] + o1[0] - o[0], py[i + 1] - py[i] + o1[1] - o[1], pz[i + 1] - pz[i] + o1[2] - o[2]);
+    }
+    GA_ACT(0, px[1] - px[0] + dx[3], py[1] - py[0] + dx[4], pz[1] - pz[0] + dx[5]);
+#undef GA_ACT
+    return changed;
 }
 
 /* One Newton iteration from the base y: linearize (bilateral k (l - ls) for
@@ -513,26 +611,22 @@ static inline int seg_taut_after(const lumped *L, int i, const double *dx)
  * (80 J injected in the first 5 ms step of the free tether, N = 50, at 4
  * iterations), and a global line search on the (convex) incremental
  * potential stalled when many segments toggle at once. Then y += dx.
+ * act_ok: L->act already holds the base's set (ga_predict's).
  * Returns 1 if the base's active set had to change (iterate again). */
-static int ga_newton(lumped *L, const galpha *g, sym3 *Kr, sym3 *Kd, double *X, double *dx, const double *yt)
+static int ga_newton(lumped *L, const galpha *g, double *X, double *dx, const double *yt, int act_ok)
 {
     int n = L->n, changed = 1, moved = 0;
     double hd = g->beta * g->h / g->gamma; /* dv'/dy = gamma / (beta h): damping's tangent */
-    for (int i = 0; i < n; i++) L->act[i] = (unsigned char)seg_taut(L, i);
+    if (!act_ok)
+        for (int i = 0; i < n; i++) L->act[i] = (unsigned char)seg_taut(L, i);
     for (int j = 0; j < GA_MAX_ACTIVE && changed; j++) {
-        for (int i = 0; i < n; i++) seg_linearize(L, i, L->act[i], hd, &Kr[i], &Kd[i]);
-        ga_residual(L, g, yt, dx);
-        if (thomas_solve(L, g->ck, Kd, dx, X, dx)) return -1;
-        changed = 0;
-        for (int i = 0; i < n; i++) {
-            unsigned char a = (unsigned char)seg_taut_after(L, i, dx);
-            changed |= a != L->act[i];
-            L->act[i] = a;
-        }
+        if ((changed = ga_pass(L, g, hd, yt, X, dx)) < 0) return -1;
         moved |= changed;
     }
+    double *restrict px = L->px, *restrict py = L->py, *restrict pz = L->pz;
+    const double *restrict d = dx;
     for (int i = 1; i < n; i++) {
-        L->px[i] += dx[3 * i]; L->py[i] += dx[3 * i + 1]; L->pz[i] += dx[3 * i + 2];
+        px[i] += d[3 * i]; py[i] += d[3 * i + 1]; pz[i] += d[3 * i + 2];
     }
     return moved;
 }
@@ -577,25 +671,38 @@ static void ga_init(lumped *L)
  * x~ + beta h^2 a' (= (y - af x) / (1-af)), a', v', the active set of x';
  * rounding of ja + jb against the nodes' momentum change split between the
  * ends. e1: the ends at the step's end. */
-static void ga_finish(lumped *L, const galpha *g, const double *yt, const double *xo, const double *vo, double *an,
-                      const double e1[2][3])
+static void ga_finish(lumped *L, const galpha *g, const double *restrict yt, const double *restrict xo,
+                      const double *restrict vo, const double e1[2][3])
 {
-    int n = L->n;
-    double S[3] = {0, 0, 0}, dp[3] = {0, 0, 0}, c = 1.0 / (1 - g->af);
-    double *p[3] = {L->px, L->py, L->pz}, *v[3] = {L->vx, L->vy, L->vz}, *a[3] = {L->ax, L->ay, L->az};
+    const int n = L->n;
+    double S[3] = {0, 0, 0}, dp[3] = {0, 0, 0};
+    const double c = 1.0 / (1 - g->af), af = g->af, m = L->m, ls2 = L->ls * L->ls;
+    const double ib = 1.0 / ((1 - g->af) * g->beta * g->h * g->h), w0 = g->h * (1 - g->gamma), w1 = g->h * g->gamma;
     if (L->c > 0) ga_rates(L, g, yt, vo, NULL, 0);
     seg_forces(L);
-    ga_rates(L, g, yt, vo, an, 1);
-    for (int i = 1; i < n; i++)
-        for (int k = 0; k < 3; k++) {
-            S[k] += L->m * an[3 * i + k];
-            dp[k] += L->m * (v[k][i] - vo[3 * i + k]);
-            a[k][i] = an[3 * i + k];
-            p[k][i] = c * (p[k][i] - g->af * xo[3 * i + k]);
-        }
+    double *restrict px = L->px, *restrict py = L->py, *restrict pz = L->pz;
+    double *restrict vx = L->vx, *restrict vy = L->vy, *restrict vz = L->vz;
+    double *restrict ax = L->ax, *restrict ay = L->ay, *restrict az = L->az;
+    unsigned char *restrict act = L->act;
+    px[0] = e1[0][0]; py[0] = e1[0][1]; pz[0] = e1[0][2];
+    for (int i = 1; i < n; i++) {
+        const int j = 3 * i;
+        /* a' and v' (ga_rates' final: v' = v_n + (w0 a + w1 a'), its factor 1.0 dropped) */
+        double a1x = (px[i] - yt[j]) * ib, a1y = (py[i] - yt[j + 1]) * ib, a1z = (pz[i] - yt[j + 2]) * ib;
+        vx[i] = vo[j] + (w0 * ax[i] + w1 * a1x);
+        vy[i] = vo[j + 1] + (w0 * ay[i] + w1 * a1y);
+        vz[i] = vo[j + 2] + (w0 * az[i] + w1 * a1z);
+        S[0] += m * a1x; S[1] += m * a1y; S[2] += m * a1z;
+        dp[0] += m * (vx[i] - vo[j]); dp[1] += m * (vy[i] - vo[j + 1]); dp[2] += m * (vz[i] - vo[j + 2]);
+        ax[i] = a1x; ay[i] = a1y; az[i] = a1z;
+        px[i] = c * (px[i] - af * xo[j]);
+        py[i] = c * (py[i] - af * xo[j + 1]);
+        pz[i] = c * (pz[i] - af * xo[j + 2]);
+        act[i - 1] = (unsigned char)taut_d(px[i] - px[i - 1], py[i] - py[i - 1], pz[i] - pz[i - 1], ls2);
+    }
+    px[n] = e1[1][0]; py[n] = e1[1][1]; pz[n] = e1[1][2];
+    act[n - 1] = (unsigned char)taut_d(px[n] - px[n - 1], py[n] - py[n - 1], pz[n] - pz[n - 1], ls2);
     ga_end_impulse(L, g, S);
-    for (int k = 0; k < 3; k++) { p[k][0] = e1[0][k]; p[k][n] = e1[1][k]; }
-    for (int i = 0; i < n; i++) L->act[i] = (unsigned char)seg_taut(L, i);
     note_fixup(L, dp);
     for (int k = 0; k < 3; k++) {
         double r = 0.5 * (dp[k] - L->ja[k] - L->jb[k]);
@@ -615,7 +722,6 @@ static int ga_step(lumped *L, double h)
     fx_tether *t = &L->t;
     int n = L->n, it = 0, changed = 1;
     galpha g = galpha_for(h, GA_RHO_INF);
-    sym3 *Kr = (sym3 *)L->work, *Kd = Kr + n;
     size_t nn = (size_t)n + 1;
     double *X = L->work + 12 * (size_t)n, *dx = L->work + 27 * (size_t)n, *yt = dx + 3 * nn, *vo = yt + 3 * nn,
            *xo = vo + 3 * nn, e1[2][3], va[3], vb[3], ya[3], yb[3];
@@ -633,11 +739,11 @@ static int ga_step(lumped *L, double h)
     ga_predict(L, &g, yt, xo, vo);
     while (it < GA_MAX_NEWTON && changed) {
         if (L->c > 0) ga_rates(L, &g, yt, vo, NULL, 0);
-        if ((changed = ga_newton(L, &g, Kr, Kd, X, dx, yt)) < 0) return FX_ENUMERIC;
+        if ((changed = ga_newton(L, &g, X, dx, yt, it == 0)) < 0) return FX_ENUMERIC;
         it++;
     }
     L->newton += it;
-    ga_finish(L, &g, yt, xo, vo, dx, (const double(*)[3])e1);
+    ga_finish(L, &g, yt, xo, vo, (const double(*)[3])e1);
     return FX_OK;
 }
 
