@@ -74,7 +74,21 @@ typedef struct lumped {
     double Aa[3], Ab[3]; /* N */
     long newton;         /* genalpha: Newton iterations so far (cost diagnostics) */
     double fixup_max;    /* largest |dp - ja - jb| / (|ja| + |jb|) so far (the rounding fix-up, tests bound it) */
+    int avx;             /* genalpha: run the step's AVX copy (the CPU has AVX; same bits as the baseline's) */
 } lumped;
+
+/* The generalized-alpha step is compiled twice on x86-64: for the baseline
+ * (SSE2) and for AVX, whose copy the element runs when the CPU has AVX
+ * (L->avx). The VEX encoding's three-operand arithmetic saves the register
+ * copies of the two-operand SSE2 code (about a sixth of the step's
+ * instructions); the operations and their order are the same (AVX has no
+ * FMA, and -std=c11 does not contract), and so are the results, bit for bit
+ * (tests/world/test_tether.c, genalpha: both copies stepped side by side).
+ * FX_INLINE puts the step's helpers into each copy. */
+#define FX_INLINE static inline __attribute__((always_inline))
+#if defined(__x86_64__) && defined(__GNUC__)
+#define GA_AVX 1
+#endif
 
 /* Records the size of the rounding fix-up r = dp - ja - jb against the impulses. */
 static void note_fixup(lumped *L, const double dp[3])
@@ -90,7 +104,7 @@ static void note_fixup(lumped *L, const double dp[3])
 /* Segment forces from the current node arrays (the hot loop: restrict
  * locals, one sqrt and one division per segment). With damping, the rate of
  * stretch uses the node velocities (ends: their path velocity). */
-static void seg_forces(lumped *L)
+FX_INLINE void seg_forces(lumped *L)
 {
     const int n = L->n;
     const double k = L->k, c = L->c, ls = L->ls;
@@ -208,7 +222,7 @@ static void explicit_window(lumped *L, double h)
 /* Symmetric 3x3 as 6 numbers: xx, yy, zz, xy, xz, yz. */
 typedef struct sym3 { double xx, yy, zz, xy, xz, yz; } sym3;
 
-static inline void sym_mv(const sym3 *A, const double v[3], double o[3])
+FX_INLINE void sym_mv(const sym3 *A, const double v[3], double o[3])
 {
     double x = A->xx * v[0] + A->xy * v[1] + A->xz * v[2];
     double y = A->xy * v[0] + A->yy * v[1] + A->yz * v[2];
@@ -216,7 +230,7 @@ static inline void sym_mv(const sym3 *A, const double v[3], double o[3])
     o[0] = x; o[1] = y; o[2] = z;
 }
 
-static inline int sym_inv(const sym3 *A, sym3 *R)
+FX_INLINE int sym_inv(const sym3 *A, sym3 *R)
 {
     double c0 = A->yy * A->zz - A->yz * A->yz, c1 = A->xz * A->yz - A->xy * A->zz, c2 = A->xy * A->yz - A->yy * A->xz;
     double det = A->xx * c0 + A->xy * c1 + A->xz * c2;
@@ -230,7 +244,7 @@ static inline int sym_inv(const sym3 *A, sym3 *R)
 }
 
 /* X = A B (A, B symmetric; X general, row-major) */
-static inline void sym_mm(const sym3 *A, const sym3 *B, double X[9])
+FX_INLINE void sym_mm(const sym3 *A, const sym3 *B, double X[9])
 {
     /* row r of A times column c of B, written out (the same sums, in the same order, as the loop it replaces) */
     const double a0 = A->xx, a1 = A->xy, a2 = A->xz, a4 = A->yy, a5 = A->yz, a8 = A->zz;
@@ -241,7 +255,7 @@ static inline void sym_mm(const sym3 *A, const sym3 *B, double X[9])
 }
 
 /* S += w B X where B X is symmetric by construction (B D^-1 B) */
-static inline void sym_add_bx(sym3 *S, double w, const sym3 *B, const double X[9])
+FX_INLINE void sym_add_bx(sym3 *S, double w, const sym3 *B, const double X[9])
 {
     S->xx += w * (B->xx * X[0] + B->xy * X[3] + B->xz * X[6]);
     S->yy += w * (B->xy * X[1] + B->yy * X[4] + B->yz * X[7]);
@@ -457,13 +471,13 @@ static galpha galpha_for(double h, double rho)
  * (seg_linearize, thomas_solve, seg_taut_after), so the results are the same
  * to the bit (docs/performance.md). */
 
-static inline int taut_d(double dx, double dy, double dz, double ls2) { return dx * dx + dy * dy + dz * dz > ls2; }
+FX_INLINE int taut_d(double dx, double dy, double dz, double ls2) { return dx * dx + dy * dy + dz * dz > ls2; }
 
 /* Save x, v; y~ = af x + (1-af) x~ with x~ = x + h v + h^2 (1/2 - beta) a,
  * the Newmark part known at the step's start (then x' - x~ = (y - y~)/(1-af)
  * and a' = (y - y~) / ((1-af) beta h^2)); the iterate y starts at a' = a.
  * The ends must be at y already: the active set of the predicted y too. */
-static void ga_predict(lumped *L, const galpha *g, double *restrict yt, double *restrict xo, double *restrict vo)
+FX_INLINE void ga_predict(lumped *L, const galpha *g, double *restrict yt, double *restrict xo, double *restrict vo)
 {
     const int n = L->n;
     const double h = g->h, c = h * h * (0.5 - g->beta), b = (1 - g->af) * g->beta * h * h, w = 1 - g->af;
@@ -514,7 +528,7 @@ static inline int seg_taut(const lumped *L, int i)
  * kc term is a zero with the sign of the matching ka term when ka >= +0, and
  * x + z = x for such a zero z (the diagonal's kt >= +0 keeps it from -0);
  * then Kr is K, bit for bit, and the kc terms are skipped (nokc: c is +0). */
-static inline void ga_lin(const double *restrict px, const double *restrict py, const double *restrict pz,
+FX_INLINE void ga_lin(const double *restrict px, const double *restrict py, const double *restrict pz,
                           const double *restrict vx, const double *restrict vy, const double *restrict vz, double k,
                           double c, double ls, double hd, int nokc, int i, int active, sym3 *K, double f[3])
 {
@@ -542,7 +556,7 @@ static inline void ga_lin(const double *restrict px, const double *restrict py, 
  * r by the block Thomas algorithm of thomas_solve, then the active set of y
  * + dx (ends fixed). Returns 1 if that set differs from act (act updated), 0
  * if not, -1 on a singular pivot. */
-static int ga_pass(lumped *L, const galpha *g, double hd, const double *restrict yt, double *restrict X,
+FX_INLINE int ga_pass(lumped *L, const galpha *g, double hd, const double *restrict yt, double *restrict X,
                    double *restrict dx)
 {
     const int n = L->n;
@@ -613,7 +627,7 @@ static int ga_pass(lumped *L, const galpha *g, double hd, const double *restrict
  * potential stalled when many segments toggle at once. Then y += dx.
  * act_ok: L->act already holds the base's set (ga_predict's).
  * Returns 1 if the base's active set had to change (iterate again). */
-static int ga_newton(lumped *L, const galpha *g, double *X, double *dx, const double *yt, int act_ok)
+FX_INLINE int ga_newton(lumped *L, const galpha *g, double *X, double *dx, const double *yt, int act_ok)
 {
     int n = L->n, changed = 1, moved = 0;
     double hd = g->beta * g->h / g->gamma; /* dv'/dy = gamma / (beta h): damping's tangent */
@@ -671,7 +685,7 @@ static void ga_init(lumped *L)
  * x~ + beta h^2 a' (= (y - af x) / (1-af)), a', v', the active set of x';
  * rounding of ja + jb against the nodes' momentum change split between the
  * ends. e1: the ends at the step's end. */
-static void ga_finish(lumped *L, const galpha *g, const double *restrict yt, const double *restrict xo,
+FX_INLINE void ga_finish(lumped *L, const galpha *g, const double *restrict yt, const double *restrict xo,
                       const double *restrict vo, const double e1[2][3])
 {
     const int n = L->n;
@@ -717,7 +731,7 @@ static void ga_finish(lumped *L, const galpha *g, const double *restrict yt, con
  * since A lags G by (af - am) h and J leads A by gamma h). The unknown is
  * y = x_alpha, the ends there too; Newton with a line search on the
  * geometric nonlinearity and the tension-only active set. */
-static int ga_step(lumped *L, double h)
+FX_INLINE int ga_step_body(lumped *L, double h)
 {
     fx_tether *t = &L->t;
     int n = L->n, it = 0, changed = 1;
@@ -745,6 +759,19 @@ static int ga_step(lumped *L, double h)
     L->newton += it;
     ga_finish(L, &g, yt, xo, vo, (const double(*)[3])e1);
     return FX_OK;
+}
+
+static int ga_step_sse2(lumped *L, double h) { return ga_step_body(L, h); }
+#ifdef GA_AVX
+__attribute__((target("avx"))) static int ga_step_avx(lumped *L, double h) { return ga_step_body(L, h); }
+#endif
+
+static int ga_step(lumped *L, double h)
+{
+#ifdef GA_AVX
+    if (L->avx) return ga_step_avx(L, h);
+#endif
+    return ga_step_sse2(L, h);
 }
 
 /* ---- element callbacks ---- */
@@ -947,6 +974,9 @@ fx_elem *fx_tether_lumped_create(const fx_tether_params *p, fx_body *a, const do
     L->c = n * p->dt;
     L->ls = p->l0 / n;
     L->scheme = p->scheme >= FX_LUMPED_EXPLICIT && p->scheme <= FX_LUMPED_GENALPHA ? p->scheme : FX_LUMPED_AUTO;
+#ifdef GA_AVX
+    L->avx = __builtin_cpu_supports("avx");
+#endif
     place_nodes(L);
     return &L->t.base;
 }
@@ -956,6 +986,18 @@ fx_elem *fx_tether_lumped_create(const fx_tether_params *p, fx_body *a, const do
 int fx_lumped_nnodes(const fx_elem *e) { return ((const lumped *)e)->n + 1; }
 int fx_lumped_scheme(const fx_elem *e) { return ((const lumped *)e)->scheme; }
 double fx_lumped_fixup_max(const fx_elem *e) { return ((const lumped *)e)->fixup_max; }
+
+int fx_lumped_set_avx(fx_elem *e, int on)
+{
+    lumped *L = (lumped *)e;
+#ifdef GA_AVX
+    L->avx = on && __builtin_cpu_supports("avx");
+#else
+    (void)on;
+    L->avx = 0;
+#endif
+    return L->avx;
+}
 
 int fx_lumped_substeps(const fx_elem *e)
 {

@@ -130,6 +130,11 @@ int fx_lumped_scheme(const fx_elem *e);    /* the FX_LUMPED_* in use (AUTO befor
 /* Largest rounding fix-up of the end impulses so far (implicit, genalpha):
  * max over steps of |dp - ja - jb| / (|ja| + |jb|), dp the nodes' momentum change. */
 double fx_lumped_fixup_max(const fx_elem *e);
+/* The generalized-alpha step has two compiled copies on x86-64, the
+ * baseline's and an AVX one (the default where the CPU has AVX), with the
+ * same operations in the same order: the same bits (tests compare them).
+ * on = 0 selects the baseline copy. Returns 1 if the AVX copy is in use. */
+int fx_lumped_set_avx(fx_elem *e, int on);
 
 /* The string-mode tether (docs/model.md §3): massless axial spring plus p->modes
  * transverse modes per plane normal to the chord. */
