@@ -567,29 +567,38 @@ FX_INLINE int ga_pass(lumped *L, const galpha *g, double hd, const double *restr
     const double *restrict vx = L->vx, *restrict vy = L->vy, *restrict vz = L->vz;
     const double *restrict ax = L->ax, *restrict ay = L->ay, *restrict az = L->az;
     unsigned char *restrict act = L->act;
-    sym3 Kp, Kc; /* the tangents of segments i - 1 and i */
-    double fp[3], f[3]; /* their forces (not stored: ga_finish computes the forces at the final y) */
+    /* the tangents and forces of segments i - 1, i and i + 1: segment i + 1 is
+     * linearized while node i is eliminated (its square root and division
+     * overlap the elimination's chain of dependent operations); the forces are
+     * not stored (ga_finish computes the forces at the final y) */
+    sym3 Kp, Kc, Kn = {0, 0, 0, 0, 0, 0};
+    double fp[3], fc[3], fn[3] = {0, 0, 0}, Xp[9], op[3] = {0, 0, 0};
     ga_lin(px, py, pz, vx, vy, vz, k, c, ls, hd, nokc, 0, act[0], &Kp, fp);
+    if (n > 1) ga_lin(px, py, pz, vx, vy, vz, k, c, ls, hd, nokc, 1, act[1], &Kc, fc);
     /* forward: D'_i = D_i - A^2 K_{i-1} D'^-1_{i-1} K_{i-1}, X_i = D'^-1_i K_i,
      * d'_i = D'^-1_i (r_i + A K_{i-1} d'_{i-1}) into dx */
     for (int i = 1; i < n; i++) {
-        ga_lin(px, py, pz, vx, vy, vz, k, c, ls, hd, nokc, i, act[i], &Kc, f);
-        double ri[3] = {A * (f[0] - fp[0]) - m * (px[i] - yt[3 * i]) - wa * ax[i],
-                        A * (f[1] - fp[1]) - m * (py[i] - yt[3 * i + 1]) - wa * ay[i],
-                        A * (f[2] - fp[2]) - m * (pz[i] - yt[3 * i + 2]) - wa * az[i]};
+        if (i + 1 < n) ga_lin(px, py, pz, vx, vy, vz, k, c, ls, hd, nokc, i + 1, act[i + 1], &Kn, fn);
+        double ri[3] = {A * (fc[0] - fp[0]) - m * (px[i] - yt[3 * i]) - wa * ax[i],
+                        A * (fc[1] - fp[1]) - m * (py[i] - yt[3 * i + 1]) - wa * ay[i],
+                        A * (fc[2] - fp[2]) - m * (pz[i] - yt[3 * i + 2]) - wa * az[i]};
         sym3 D = {m + A * (Kp.xx + Kc.xx), m + A * (Kp.yy + Kc.yy), m + A * (Kp.zz + Kc.zz),
                   A * (Kp.xy + Kc.xy), A * (Kp.xz + Kc.xz), A * (Kp.yz + Kc.yz)}, Di;
         if (i > 1) {
             double a[3];
-            sym_add_bx(&D, AA, &Kp, X + 9 * (i - 1));
-            sym_mv(&Kp, dx + 3 * (i - 1), a);
+            sym_add_bx(&D, AA, &Kp, Xp);
+            sym_mv(&Kp, op, a);
             fx_v3_axpy(ri, A, a);
         }
         if (sym_inv(&D, &Di)) return -1;
-        sym_mm(&Di, &Kc, X + 9 * i);
-        sym_mv(&Di, ri, dx + 3 * i);
+        sym_mm(&Di, &Kc, Xp);
+        sym_mv(&Di, ri, op);
+        memcpy(X + 9 * i, Xp, sizeof Xp);
+        fx_v3_copy(dx + 3 * i, op);
         Kp = Kc;
-        fx_v3_copy(fp, f);
+        Kc = Kn;
+        fx_v3_copy(fp, fc);
+        fx_v3_copy(fc, fn);
     }
     /* back: dx_i = d'_i + A X_i dx_{i+1}; segment i's state as soon as dx_i is final */
     int changed = 0;
@@ -603,16 +612,16 @@ FX_INLINE int ga_pass(lumped *L, const galpha *g, double hd, const double *restr
         GA_ACT(0, px[1] - px[0], py[1] - py[0], pz[1] - pz[0]);
         return changed;
     }
-    const double *e = dx + 3 * (n - 1);
-    GA_ACT(n - 1, px[n] - px[n - 1] - e[0], py[n] - py[n - 1] - e[1], pz[n] - pz[n - 1] - e[2]);
+    double o1[3] = {dx[3 * (n - 1)], dx[3 * (n - 1) + 1], dx[3 * (n - 1) + 2]}; /* dx_{i+1}, carried in locals */
+    GA_ACT(n - 1, px[n] - px[n - 1] - o1[0], py[n] - py[n - 1] - o1[1], pz[n] - pz[n - 1] - o1[2]);
     for (int i = n - 2; i >= 1; i--) {
         double u[3], *o = dx + 3 * i;
-        const double *o1 = o + 3;
         fx_m3_mul(u, X + 9 * i, o1);
         fx_v3_axpy(o, A, u);
         GA_ACT(i, px[i + 1] - px[i] + o1[0] - o[0], py[i + 1] - py[i] + o1[1] - o[1], pz[i + 1] - pz[i] + o1[2] - o[2]);
+        fx_v3_copy(o1, o);
     }
-    GA_ACT(0, px[1] - px[0] + dx[3], py[1] - py[0] + dx[4], pz[1] - pz[0] + dx[5]);
+    GA_ACT(0, px[1] - px[0] + o1[0], py[1] - py[0] + o1[1], pz[1] - pz[0] + o1[2]);
 #undef GA_ACT
     return changed;
 }
