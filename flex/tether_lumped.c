@@ -83,7 +83,7 @@ typedef struct lumped {
  * copies of the two-operand SSE2 code (about a sixth of the step's
  * instructions); the operations and their order are the same (AVX has no
  * FMA, and -std=c11 does not contract), and so are the results, bit for bit
- * (tests/world/test_tether.c, genalpha: both copies stepped side by side).
+ * (tests/fidelity/test_tether_genalpha.c, two_copies: both stepped side by side).
  * FX_INLINE puts the step's helpers into each copy. */
 #define FX_INLINE static inline __attribute__((always_inline))
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -467,9 +467,9 @@ static galpha galpha_for(double h, double rho)
  * Thomas solve (ga_pass, one node at a time, the tangents kept in locals);
  * the back substitution with the active set after the solve; the final rates,
  * sums, x' and active set (ga_finish). Every value is computed by the same
- * operations in the same order as by the separate loops they replace
- * (seg_linearize, thomas_solve, seg_taut_after), so the results are the same
- * to the bit (docs/performance.md). */
+ * operations in the same order as by the separate loops they replaced (the
+ * implicit step's seg_linearize and thomas_solve still show them), so the
+ * results are the same to the bit (docs/performance.md, the lumped tether). */
 
 FX_INLINE int taut_d(double dx, double dy, double dz, double ls2) { return dx * dx + dy * dy + dz * dz > ls2; }
 
