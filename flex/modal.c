@@ -39,10 +39,10 @@ typedef struct panel {
     /* the same divided by M, as the step uses them: K/M, C/M (1/s^2, 1/s), L/M (m), S/M (m^2) */
     double kM[FX_MAX_MODES], cM[FX_MAX_MODES], Lm[FX_MAX_MODES], Sm[FX_MAX_MODES];
     double q[FX_MAX_MODES], qd[FX_MAX_MODES], qdd[FX_MAX_MODES];
-    double wdir[3];         /* width direction span x bend */
+    double wdir[3];         /* width direction span x bend (tau x n); a mode's coupling column is [n L; nr L + wdir S] */
     /* refreshed with the host's mass (refresh_host_mass), constant while attached: */
     double rho[3];          /* m, root from the host CoM (host axes) */
-    double nr[3], nt[3];    /* rho x n, tau x n: a mode's coupling column is [n L; nr L + nt S] */
+    double nr[3];           /* rho x n */
     double rho_n, tau_n;    /* rho . n, tau . n */
     int attached;
     double t_break;
@@ -146,7 +146,6 @@ static void refresh_host_mass(fx_modal *md)
         p->rho_n = fx_v3_dot(p->p.bend_b, p->rho);
         p->tau_n = fx_v3_dot(p->p.bend_b, p->p.span_b);
         fx_v3_cross(p->nr, p->rho, p->p.bend_b);
-        fx_v3_cross(p->nt, p->p.span_b, p->p.bend_b);
         for (int j = 0; j < p->p.modes; j++) {
             double B[6];
             mode_column(p, j, B);
@@ -244,7 +243,7 @@ static void mode_column(const panel *p, int j, double B[6])
 {
     fx_v3_scale(B, p->p.bend_b, p->L[j]);
     fx_v3_scale(B + 3, p->nr, p->L[j]);
-    fx_v3_axpy(B + 3, p->S[j], p->nt);
+    fx_v3_axpy(B + 3, p->S[j], p->wdir);
 }
 
 /* x = (A, alpha) = Kinv rhs, kept as the next step's x_prev. */
@@ -273,10 +272,11 @@ static void host_solve(fx_modal *md, const double rhs[6], double x[6])
  *   a_L = (n.w)(rho.w) - |w|^2 rho.n, a_S = (n.w)(tau.w) - |w|^2 tau.n,
  *   s = (n.w)^2 - |w|^2 (the rotation bias n . (w x (w x s)) integrated with
  * f_j; s is the centrifugal softening). The mode block is diagonal, and a
- * mode's coupling column is [n L; nr L + nt S], so the Schur complement's
- * right-hand side takes two sums per panel, FL = sum L f and FS = sum S f:
- *   rhs -= [n FL; nr FL + nt FS],  (A, alpha) = Kinv rhs,
- *   q''_j = f_j - (L/M)(n.A + nr.alpha) - (S/M)(nt.alpha).
+ * mode's coupling column is [n L; nr L + wdir S] (nr = rho x n, wdir =
+ * tau x n), so the Schur complement's right-hand side takes two sums per
+ * panel, FL = sum L f and FS = sum S f:
+ *   rhs -= [n FL; nr FL + wdir FS],  (A, alpha) = Kinv rhs,
+ *   q''_j = f_j - (L/M)(n.A + nr.alpha) - (S/M)(wdir.alpha).
  * g = w x I w (rigid inertia) is the caller's: the torque needs it too. The
  * first moments for momentum_force come out as well: c and d now, and cn, dn
  * as modal_advance will step them (W'+ = W' + h sum L q'', W+ = W + h W'+). */
@@ -321,7 +321,7 @@ static void solve_coupled(fx_modal *md, const host_state *hs, const double g[3],
         }
         fx_v3_axpy(eA, FL, n);
         fx_v3_axpy(ea, FL, p->nr);
-        fx_v3_axpy(ea, FS, p->nt);
+        fx_v3_axpy(ea, FS, p->wdir);
     }
     double t1[3], t2[3], rhs[6];
     fx_v3_scale(t1, d, 2);
@@ -340,7 +340,7 @@ static void solve_coupled(fx_modal *md, const host_state *hs, const double g[3],
     for (int i = 0; i < md->np; i++) {
         panel *p = &md->pn[i];
         if (!p->attached) continue;
-        double sA = fx_v3_dot(p->p.bend_b, x) + fx_v3_dot(p->nr, x + 3), sa = fx_v3_dot(p->nt, x + 3), QL = 0;
+        double sA = fx_v3_dot(p->p.bend_b, x) + fx_v3_dot(p->nr, x + 3), sa = fx_v3_dot(p->wdir, x + 3), QL = 0;
         for (int j = 0; j < p->p.modes; j++) {
             p->qdd[j] -= p->Lm[j] * sA + p->Sm[j] * sa;
             QL += p->L[j] * p->qdd[j];
@@ -550,7 +550,7 @@ static double modal_audit(const fx_modal *md, double p_w[3])
         add_delta_inertia(dI, rho, p, &s);
         fx_v3_axpy(c, s.W, p->p.bend_b);
         fx_v3_axpy(pw, s.Wd, p->p.bend_b);
-        fx_v3_cross(t, rho, p->p.bend_b); E += s.Wd * fx_v3_dot(w, t);
+        E += s.Wd * fx_v3_dot(w, p->nr); /* nr = rho x n (refresh_host_mass) */
         E += s.Xd * fx_v3_dot(w, p->wdir); /* wdir = span x bend (init_panel) */
         for (int j = 0; j < p->p.modes; j++)
             E += 0.5 * p->M[j] * p->qd[j] * p->qd[j] + 0.5 * p->K[j] * p->q[j] * p->q[j];
