@@ -430,26 +430,12 @@ static void make_plan(fx_scene_out *o)
     }
 }
 
-/* fx_body_point_w's operations in the same order, ODE's rotation read in
- * place instead of copied (fx_body_rot): the same bits, a few instructions
- * fewer at each sample. */
-static void point_w(const fx_body *b, const double p_g[3], double out[3])
-{
-    double r[3];
-    fx_v3_sub(r, p_g, b->com_g);
-    const dReal *R = dBodyGetRotation(b->id), *x = dBodyGetPosition(b->id);
-    double o0 = R[0] * r[0] + R[1] * r[1] + R[2] * r[2];
-    double o1 = R[4] * r[0] + R[5] * r[1] + R[6] * r[2];
-    double o2 = R[8] * r[0] + R[9] * r[1] + R[10] * r[2];
-    out[0] = o0 + x[0]; out[1] = o1 + x[1]; out[2] = o2 + x[2];
-}
-
 static void sample_body(fx_scene_out *o, int i, unsigned need)
 {
     static const double zero[3] = {0, 0, 0};
     const fx_body *bd = o->b->bodies[i];
     double *v = body_val(o, i);
-    if (need & NEED_X) point_w(bd, zero, v);
+    if (need & NEED_X) fx_body_point_w(bd, zero, v);
     if (need & NEED_V) fx_body_point_vel_w(bd, zero, v + 3);
     if (need & NEED_W) {
         const dReal *w = dBodyGetAngularVel(bd->id);
@@ -468,9 +454,9 @@ static double tether_phi(fx_scene_out *o, int i, unsigned need)
     const fx_body *a = o->b->bodies[ia];
     double A[3], B[3], d[3], xb[3];
     if (need & PHI_A_AT_X) fx_v3_copy(A, body_val(o, ia));
-    else point_w(a, t->a_point, A);
+    else fx_body_point_w(a, t->a_point, A);
     if (need & PHI_B_AT_X) fx_v3_copy(B, body_val(o, ib));
-    else point_w(o->b->bodies[ib], t->b_point, B);
+    else fx_body_point_w(o->b->bodies[ib], t->b_point, B);
     fx_v3_sub(d, B, A);
     const dReal *R = dBodyGetRotation(a->id); /* ODE's rows of 4: the x axis is R[0], R[4], R[8] */
     fx_v3_set(xb, R[0], R[4], R[8]);

@@ -193,12 +193,14 @@ void fx_body_rot(const fx_body *b, double Rm[9])
 
 void fx_body_point_w(const fx_body *b, const double p_g[3], double out[3])
 {
-    double r[3], Rm[9];
+    double r[3];
     fx_v3_sub(r, p_g, b->com_g);
-    fx_body_rot(b, Rm);
-    fx_m3_mul(out, Rm, r);
-    const dReal *x = dBodyGetPosition(b->id);
-    out[0] += x[0]; out[1] += x[1]; out[2] += x[2];
+    /* fx_m3_mul of fx_body_rot's matrix, ODE's read in place (rows of 4) */
+    const dReal *R = dBodyGetRotation(b->id), *x = dBodyGetPosition(b->id);
+    double o0 = R[0] * r[0] + R[1] * r[1] + R[2] * r[2];
+    double o1 = R[4] * r[0] + R[5] * r[1] + R[6] * r[2];
+    double o2 = R[8] * r[0] + R[9] * r[1] + R[10] * r[2];
+    out[0] = o0 + x[0]; out[1] = o1 + x[1]; out[2] = o2 + x[2];
 }
 
 void fx_body_point_vel_w(const fx_body *b, const double p_g[3], double out[3])
