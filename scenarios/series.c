@@ -22,10 +22,7 @@ int fx_series_open(fx_series *s, const char *path, const char *const *names, int
 
 void fx_series_allow_nan(fx_series *s, int col)
 {
-    if (col >= 0 && col < s->ncols) {
-        s->nan_ok[col] = 1;
-        s->span[col] = 0;
-    }
+    if (col >= 0 && col < s->ncols) s->span[col] = 0;
 }
 
 /* A value is refused when d = |bits| - EXP (its magnitude bits less an
@@ -63,7 +60,7 @@ int fx_series_add(fx_series *s, const double *row, fx_err *err)
 {
     if (!row_passes(row, s->span, s->ncols)) /* which column, and what it is */
         for (int c = 0; c < s->ncols; c++)
-            if (!isfinite(row[c]) && !(isnan(row[c]) && s->nan_ok[c]))
+            if (!isfinite(row[c]) && !(isnan(row[c]) && s->span[c] == 0))
                 return fx_errf(err, FX_ENUMERIC, "t = %.6g s: timeseries.csv column %s is %s", row[0], s->names[c],
                                isnan(row[c]) ? "NaN" : row[c] > 0 ? "inf" : "-inf");
     if (s->nrows == s->cap) {

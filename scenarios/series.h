@@ -16,8 +16,8 @@ typedef struct fx_series {
     double *data;  /* row-major, nrows x ncols */
     int nrows, cap;
     fx_csv csv;
-    unsigned char nan_ok[FX_SERIES_MAX_COLS]; /* NaN is a value here (a broken-off panel's q) */
-    uint64_t span[FX_SERIES_MAX_COLS];        /* the row check's: 2^52 - 1, or 0 where NaN is a value (series.c) */
+    /* the row check's (series.c): 2^52 - 1, or 0 where NaN is a value (a broken-off panel's q) */
+    uint64_t span[FX_SERIES_MAX_COLS];
 } fx_series;
 
 /* Names must outlive the series (string literals or a caller's buffer). */
