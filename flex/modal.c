@@ -60,16 +60,40 @@ typedef struct fx_modal {
     int np;
     int n_attached;         /* panels still clamped (refresh_host_mass) */
     int general_only;       /* 1: no rigid path (fx_modal_set_rigid_path) */
+    int fast;               /* run the fast copy of the step (below; fx_modal_set_fast) */
     panel pn[FX_MAX_PANELS];
 } fx_modal;
+
+/* The step (modal_apply, modal_advance) is compiled twice from one body:
+ * the baseline copy, and on x86-64 a fast copy for AVX with three modes a
+ * panel (the papers' and every shipped scene's count) as a constant. The
+ * VEX encoding's three-operand arithmetic saves the register copies of
+ * SSE2's two-operand code, and the constant count unrolls the mode loops;
+ * the operations and their order are the baseline's (AVX has no FMA, and
+ * -std=c11 does not contract), and so are the results, bit for bit
+ * (tests/test_modal.c, two_copies). The element runs the fast copy when
+ * the CPU has AVX and every panel has three modes (modal_fast_ok).
+ * FX_INLINE puts the helpers with mode loops into each copy; nm is the mode
+ * count of every panel in the copy (0: each panel's own). host_solve,
+ * momentum_force and quat_rotate are left to the compiler: forced into the
+ * fast copy as well, it had 70 fewer instructions a step but ran slower
+ * (bench/tow, 1.62x against 1.56x the floor all in, alternating). */
+#define FX_INLINE static inline __attribute__((always_inline))
+#if defined(__x86_64__) && defined(__GNUC__)
+#define MODAL_AVX 1
+#endif
+#define FAST_MODES 3
+
+/* The mode count the loops of a copy use. */
+FX_INLINE int nmodes(const panel *p, int nm) { return nm ? nm : p->p.modes; }
 
 /* Deformation sums of a panel: W = sum L q, X = sum S q, Q2 = sum M q^2 and rates. */
 typedef struct sums { double W, X, Q2, Wd, Xd, P2; } sums;
 
-static sums panel_sums(const panel *p, const double *q, const double *qd)
+FX_INLINE sums panel_sums(const panel *p, const double *q, const double *qd, int nm)
 {
     sums s = {0, 0, 0, 0, 0, 0};
-    for (int j = 0; j < p->p.modes; j++) {
+    for (int j = 0; j < nmodes(p, nm); j++) {
         s.W += p->L[j] * q[j];
         s.X += p->S[j] * q[j];
         s.Q2 += p->M[j] * q[j] * q[j];
@@ -178,7 +202,7 @@ static void elastic_momentum_b(const fx_modal *md, const double w_b[3], double o
     for (int i = 0; i < md->np; i++) {
         const panel *p = &md->pn[i];
         if (!p->attached) continue;
-        sums s = panel_sums(p, p->q, p->qd);
+        sums s = panel_sums(p, p->q, p->qd, 0);
         fx_v3_axpy(c, s.W, p->p.bend_b);
         fx_v3_axpy(nd, s.Wd, p->p.bend_b);
     }
@@ -282,21 +306,24 @@ static void host_solve(fx_modal *md, const double rhs[6], double x[6])
  * as modal_advance will step them (W'+ = W' + h sum L q'', W+ = W + h W'+). */
 typedef struct moments { double c[3], d[3], cn[3], dn[3]; } moments;
 
-static void solve_coupled(fx_modal *md, const host_state *hs, const double g[3], const double F_b[3],
-                          const double T_b[3], double h, double x[6], moments *mo)
+FX_INLINE void solve_coupled(fx_modal *md, const host_state *hs, const double g[3], const double F_b[3],
+                             const double T_b[3], double h, double x[6], moments *mo, int nm)
 {
+    /* Every sum is a local whose address does not escape, written to mo at
+     * the end: accumulated through mo, each store to p->qdd might alias it,
+     * and the sums would go through memory, a store and a load a term. */
     const double *w = hs->w_b, *Ap = md->x_prev, *ap = md->x_prev + 3;
     double w2 = fx_v3_dot(w, w);
-    double *c = mo->c, *d = mo->d, u[3] = {0, 0, 0}, z[3] = {0, 0, 0};
+    double c[3] = {0, 0, 0}, d[3] = {0, 0, 0}, u[3] = {0, 0, 0}, z[3] = {0, 0, 0};
+    double cn[3] = {0, 0, 0}, dn[3] = {0, 0, 0};
     sums sm[FX_MAX_PANELS];
-    memset(mo, 0, sizeof *mo);
     double eA[3] = {0, 0, 0}, ea[3] = {0, 0, 0};
     double sw = 0, str = 0; /* sum 2 (W' rho.n + P2), sum tr */
     for (int i = 0; i < md->np; i++) {
         panel *p = &md->pn[i];
         if (!p->attached) continue;
         const double *n = p->p.bend_b, *tau = p->p.span_b, *rho = p->rho;
-        sums s = sm[i] = panel_sums(p, p->q, p->qd);
+        sums s = sm[i] = panel_sums(p, p->q, p->qd, nm);
         double nw = fx_v3_dot(n, w), rw = fx_v3_dot(rho, w), tw = fx_v3_dot(tau, w);
         double na = fx_v3_dot(n, ap), ra = fx_v3_dot(rho, ap), ta = fx_v3_dot(tau, ap);
         fx_v3_axpy(c, s.W, n);
@@ -313,7 +340,7 @@ static void solve_coupled(fx_modal *md, const host_state *hs, const double g[3],
         /* the modes' own equations and their two Schur sums */
         double a_L = nw * rw - w2 * p->rho_n, a_S = nw * tw - w2 * p->tau_n, soft = nw * nw - w2;
         double FL = 0, FS = 0;
-        for (int j = 0; j < p->p.modes; j++) {
+        for (int j = 0; j < nmodes(p, nm); j++) {
             double f = -(p->kM[j] + soft) * p->q[j] - p->cM[j] * p->qd[j] - a_L * p->Lm[j] - a_S * p->Sm[j];
             p->qdd[j] = f; /* f_j until the host's accelerations are known */
             FL += p->L[j] * f;
@@ -341,14 +368,18 @@ static void solve_coupled(fx_modal *md, const host_state *hs, const double g[3],
         panel *p = &md->pn[i];
         if (!p->attached) continue;
         double sA = fx_v3_dot(p->p.bend_b, x) + fx_v3_dot(p->nr, x + 3), sa = fx_v3_dot(p->wdir, x + 3), QL = 0;
-        for (int j = 0; j < p->p.modes; j++) {
+        for (int j = 0; j < nmodes(p, nm); j++) {
             p->qdd[j] -= p->Lm[j] * sA + p->Sm[j] * sa;
             QL += p->L[j] * p->qdd[j];
         }
         double Wdn = sm[i].Wd + h * QL, Wn = sm[i].W + h * Wdn;
-        fx_v3_axpy(mo->cn, Wn, p->p.bend_b);
-        fx_v3_axpy(mo->dn, Wdn, p->p.bend_b);
+        fx_v3_axpy(cn, Wn, p->p.bend_b);
+        fx_v3_axpy(dn, Wdn, p->p.bend_b);
     }
+    fx_v3_copy(mo->c, c);
+    fx_v3_copy(mo->d, d);
+    fx_v3_copy(mo->cn, cn);
+    fx_v3_copy(mo->dn, dn);
 }
 
 /* solve_coupled with every panel broken off: the host is rigid. Every
@@ -357,7 +388,7 @@ static void solve_coupled(fx_modal *md, const host_state *hs, const double g[3],
  * zero result can differ, and the product with Kinv, a sum started at +0,
  * forgets that. So x is the general path's bit for bit, at a fraction of its
  * cost (the tow spends 70 % of its steps here). */
-static void solve_rigid(fx_modal *md, const double g[3], const double F_b[3], const double T_b[3], double x[6])
+FX_INLINE void solve_rigid(fx_modal *md, const double g[3], const double F_b[3], const double T_b[3], double x[6])
 {
     double rhs[6];
     for (int k = 0; k < 3; k++) {
@@ -410,7 +441,7 @@ static void momentum_force(const fx_modal *md, const host_state *hs, const momen
     for (int k = 0; k < 3; k++) f[k] = (E[k] - En[k]) * ih;
 }
 
-static int modal_apply(fx_elem *e, fx_world *w)
+FX_INLINE int apply_body(fx_elem *e, fx_world *w, int nm)
 {
     fx_modal *md = (fx_modal *)e;
     host_state hs;
@@ -423,7 +454,7 @@ static int modal_apply(fx_elem *e, fx_world *w)
     double Iw[3], g[3];
     fx_m3_mul(Iw, md->I_rigid, hs.w_b);
     fx_v3_cross(g, hs.w_b, Iw);
-    if (md->n_attached || md->general_only) solve_coupled(md, &hs, g, Fb, Tb, w->h, x, &mo);
+    if (md->n_attached || md->general_only) solve_coupled(md, &hs, g, Fb, Tb, w->h, x, &mo, nm);
     else solve_rigid(md, g, Fb, Tb, x);
     if (!isfinite(x[0] + x[1] + x[2] + x[3] + x[4] + x[5]))
         return fx_errf(&w->err, FX_ENUMERIC, "step %ld (t = %.6g s): element %s: coupled accelerations not finite",
@@ -451,7 +482,7 @@ static void free_panel_body(fx_modal *md, panel *p, fx_world *w, int idx)
     const double *n = p->p.bend_b, *tau = p->p.span_b;
     double rho[3], s_cm[3], u_cm[3], t1[3], H[3];
     fx_v3_copy(rho, p->rho);
-    sums s = panel_sums(p, p->q, p->qd);
+    sums s = panel_sums(p, p->q, p->qd, 0);
     double l = p->p.length, m = p->m;
     fx_v3_copy(s_cm, rho);
     fx_v3_axpy(s_cm, 0.5 * l, tau);
@@ -502,14 +533,14 @@ static void free_panel_body(fx_modal *md, panel *p, fx_world *w, int idx)
     p->free_body = fx_world_add_body(w, &d, NULL);
 }
 
-static int modal_advance(fx_elem *e, fx_world *w, double h)
+FX_INLINE int advance_body(fx_elem *e, fx_world *w, double h, int nm)
 {
     fx_modal *md = (fx_modal *)e;
     for (int i = 0; i < md->np; i++) {
         panel *p = &md->pn[i];
         if (!p->attached) continue;
         double tip = 0;
-        for (int j = 0; j < p->p.modes; j++) {
+        for (int j = 0; j < nmodes(p, nm); j++) {
             p->qd[j] += h * p->qdd[j];
             p->q[j] += h * p->qd[j];
             tip += p->q[j];
@@ -526,6 +557,46 @@ static int modal_advance(fx_elem *e, fx_world *w, double h)
         }
     }
     return FX_OK;
+}
+
+/* The two copies of the step and their dispatch (the note at the top). */
+static int apply_base(fx_elem *e, fx_world *w) { return apply_body(e, w, 0); }
+static int advance_base(fx_elem *e, fx_world *w, double h) { return advance_body(e, w, h, 0); }
+#ifdef MODAL_AVX
+__attribute__((target("avx"))) static int apply_fast(fx_elem *e, fx_world *w) { return apply_body(e, w, FAST_MODES); }
+__attribute__((target("avx"))) static int advance_fast(fx_elem *e, fx_world *w, double h)
+{
+    return advance_body(e, w, h, FAST_MODES);
+}
+#endif
+
+static int modal_apply(fx_elem *e, fx_world *w)
+{
+#ifdef MODAL_AVX
+    if (((fx_modal *)e)->fast) return apply_fast(e, w);
+#endif
+    return apply_base(e, w);
+}
+
+static int modal_advance(fx_elem *e, fx_world *w, double h)
+{
+#ifdef MODAL_AVX
+    if (((fx_modal *)e)->fast) return advance_fast(e, w, h);
+#endif
+    return advance_base(e, w, h);
+}
+
+/* Whether the fast copy can run: the CPU has AVX and every panel has FAST_MODES modes. */
+static int modal_fast_ok(const fx_modal *md)
+{
+#ifdef MODAL_AVX
+    for (int i = 0; i < md->np; i++)
+        if (md->pn[i].p.modes != FAST_MODES) return 0;
+    return __builtin_cpu_supports("avx");
+#else
+    (void)md;
+    return 0;
+#endif
 }
 
 /* The energy beyond the host's rigid kinetic energy and, when p_w is not
@@ -546,7 +617,7 @@ static double modal_audit(const fx_modal *md, double p_w[3])
         if (!p->attached) continue;
         double rho[3];
         fx_v3_copy(rho, p->rho);
-        sums s = panel_sums(p, p->q, p->qd);
+        sums s = panel_sums(p, p->q, p->qd, 0);
         add_delta_inertia(dI, rho, p, &s);
         fx_v3_axpy(c, s.W, p->p.bend_b);
         fx_v3_axpy(pw, s.Wd, p->p.bend_b);
@@ -676,6 +747,7 @@ fx_elem *fx_modal_create(fx_body *host, double bus_mass, const double bus_I[9], 
     for (int i = 0; i < np; i++)
         if (init_panel(&md->pn[i], &panels[i], err)) { free(md); return NULL; }
     refresh_host_mass(md);
+    md->fast = modal_fast_ok(md);
     return &md->base;
 }
 
@@ -705,3 +777,10 @@ double fx_modal_tip(const fx_elem *e, int i)
 double fx_modal_break_time(const fx_elem *e, int i) { return ((const fx_modal *)e)->pn[i].t_break; }
 
 void fx_modal_set_rigid_path(fx_elem *e, int on) { ((fx_modal *)e)->general_only = !on; }
+
+int fx_modal_set_fast(fx_elem *e, int on)
+{
+    fx_modal *md = (fx_modal *)e;
+    md->fast = on && modal_fast_ok(md);
+    return md->fast;
+}

@@ -75,6 +75,12 @@ double fx_modal_break_time(const fx_elem *e, int panel);   /* s, or NAN */
  * by a shorter path (on by default) that gives the general coupled solve's
  * accelerations bit for bit; off runs the general solve (tests compare them). */
 void fx_modal_set_rigid_path(fx_elem *e, int on);
+/* The step has two compiled copies on x86-64: the baseline's and a fast one
+ * (AVX, three modes a panel), the default where the CPU has AVX and every
+ * panel has three modes, with the same operations in the same order: the
+ * same bits (tests compare them). on = 0 selects the baseline copy. Returns
+ * 1 if the fast copy is in use. */
+int fx_modal_set_fast(fx_elem *e, int on);
 
 /* ---- tethers: one interface, three models ---- */
 

@@ -152,6 +152,54 @@ static void rigid_path(void)
     fx_config_free(&cfg);
 }
 
+/* Two worlds' panels in the same modal state to the bit. */
+static int same_modes(const fx_tow *a, const fx_tow *b)
+{
+    for (int i = 0; i < 2; i++)
+        if (memcmp(fx_modal_qs(a->panels, i), fx_modal_qs(b->panels, i), FX_MAX_MODES * sizeof(double))) return 0;
+    return 1;
+}
+
+/* The step's two compiled copies (flex/modal.c: the baseline, and the fast
+ * copy, AVX with the three modes a panel as a constant) run the same
+ * operations in the same order, so they must give the same bits: case 2
+ * through both breaks (48.3 and 58.0 s) to 70 s, one tow stepped with each
+ * copy, every body and every panel's modal coordinates compared at every
+ * step. Negative control: a third tow, fast too, whose debris gets one ulp
+ * more x spin at 40 s (the rigid_path control's perturbation) differs at
+ * 70 s. Without AVX both tows run the baseline copy and the comparison says
+ * nothing: reported, not counted. */
+static void two_copies(void)
+{
+    fx_config cfg;
+    fx_tow t[3];
+    fx_err err;
+    test_tow_config(&cfg, 2, NULL);
+    for (int k = 0; k < 3; k++) CHECK(fx_tow_build(&t[k], &cfg, &err) == FX_OK, "%s", err.msg);
+    int fast = fx_modal_set_fast(t[0].panels, 1);
+    fx_modal_set_fast(t[2].panels, 1);
+    CHECK(fx_modal_set_fast(t[1].panels, 0) == 0, "two copies: the baseline copy can be selected");
+    int rc = 0, same = 1;
+    while (t[0].w->t < 70.0 - 1e-9 && !rc) {
+        for (int k = 0; k < 3; k++) rc |= fx_world_step(t[k].w);
+        same &= same_bodies(t[0].w, t[1].w) && same_modes(&t[0], &t[1]);
+        if (t[2].w->steps == 20000) { /* 40 s, both panels still on */
+            const dReal *om = dBodyGetAngularVel(t[2].debris->id);
+            dBodySetAngularVel(t[2].debris->id, nextafter(om[0], INFINITY), om[1], om[2]);
+        }
+    }
+    CHECK(rc == 0, "two copies: 70 s of case 2 without a numerical error");
+    CHECK(!isnan(fx_modal_break_time(t[0].panels, 0)) && !isnan(fx_modal_break_time(t[0].panels, 1)),
+          "two copies: both panels broke off by 70 s (both copies' general and rigid paths ran)");
+    if (fast)
+        CHECK(same, "two copies: the fast and the baseline copy give every body and mode bit for bit at every step");
+    else
+        printf("     two copies: no AVX on this CPU, both tows ran the baseline copy (not compared)\n");
+    CHECK(!same_bodies(t[0].w, t[2].w), "negative control: one ulp of debris spin at 40 s shows at 70 s");
+    for (int k = 0; k < 3; k++) fx_tow_free(&t[k]);
+    fx_config_free(&cfg);
+}
+
 int main(void)
 {
     dInitODE2(0);
@@ -159,6 +207,7 @@ int main(void)
     fixed_base();
     free_host();
     rigid_path();
+    two_copies();
     dCloseODE();
     return fx_check_report();
 }
