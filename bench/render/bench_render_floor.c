@@ -1,0 +1,489 @@
+/* bench/render/bench_render_floor.c — flexode's frames against a plain
+ * OSMesa floor (issue 10, goal 3: frames at most 1.2x a plain OSMesa scene
+ * with a 640x480 read-back and PNG level 1). Never fails.
+ *
+ * One process, one world: the tow (case 2) stepped 1/25 s between frames
+ * from t = 40 s, as bench-render and --frames do. At every pose, in an order
+ * that rotates from pose to pose (so neither side always runs first, with
+ * warm or cold caches), four frames are made and timed in process CPU time:
+ *
+ *  - flexode, aa 2 (the default) and aa 1: fx_renderer_track +
+ *    fx_renderer_draw (draw, read-back, downsample, text) into an RGBA
+ *    buffer, then fx_png_write at zlib level 1 with the SUB filter, as
+ *    render/frames.c writes every frame (there on a writer thread);
+ *  - the floor: its own OSMesa context (OSMESA_RGBA, 24-bit depth, as
+ *    render/renderer.c makes) on a 640x480 client buffer, the plain way to
+ *    use OSMesa; a clear, the same two lights, materials and camera matrices
+ *    (flexode's main view of that pose, read from the renderer), the same
+ *    meshes for the bodies (unit box as 6 quads, the unit sphere as 16
+ *    strips of 33 quads, from client vertex arrays: glDrawArrays), each
+ *    panel as the same lit triangle strip (the strip fx_world_draw gives,
+ *    with its deflection drawn x50 as render/scene.c does) and the tether as
+ *    a 2 px line strip; glFinish; glReadPixels of 640x480 RGBA; libpng
+ *    straight (png_write_row per row, RGB from RGBA by the filler, zlib
+ *    level 1, SUB filter: the same encoder settings as flexode's frames);
+ *  - the floor with the close-up: the same, plus the same meshes drawn a
+ *    second time in the close-up's viewport with flexode's close-up camera
+ *    (the picture's content like for like; still no aa, text or lines).
+ *
+ * Not in the floor: supersampling and its box filter, text, scale bar, axes,
+ * legend, trails, the thrust plume, the panels' outlines and dashed
+ * references, the auto camera's computation (the floor takes flexode's
+ * matrices). The ratio is flexode's frame (render + PNG) over the floor's
+ * (draw + read-back + PNG), medians of the frames, all from this one run.
+ * The floor's read-back is checked not to be background only (a warning
+ * otherwise); the last frame of each kind is left in --out to look at.
+ *
+ *   bench-render-floor [--frames N] [--out DIR]  (DIR: where the PNGs go, /tmp) */
+#include <png.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "cli.h"
+#include "render.h"
+#include "render_int.h"
+#include "run.h"
+#include "tow.h"
+
+enum { W = 640, H = 480, MAXF = 2000 };
+
+/* ---- the floor: a plain OSMesa context and the scene's meshes ---- */
+
+typedef struct floor_gl {
+    OSMesaContext ctx;
+    unsigned char *win; /* the context's 640x480 client buffer */
+    unsigned char *img; /* the read-back, bottom row first */
+    GLfloat box[24][2][3];                             /* unit box: 6 quads, normal and vertex */
+    GLfloat sph[RD_SPH_LAT][RD_SPH_LON + 1][2][3];     /* unit sphere: positions = normals */
+    unsigned char bg[4];                               /* the clear colour as read back */
+    int skipped;                                       /* shapes or meshes the floor does not draw */
+    double deflection_scale;
+} floor_gl;
+
+static int floor_open(floor_gl *f, fx_err *err)
+{
+    memset(f, 0, sizeof *f);
+    setenv("LP_NUM_THREADS", "0", 0); /* as fx_renderer_create: the calling thread rasterizes */
+    f->win = malloc((size_t)W * H * 4);
+    f->img = malloc((size_t)W * H * 4);
+    if (!f->win || !f->img) return fx_errf(err, FX_ENOMEM, "out of memory");
+    if (!(f->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL))) return fx_errf(err, FX_EIO, "floor: no OSMesa context");
+    if (!OSMesaMakeCurrent(f->ctx, f->win, GL_UNSIGNED_BYTE, W, H)) return fx_errf(err, FX_EIO, "floor: OSMesaMakeCurrent failed");
+    /* the unit box as render/scene.c's draw_box: corners counter-clockwise from outside */
+    static const float n[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (int q = 0; q < 6; q++) {
+        int a = q / 2, b = (a + 1) % 3, c = (a + 2) % 3;
+        float s = n[q][a];
+        for (int k = 0; k < 4; k++) {
+            float *nv = f->box[4 * q + k][0], *p = f->box[4 * q + k][1];
+            memcpy(nv, n[q], sizeof n[q]);
+            p[a] = s;
+            p[b] = ((k == 1 || k == 2) ? 1.f : -1.f) * s;
+            p[c] = k >= 2 ? 1.f : -1.f;
+        }
+    }
+    for (int i = 0; i < RD_SPH_LAT; i++)
+        for (int j = 0; j <= RD_SPH_LON; j++)
+            for (int k = 0; k < 2; k++) {
+                double th = M_PI * (i + k) / RD_SPH_LAT, ph = 2 * M_PI * j / RD_SPH_LON;
+                f->sph[i][j][k][0] = (float)(sin(th) * cos(ph));
+                f->sph[i][j][k][1] = (float)(sin(th) * sin(ph));
+                f->sph[i][j][k][2] = (float)cos(th);
+            }
+    glClearColor(0.035f, 0.045f, 0.09f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, f->bg);
+    return FX_OK;
+}
+
+static void floor_close(floor_gl *f)
+{
+    if (f->ctx) OSMesaDestroyContext(f->ctx);
+    free(f->win);
+    free(f->img);
+}
+
+/* render/scene.c's setup_lights and material, the same values */
+static void lights(void)
+{
+    static const GLfloat key_pos[4] = {-0.35f, 0.45f, 1.0f, 0}, key_col[4] = {0.8f, 0.8f, 0.76f, 1};
+    static const GLfloat fill_pos[4] = {0.8f, -0.2f, 0.4f, 0}, fill_col[4] = {0.3f, 0.32f, 0.4f, 1};
+    static const GLfloat amb[4] = {0.18f, 0.18f, 0.2f, 1}, spec[4] = {0.4f, 0.4f, 0.4f, 1};
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glLightfv(GL_LIGHT0, GL_POSITION, key_pos);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, key_col);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, spec);
+    glLightfv(GL_LIGHT1, GL_POSITION, fill_pos);
+    glLightfv(GL_LIGHT1, GL_DIFFUSE, fill_col);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, amb);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_LIGHT1);
+    glEnable(GL_NORMALIZE);
+    glShadeModel(GL_SMOOTH);
+}
+
+static void material(const float front[3], const float back[3], float shininess)
+{
+    GLfloat fr[4] = {front[0], front[1], front[2], 1}, b[4] = {back[0], back[1], back[2], 1};
+    GLfloat s[4] = {0.35f, 0.35f, 0.35f, 1};
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, fr);
+    glMaterialfv(GL_BACK, GL_AMBIENT_AND_DIFFUSE, b);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, s);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, shininess);
+}
+
+/* A body at its geometric pose: a box (the bus, in foil when it is no plate
+ * or rod) or a sphere (the tug, bare metal). */
+static void floor_body(floor_gl *f, const fx_body *b)
+{
+    static const float foil[3] = {0.85f, 0.66f, 0.28f}, metal[3] = {0.72f, 0.74f, 0.78f};
+    static const double org[3] = {0, 0, 0};
+    double c[3], R[9];
+    fx_body_point_w(b, org, c);
+    fx_body_rot(b, R);
+    GLdouble M[16] = {R[0], R[3], R[6], 0, R[1], R[4], R[7], 0, R[2], R[5], R[8], 0, c[0], c[1], c[2], 1};
+    const double *d = b->dims;
+    glPushMatrix();
+    glMultMatrixd(M);
+    if (b->shape == FX_SHAPE_BOX) {
+        double lo = fmin(d[0], fmin(d[1], d[2])), hi = fmax(d[0], fmax(d[1], d[2]));
+        material(lo > 0.2 * hi ? foil : metal, lo > 0.2 * hi ? foil : metal, lo > 0.2 * hi ? 20 : 60);
+        glScaled(0.5 * d[0], 0.5 * d[1], 0.5 * d[2]);
+        glNormalPointer(GL_FLOAT, 6 * sizeof(GLfloat), f->box[0][0]);
+        glVertexPointer(3, GL_FLOAT, 6 * sizeof(GLfloat), f->box[0][1]);
+        glDrawArrays(GL_QUADS, 0, 24);
+    } else if (b->shape == FX_SHAPE_SPHERE) {
+        material(metal, metal, 60);
+        glScaled(d[0], d[0], d[0]);
+        glNormalPointer(GL_FLOAT, 0, f->sph);
+        glVertexPointer(3, GL_FLOAT, 0, f->sph);
+        for (int i = 0; i < RD_SPH_LAT; i++) glDrawArrays(GL_TRIANGLE_STRIP, i * 2 * (RD_SPH_LON + 1), 2 * (RD_SPH_LON + 1));
+    } else {
+        f->skipped++;
+    }
+    glPopMatrix();
+}
+
+/* A panel: the strip's rows with the deflection (what is off the root
+ * tangent of the centre line) drawn x deflection_scale, as render/scene.c's
+ * exaggerate, and one lit triangle strip with its normals. */
+static void floor_strip(void *ctx, const double *a, const double *b, int n)
+{
+    static const float cell[3] = {0.16f, 0.26f, 0.62f}, back[3] = {0.42f, 0.44f, 0.5f};
+    floor_gl *f = ctx;
+    enum { NMAX = 256 };
+    if (n < 2 || n > NMAX) { f->skipped++; return; }
+    double A[NMAX][3], B[NMAX][3], C[NMAX][3], t[3];
+    for (int k = 0; k < n; k++)
+        for (int j = 0; j < 3; j++) C[k][j] = 0.5 * (a[3 * k + j] + b[3 * k + j]);
+    if (n >= 3)
+        for (int j = 0; j < 3; j++) t[j] = -3 * C[0][j] + 4 * C[1][j] - C[2][j];
+    else
+        fx_v3_sub(t, C[1], C[0]);
+    double l = fx_v3_norm(t);
+    if (l > 0) fx_v3_scale(t, t, 1.0 / l);
+    double c0[3];
+    fx_v3_copy(c0, C[0]);
+    for (int k = 0; k < n; k++) {
+        double r[3];
+        fx_v3_sub(r, C[k], c0);
+        fx_v3_axpy(r, -fx_v3_dot(r, t), t);
+        fx_v3_scale(r, r, f->deflection_scale - 1);
+        for (int j = 0; j < 3; j++) {
+            A[k][j] = a[3 * k + j] + r[j];
+            B[k][j] = b[3 * k + j] + r[j];
+            C[k][j] += r[j];
+        }
+    }
+    material(cell, back, 40);
+    glBegin(GL_TRIANGLE_STRIP);
+    for (int k = 0; k < n; k++) {
+        double tv[3], wv[3], nv[3];
+        fx_v3_sub(tv, C[k < n - 1 ? k + 1 : n - 1], C[k > 0 ? k - 1 : 0]);
+        fx_v3_sub(wv, A[k], B[k]);
+        fx_v3_cross(nv, tv, wv);
+        glNormal3dv(nv);
+        glVertex3dv(A[k]);
+        glVertex3dv(B[k]);
+    }
+    glEnd();
+}
+
+static void floor_polyline(void *ctx, const double *p, int n, double value)
+{
+    (void)ctx;
+    float rgb[3] = {0.7f, 0.7f, 0.7f};
+    if (isfinite(value)) rd_tension_rgb(value / 40.0, rgb); /* render.tension_scale's default */
+    glDisable(GL_LIGHTING);
+    glColor3fv(rgb);
+    glBegin(GL_LINE_STRIP);
+    for (int i = 0; i < n; i++) glVertex3dv(p + 3 * i);
+    glEnd();
+    glEnable(GL_LIGHTING);
+}
+
+static void floor_mesh(void *ctx, const double *p, int nx, int ny)
+{
+    (void)p; (void)nx; (void)ny;
+    ((floor_gl *)ctx)->skipped++; /* no membrane in the tow */
+}
+
+/* The scene in viewport (x, y, w, h) (GL origin, bottom left), cleared to
+ * bg, seen through view v. */
+static void floor_scene(floor_gl *f, const fx_world *w, const rd_view *v, const int vp[4], const float bg[3])
+{
+    glViewport(vp[0], vp[1], vp[2], vp[3]);
+    glScissor(vp[0], vp[1], vp[2], vp[3]);
+    glEnable(GL_SCISSOR_TEST);
+    glClearColor(bg[0], bg[1], bg[2], 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    lights();
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixd(v->P);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixd(v->V);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHTING);
+    for (int i = 0; i < w->nbodies; i++) floor_body(f, w->bodies[i]);
+    fx_draw out = {.ctx = f, .polyline = floor_polyline, .strip = floor_strip, .mesh = floor_mesh};
+    fx_world_draw(w, &out);
+}
+
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* libpng straight: RGB from the RGBA read-back, bottom row first in memory. */
+static int floor_png(const char *path, const unsigned char *img, fx_err *err)
+{
+    FILE *fp = fopen(path, "wb");
+    if (!fp) return fx_errf(err, FX_EIO, "%s: cannot write", path);
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    png_infop info = png ? png_create_info_struct(png) : NULL;
+    if (!info || setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, info ? &info : NULL);
+        fclose(fp);
+        return fx_errf(err, FX_EIO, "%s: libpng failed", path);
+    }
+    png_init_io(png, fp);
+    png_set_IHDR(png, info, W, H, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_compression_level(png, 1);
+    png_set_filter(png, 0, PNG_FILTER_SUB);
+    png_write_info(png, info);
+    png_set_filler(png, 0, PNG_FILLER_AFTER);
+    for (int y = 0; y < H; y++) png_write_row(png, img + (size_t)(H - 1 - y) * W * 4);
+    png_write_end(png, info);
+    png_destroy_write_struct(&png, &info);
+    return fclose(fp) ? fx_errf(err, FX_EIO, "%s: write failed", path) : FX_OK;
+}
+
+/* ---- the benchmark ---- */
+
+/* per frame, s: flexode aa 2 and aa 1 (render, PNG), floor and floor+close-up (draw, read-back, PNG) */
+enum { FX2_R, FX2_P, FX1_R, FX1_P, FL_D, FL_B, FL_P, FC_D, FC_B, FC_P, NST };
+static double T[NST][MAXF];
+
+static int build(fx_tow *tow, fx_config *cfg, fx_err *err)
+{
+    static const char *const set[] = {"case=2", NULL};
+    int rc = fx_config_init(cfg, fx_tow_keys, err);
+    for (int i = 0; !rc && set[i]; i++) rc = fx_config_assign(cfg, set[i], "set", err);
+    for (const char *const *row = fx_tow_case_rows(2); !rc && *row; row++) rc = fx_config_assign(cfg, *row, "case", err);
+    return rc ? rc : fx_tow_build(tow, cfg, err);
+}
+
+static int step_to(fx_world *w, double t, fx_err *err)
+{
+    while (w->t < t - 0.5 * w->h)
+        if (fx_world_step(w)) { *err = w->err; return FX_ENUMERIC; }
+    return FX_OK;
+}
+
+static int cmp_d(const void *a, const void *b) { double x = *(const double *)a, y = *(const double *)b; return (x > y) - (x < y); }
+static double median(const double *v, int n)
+{
+    static double s[MAXF];
+    memcpy(s, v, sizeof *v * n);
+    qsort(s, (size_t)n, sizeof *s, cmp_d);
+    return n % 2 ? s[n / 2] : 0.5 * (s[n / 2 - 1] + s[n / 2]);
+}
+static double med_ms(int st, int n) { return 1e3 * median(T[st], n); }
+static double med_sum_ms(int a, int b, int c, int n)
+{
+    static double s[MAXF];
+    for (int i = 0; i < n; i++) s[i] = T[a][i] + T[b][i] + (c >= 0 ? T[c][i] : 0);
+    return 1e3 * median(s, n);
+}
+
+/* flexode's frame: what --frames does per frame (track, draw), then the PNG frames.c writes */
+static int fx_frame(fx_renderer *r, const fx_tow *tow, unsigned char *img, const char *dir, int st, int i, fx_err *err)
+{
+    char line[64], path[512];
+    snprintf(line, sizeof line, "t = %6.2f s   case 2   bench", tow->w->t);
+    const char *lines[1] = {line};
+    const fx_render_opts *o = fx_renderer_opts(r);
+    double t0 = cpu_now();
+    fx_renderer_track(r, tow->w);
+    int rc = fx_renderer_draw(r, tow->w, lines, 1, img, err);
+    double t1 = cpu_now();
+    snprintf(path, sizeof path, "%s/bench_floor_flexode_aa%d.png", dir, o->aa);
+    if (!rc) rc = fx_png_write(path, img, o->width, o->height, 1, FX_PNG_FILTER_SUB, err);
+    T[st][i] = t1 - t0;
+    T[st + 1][i] = cpu_now() - t1;
+    return rc;
+}
+
+/* The floor's frame; with the close-up when r's frame had one (r: the aa 1 renderer, just drawn at this pose). */
+static int floor_frame(floor_gl *f, const fx_renderer *r, const fx_world *w, int closeup, const char *dir, int st, int i,
+                       long *fg, fx_err *err)
+{
+    static const float bg[3] = {0.035f, 0.045f, 0.09f}, bg_inset[3] = {0.05f, 0.06f, 0.1f};
+    static const int full[4] = {0, 0, W, H};
+    char path[512];
+    rd_view iv;
+    int ivp[4];
+    if (closeup && r->inset_on) { /* flexode's close-up camera of this pose, in the same viewport */
+        rd_camera ic;
+        const rd_view *v = &r->inset_view;
+        if (!rd_inset_camera(r, w, &ic)) closeup = 0;
+        rd_view_make(&iv, &ic, 0, 0, v->vw, v->vh);
+        ivp[0] = v->vx; ivp[1] = H - v->vy - v->vh; ivp[2] = v->vw; ivp[3] = v->vh;
+    } else {
+        closeup = 0;
+    }
+    double t0 = cpu_now();
+    if (!OSMesaMakeCurrent(f->ctx, f->win, GL_UNSIGNED_BYTE, W, H)) return fx_errf(err, FX_EIO, "floor: OSMesaMakeCurrent failed");
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glLineWidth(2.0f);
+    floor_scene(f, w, &r->view, full, bg);
+    if (closeup) floor_scene(f, w, &iv, ivp, bg_inset);
+    glFinish();
+    double t1 = cpu_now();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, f->img);
+    double t2 = cpu_now();
+    snprintf(path, sizeof path, "%s/bench_floor%s.png", dir, closeup ? "_closeup" : "");
+    int rc = floor_png(path, f->img, err);
+    double t3 = cpu_now();
+    T[st][i] = t1 - t0; T[st + 1][i] = t2 - t1; T[st + 2][i] = t3 - t2;
+    if (glGetError() != GL_NO_ERROR && !rc) rc = fx_errf(err, FX_EIO, "floor: OpenGL reported an error");
+    long n = 0; /* not all background: pixels other than the clear colour (outside the timing) */
+    for (size_t p = 0; p < (size_t)W * H; p++) n += memcmp(f->img + 4 * p, f->bg, 3) != 0;
+    *fg = n;
+    return rc;
+}
+
+static double loadavg(void)
+{
+    double l = 0;
+    FILE *fp = fopen("/proc/loadavg", "r");
+    if (fp) { if (fscanf(fp, "%lf", &l) != 1) l = 0; fclose(fp); }
+    return l;
+}
+
+static void report(int n, double load0, long fg, long fgc, int cam_differs, int skipped)
+{
+    const char *lp = getenv("LP_NUM_THREADS");
+    double fl = med_sum_ms(FL_D, FL_B, FL_P, n), fc = med_sum_ms(FC_D, FC_B, FC_P, n);
+    printf("ms of CPU per frame (process CPU time), median of %d poses of the tow (case 2, from t = 40 s, 1/25 s apart), "
+           "640x480, the four kinds interleaved pose by pose in one process; LP_NUM_THREADS=%s; load average %.2f at start, %.2f at end\n\n",
+           n, lp ? lp : "0 (the renderer's default)", load0, loadavg());
+    printf("| frame | render | PNG L1 SUB | total | total / floor | total / floor with close-up |\n|---|---|---|---|---|---|\n");
+    static const struct { const char *name; int r, p; } fx[2] = {{"flexode, aa 2 (default)", FX2_R, FX2_P}, {"flexode, aa 1", FX1_R, FX1_P}};
+    for (int k = 0; k < 2; k++) {
+        double t = med_sum_ms(fx[k].r, fx[k].p, -1, n);
+        printf("| %s | %.2f | %.2f | **%.2f** | **%.2f** | %.2f |\n", fx[k].name, med_ms(fx[k].r, n), med_ms(fx[k].p, n), t, t / fl, t / fc);
+    }
+    printf("| floor (draw %.2f + read-back %.2f) | %.2f | %.2f | **%.2f** | 1 | %.2f |\n", med_ms(FL_D, n), med_ms(FL_B, n),
+           med_sum_ms(FL_D, FL_B, -1, n), med_ms(FL_P, n), fl, fl / fc);
+    printf("| floor with close-up (draw %.2f + read-back %.2f) | %.2f | %.2f | **%.2f** | %.2f | 1 |\n", med_ms(FC_D, n), med_ms(FC_B, n),
+           med_sum_ms(FC_D, FC_B, -1, n), med_ms(FC_P, n), fc, fc / fl);
+    printf("\nrender: flexode's fx_renderer_track + fx_renderer_draw (draw, read-back, downsample, text); the floor's draw + read-back. "
+           "Totals and ratios are medians of per-frame sums.\n");
+    printf("floor read-back: at least %ld of %d pixels not background in every frame (%.1f %%); with the close-up %ld (%.1f %%)\n",
+           fg, W * H, 100.0 * fg / (W * H), fgc, 100.0 * fgc / (W * H));
+    if (fg < W * H / 1000 || fgc < W * H / 1000)
+        printf("WARNING: the floor's read-back is (almost) all background: the floor did not draw the scene\n");
+    if (cam_differs) printf("WARNING: the aa 1 and aa 2 renderers framed %d poses differently (the floor takes aa 1's camera)\n", cam_differs);
+    if (skipped) printf("WARNING: the floor skipped %d shapes or meshes it does not draw\n", skipped);
+}
+
+int main(int argc, char **argv)
+{
+    int n = 200;
+    const char *dir = "/tmp";
+    for (int i = 1; i + 1 < argc; i += 2) {
+        if (!strcmp(argv[i], "--frames")) n = atoi(argv[i + 1]);
+        else if (!strcmp(argv[i], "--out")) dir = argv[i + 1];
+    }
+    if (n < 1) n = 1;
+    if (n > MAXF) n = MAXF;
+    fx_err err = {{0}};
+    dInitODE2(0);
+    double load = loadavg();
+
+    fx_tow tow;
+    fx_config cfg = {0};
+    static floor_gl fl; /* zero: floor_close is safe before floor_open */
+    fx_renderer *r2 = NULL, *r1 = NULL;
+    unsigned char *img = malloc((size_t)W * H * 4);
+    long fg_min = -1, fgc_min = -1;
+    int rc = build(&tow, &cfg, &err);
+    if (rc) { fprintf(stderr, "bench-render-floor: %s\n", err.msg); return 1; }
+    fx_render_opts o = fx_render_opts_default(); /* 640x480, aa 2: the defaults of --frames */
+    if (!(r2 = fx_renderer_create(&o, &err))) goto done;
+    o.aa = 1;
+    if (!(r1 = fx_renderer_create(&o, &err))) goto done;
+    if ((rc = floor_open(&fl, &err))) goto done;
+    fl.deflection_scale = o.deflection_scale;
+    if (!img) { rc = fx_errf(&err, FX_ENOMEM, "out of memory"); goto done; }
+    if (tow.w->space && dSpaceGetNumGeoms(tow.w->space) > 0)
+        fprintf(stderr, "bench-render-floor: warning: the world has collision geoms, which flexode draws and the floor does not\n");
+    if ((rc = step_to(tow.w, 40.0, &err))) goto done;
+    /* Per pose, one of four orders in turn; the floors take the aa 1
+     * renderer's cameras of the pose, so they come after its frame. */
+    static const int order[4][4] = {{1, 2, 0, 3}, {1, 3, 0, 2}, {0, 1, 2, 3}, {0, 1, 3, 2}};
+    int cam_differs = 0;
+    for (int i = 0; i < n && !rc; i++) {
+        for (int k = 0; k < 4 && !rc; k++) {
+            long fg = 0;
+            switch (order[i % 4][k]) {
+            case 0: rc = fx_frame(r2, &tow, img, dir, FX2_R, i, &err); break;
+            case 1: rc = fx_frame(r1, &tow, img, dir, FX1_R, i, &err); break;
+            case 2:
+                rc = floor_frame(&fl, r1, tow.w, 0, dir, FL_D, i, &fg, &err);
+                if (fg_min < 0 || fg < fg_min) fg_min = fg;
+                break;
+            default:
+                rc = floor_frame(&fl, r1, tow.w, 1, dir, FC_D, i, &fg, &err);
+                if (fgc_min < 0 || fg < fgc_min) fgc_min = fg;
+                break;
+            }
+        }
+        /* both renderers framed the pose alike (the floors' camera is theirs) */
+        cam_differs += memcmp(r1->view.V, r2->view.V, sizeof r1->view.V) || memcmp(r1->view.P, r2->view.P, sizeof r1->view.P);
+        if (!rc) rc = step_to(tow.w, tow.w->t + 0.04, &err);
+    }
+    if (rc) goto done;
+    report(n, load, fg_min, fgc_min, cam_differs, fl.skipped);
+    if (rc) goto done;
+done:
+    if (rc || !r1 || !r2) fprintf(stderr, "bench-render-floor: %s\n", err.msg);
+    free(img);
+    if (fl.ctx || fl.win) floor_close(&fl);
+    fx_renderer_destroy(r1);
+    fx_renderer_destroy(r2);
+    fx_tow_free(&tow);
+    fx_config_free(&cfg);
+    dCloseODE();
+    return rc ? 1 : 0;
+}
