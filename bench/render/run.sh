@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # bench/render/run.sh [BUILD] — the renderer's benchmark: ms per frame by
-# stage and PNG settings (bench-render), then what --frames --fps 25 adds to
+# stage and PNG settings (bench-render), flexode's 640x480 frames against a
+# plain OSMesa floor in one process (bench-render-floor: issue 10, goal 3;
+# docs/render.md), then what --frames --fps 25 adds to
 # a 200 s tow of case 2 (5001 frames at 640x480, aa 2), in wall time and in
 # CPU time (the writer thread overlaps PNG encoding with stepping and
 # drawing, so the wall cost is below the CPU cost). Never fails a build.
@@ -9,6 +11,9 @@ build=${1:-build}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$build/bin/bench-render" --frames "${BENCH_RENDER_FRAMES:-200}" --out "$tmp"
+echo
+uptime
+"$build/bin/bench-render-floor" --frames "${BENCH_RENDER_FRAMES:-200}" --out "$tmp"
 echo
 TIMEFORMAT='%R %U %S'
 run() { { time "$@" >/dev/null 2>&1; } 2>&1; } # -> "wall user sys"
