@@ -1,37 +1,44 @@
 /* bench/render/bench_render_floor.c — flexode's frames against a plain
- * OSMesa floor (issue 10, goal 3: frames at most 1.2x a plain OSMesa scene
- * with a 640x480 read-back and PNG level 1). Never fails.
+ * OSMesa floor (the goal: frames at most 1.2x a plain OSMesa scene with a
+ * 640x480 read-back and PNG level 1; docs/render.md). Never fails.
  *
  * One process, one world: the tow (case 2) stepped 1/25 s between frames
- * from t = 40 s, as bench-render and --frames do. At every pose, in an order
- * that rotates from pose to pose (so neither side always runs first, with
- * warm or cold caches), four frames are made and timed in process CPU time:
+ * from t = 40 s, as bench-render and --frames do. At every pose five frames
+ * are made, in an order that changes from pose to pose, and timed in process
+ * CPU time:
  *
  *  - flexode, aa 2 (the default) and aa 1: fx_renderer_track +
  *    fx_renderer_draw (draw, read-back, downsample, text) into an RGBA
  *    buffer, then fx_png_write at zlib level 1 with the SUB filter, as
  *    render/frames.c writes every frame (there on a writer thread);
  *  - the floor: its own OSMesa context (OSMESA_RGBA, 24-bit depth, as
- *    render/renderer.c makes) on a 640x480 client buffer, the plain way to
- *    use OSMesa; a clear, the same two lights, materials and camera matrices
- *    (flexode's main view of that pose, read from the renderer), the same
- *    meshes for the bodies (unit box as 6 quads, the unit sphere as 16
- *    strips of 33 quads, from client vertex arrays: glDrawArrays), each
- *    panel as the same lit triangle strip (the strip fx_world_draw gives,
- *    with its deflection drawn x50 as render/scene.c does) and the tether as
- *    a 2 px line strip; glFinish; glReadPixels of 640x480 RGBA; libpng
- *    straight (png_write_row per row, RGB from RGBA by the filler, zlib
- *    level 1, SUB filter: the same encoder settings as flexode's frames);
+ *    render/renderer.c makes) drawing into a 640x480 framebuffer object;
+ *    a clear, the same two lights, materials and camera matrices (flexode's
+ *    main view of that pose, read from the aa 1 renderer), the same meshes
+ *    for the bodies (the unit box as 6 quads, the unit sphere as 16 strips
+ *    of 33 quads, from client vertex arrays: glDrawArrays), each panel as the
+ *    same lit triangle strip (the strip fx_world_draw gives, its deflection
+ *    drawn x50 as render/scene.c does) and the tether as a 2 px line strip;
+ *    glFinish; glReadPixels of 640x480 RGBA; libpng straight (png_write_row
+ *    per row, RGB from RGBA by the filler, zlib level 1, SUB filter: the
+ *    encoder settings of flexode's frames);
  *  - the floor with the close-up: the same, plus the same meshes drawn a
  *    second time in the close-up's viewport with flexode's close-up camera
- *    (the picture's content like for like; still no aa, text or lines).
+ *    (the picture's content like for like, still without aa, text or lines);
+ *  - the floor with the close-up at 2x: the same at 1280x960 (line widths
+ *    doubled), read back at 1280x960 and box-filtered 2x2 -> 1 by a plain
+ *    C loop: what aa 2 costs without flexode's code.
  *
- * Not in the floor: supersampling and its box filter, text, scale bar, axes,
- * legend, trails, the thrust plume, the panels' outlines and dashed
- * references, the auto camera's computation (the floor takes flexode's
- * matrices). The ratio is flexode's frame (render + PNG) over the floor's
- * (draw + read-back + PNG), medians of the frames, all from this one run.
- * The floor's read-back is checked not to be background only (a warning
+ * Not in any floor: text, scale bar, axes, legend, trails, the thrust plume,
+ * the panels' outlines and dashed references, the auto camera's computation
+ * (the floors take flexode's matrices). Why an FBO and not OSMesa's client
+ * buffer: with several contexts in one process, OSMesa copies a context's
+ * image into its client buffer when another context is made current, and
+ * that cost (0.4 ms after the 2x floor) fell on whichever frame came next;
+ * in an FBO the floor pays for its own frame only (and is cheaper).
+ *
+ * Ratios are of medians over the poses (per-frame sums), all from this run.
+ * The floors' read-backs are checked not to be background only (a warning
  * otherwise); the last frame of each kind is left in --out to look at.
  *
  *   bench-render-floor [--frames N] [--out DIR]  (DIR: where the PNGs go, /tmp) */
@@ -53,24 +60,38 @@ enum { W = 640, H = 480, MAXF = 2000 };
 
 typedef struct floor_gl {
     OSMesaContext ctx;
-    unsigned char *win; /* the context's 640x480 client buffer */
-    unsigned char *img; /* the read-back, bottom row first */
+    int s;              /* supersampling per axis: 1, or 2 for the aa 2 floor */
+    unsigned char win[4 * 4 * 4]; /* the context's window (we draw into an FBO) */
+    GLuint fbo, rb[2];  /* colour and depth renderbuffers, 640s x 480s */
+    unsigned char *ss;  /* the read-back, 640s x 480s, bottom row first */
+    unsigned char *img; /* the 640x480 image, bottom row first (ss itself when s = 1) */
     GLfloat box[24][2][3];                             /* unit box: 6 quads, normal and vertex */
     GLfloat sph[RD_SPH_LAT][RD_SPH_LON + 1][2][3];     /* unit sphere: positions = normals */
-    unsigned char bg[4];                               /* the clear colour as read back */
+    unsigned char bg[2][4];                            /* the clear colours (scene, close-up) as read back */
     int skipped;                                       /* shapes or meshes the floor does not draw */
     double deflection_scale;
 } floor_gl;
 
-static int floor_open(floor_gl *f, fx_err *err)
+static int floor_open(floor_gl *f, int s, fx_err *err)
 {
     memset(f, 0, sizeof *f);
+    f->s = s;
     setenv("LP_NUM_THREADS", "0", 0); /* as fx_renderer_create: the calling thread rasterizes */
-    f->win = malloc((size_t)W * H * 4);
-    f->img = malloc((size_t)W * H * 4);
-    if (!f->win || !f->img) return fx_errf(err, FX_ENOMEM, "out of memory");
+    f->ss = malloc((size_t)W * H * 4 * s * s);
+    f->img = s == 1 ? f->ss : malloc((size_t)W * H * 4);
+    if (!f->ss || !f->img) return fx_errf(err, FX_ENOMEM, "out of memory");
     if (!(f->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL))) return fx_errf(err, FX_EIO, "floor: no OSMesa context");
-    if (!OSMesaMakeCurrent(f->ctx, f->win, GL_UNSIGNED_BYTE, W, H)) return fx_errf(err, FX_EIO, "floor: OSMesaMakeCurrent failed");
+    if (!OSMesaMakeCurrent(f->ctx, f->win, GL_UNSIGNED_BYTE, 4, 4)) return fx_errf(err, FX_EIO, "floor: OSMesaMakeCurrent failed");
+    glGenFramebuffers(1, &f->fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, f->fbo);
+    glGenRenderbuffers(2, f->rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, f->rb[0]);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, W * s, H * s);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, f->rb[0]);
+    glBindRenderbuffer(GL_RENDERBUFFER, f->rb[1]);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, W * s, H * s);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, f->rb[1]);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) return fx_errf(err, FX_EIO, "floor: framebuffer incomplete");
     /* the unit box as render/scene.c's draw_box: corners counter-clockwise from outside */
     static const float n[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
     for (int q = 0; q < 6; q++) {
@@ -94,15 +115,18 @@ static int floor_open(floor_gl *f, fx_err *err)
             }
     glClearColor(0.035f, 0.045f, 0.09f, 1);
     glClear(GL_COLOR_BUFFER_BIT);
-    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, f->bg);
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, f->bg[0]);
+    glClearColor(0.05f, 0.06f, 0.1f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, f->bg[1]);
     return FX_OK;
 }
 
 static void floor_close(floor_gl *f)
 {
     if (f->ctx) OSMesaDestroyContext(f->ctx);
-    free(f->win);
-    free(f->img);
+    if (f->img != f->ss) free(f->img);
+    free(f->ss);
 }
 
 /* render/scene.c's setup_lights and material, the same values */
@@ -285,11 +309,25 @@ static int floor_png(const char *path, const unsigned char *img, fx_err *err)
     return fclose(fp) ? fx_errf(err, FX_EIO, "%s: write failed", path) : FX_OK;
 }
 
+/* The plain box filter, s = 2: each output channel the rounded mean of its 2x2 block. */
+static void floor_box2(floor_gl *f)
+{
+    const size_t row = (size_t)W * 2 * 4;
+    for (int y = 0; y < H; y++) {
+        const unsigned char *r0 = f->ss + 2 * y * row, *r1 = r0 + row;
+        unsigned char *o = f->img + (size_t)y * W * 4;
+        for (int x = 0; x < W; x++)
+            for (int k = 0; k < 4; k++)
+                o[4 * x + k] = (unsigned char)((r0[8 * x + k] + r0[8 * x + 4 + k] + r1[8 * x + k] + r1[8 * x + 4 + k] + 2) >> 2);
+    }
+}
+
 /* ---- the benchmark ---- */
 
 /* per frame, s: flexode aa 2 and aa 1 (render, PNG), floor and floor+close-up (draw, read-back, PNG) */
-enum { FX2_R, FX2_P, FX1_R, FX1_P, FL_D, FL_B, FL_P, FC_D, FC_B, FC_P, NST };
+enum { FX2_R, FX2_P, FX1_R, FX1_P, FL_D, FL_B, FL_P, FC_D, FC_B, FC_P, FS_D, FS_B, FS_P, NST };
 static double T[NST][MAXF];
+static double TS[2][4][MAXF]; /* flexode aa 2, aa 1: draw, read-back, downsample, text (fx_renderer_timing) */
 
 static int build(fx_tow *tow, fx_config *cfg, fx_err *err)
 {
@@ -338,6 +376,9 @@ static int fx_frame(fx_renderer *r, const fx_tow *tow, unsigned char *img, const
     if (!rc) rc = fx_png_write(path, img, o->width, o->height, 1, FX_PNG_FILTER_SUB, err);
     T[st][i] = t1 - t0;
     T[st + 1][i] = cpu_now() - t1;
+    fx_render_stages c = fx_renderer_timing(r).cpu;
+    double *ts[4] = {&TS[o->aa == 1][0][i], &TS[o->aa == 1][1][i], &TS[o->aa == 1][2][i], &TS[o->aa == 1][3][i]};
+    *ts[0] = c.draw; *ts[1] = c.readback; *ts[2] = c.aa; *ts[3] = c.overlay;
     return rc;
 }
 
@@ -346,7 +387,7 @@ static int floor_frame(floor_gl *f, const fx_renderer *r, const fx_world *w, int
                        long *fg, fx_err *err)
 {
     static const float bg[3] = {0.035f, 0.045f, 0.09f}, bg_inset[3] = {0.05f, 0.06f, 0.1f};
-    static const int full[4] = {0, 0, W, H};
+    const int s = f->s, full[4] = {0, 0, W * s, H * s};
     char path[512];
     rd_view iv;
     int ivp[4];
@@ -355,29 +396,30 @@ static int floor_frame(floor_gl *f, const fx_renderer *r, const fx_world *w, int
         const rd_view *v = &r->inset_view;
         if (!rd_inset_camera(r, w, &ic)) closeup = 0;
         rd_view_make(&iv, &ic, 0, 0, v->vw, v->vh);
-        ivp[0] = v->vx; ivp[1] = H - v->vy - v->vh; ivp[2] = v->vw; ivp[3] = v->vh;
+        ivp[0] = s * v->vx; ivp[1] = s * (H - v->vy - v->vh); ivp[2] = s * v->vw; ivp[3] = s * v->vh;
     } else {
         closeup = 0;
     }
     double t0 = cpu_now();
-    if (!OSMesaMakeCurrent(f->ctx, f->win, GL_UNSIGNED_BYTE, W, H)) return fx_errf(err, FX_EIO, "floor: OSMesaMakeCurrent failed");
+    if (!OSMesaMakeCurrent(f->ctx, f->win, GL_UNSIGNED_BYTE, 4, 4)) return fx_errf(err, FX_EIO, "floor: OSMesaMakeCurrent failed");
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
-    glLineWidth(2.0f);
+    glLineWidth(2.0f * s); /* as flexode's, line widths scale with the supersampling */
     floor_scene(f, w, &r->view, full, bg);
     if (closeup) floor_scene(f, w, &iv, ivp, bg_inset);
     glFinish();
     double t1 = cpu_now();
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, f->img);
+    glReadPixels(0, 0, W * s, H * s, GL_RGBA, GL_UNSIGNED_BYTE, f->ss);
+    if (s == 2) floor_box2(f);
     double t2 = cpu_now();
-    snprintf(path, sizeof path, "%s/bench_floor%s.png", dir, closeup ? "_closeup" : "");
+    snprintf(path, sizeof path, "%s/bench_floor%s%s.png", dir, closeup ? "_closeup" : "", s == 2 ? "_aa2" : "");
     int rc = floor_png(path, f->img, err);
     double t3 = cpu_now();
     T[st][i] = t1 - t0; T[st + 1][i] = t2 - t1; T[st + 2][i] = t3 - t2;
     if (glGetError() != GL_NO_ERROR && !rc) rc = fx_errf(err, FX_EIO, "floor: OpenGL reported an error");
-    long n = 0; /* not all background: pixels other than the clear colour (outside the timing) */
-    for (size_t p = 0; p < (size_t)W * H; p++) n += memcmp(f->img + 4 * p, f->bg, 3) != 0;
+    long n = 0; /* not all background: pixels of neither clear colour (outside the timing) */
+    for (size_t p = 0; p < (size_t)W * H; p++) n += memcmp(f->img + 4 * p, f->bg[0], 3) && memcmp(f->img + 4 * p, f->bg[1], 3);
     *fg = n;
     return rc;
 }
@@ -390,28 +432,38 @@ static double loadavg(void)
     return l;
 }
 
-static void report(int n, double load0, long fg, long fgc, int cam_differs, int skipped)
+/* The five kinds of frame: flexode aa 2 and aa 1, the floor, with the close-up, and with the close-up at 2x. */
+enum { K_FX2, K_FX1, K_FL, K_FC, K_FS, NK };
+
+static void report(int n, double load0, const long fg[NK], int cam_differs, int skipped)
 {
     const char *lp = getenv("LP_NUM_THREADS");
-    double fl = med_sum_ms(FL_D, FL_B, FL_P, n), fc = med_sum_ms(FC_D, FC_B, FC_P, n);
+    double fl = med_sum_ms(FL_D, FL_B, FL_P, n), fc = med_sum_ms(FC_D, FC_B, FC_P, n), fs = med_sum_ms(FS_D, FS_B, FS_P, n);
     printf("ms of CPU per frame (process CPU time), median of %d poses of the tow (case 2, from t = 40 s, 1/25 s apart), "
-           "640x480, the four kinds interleaved pose by pose in one process; LP_NUM_THREADS=%s; load average %.2f at start, %.2f at end\n\n",
+           "640x480, the five kinds interleaved pose by pose in one process; LP_NUM_THREADS=%s; load average %.2f at start, %.2f at end\n\n",
            n, lp ? lp : "0 (the renderer's default)", load0, loadavg());
-    printf("| frame | render | PNG L1 SUB | total | total / floor | total / floor with close-up |\n|---|---|---|---|---|---|\n");
+    printf("| frame | render | PNG L1 SUB | total | total / floor | total / floor with close-up | total / floor with close-up, 2x |\n"
+           "|---|---|---|---|---|---|---|\n");
     static const struct { const char *name; int r, p; } fx[2] = {{"flexode, aa 2 (default)", FX2_R, FX2_P}, {"flexode, aa 1", FX1_R, FX1_P}};
     for (int k = 0; k < 2; k++) {
         double t = med_sum_ms(fx[k].r, fx[k].p, -1, n);
-        printf("| %s | %.2f | %.2f | **%.2f** | **%.2f** | %.2f |\n", fx[k].name, med_ms(fx[k].r, n), med_ms(fx[k].p, n), t, t / fl, t / fc);
+        printf("| %s (draw %.2f + read-back %.2f + downsample %.2f + text %.2f) | %.2f | %.2f | **%.2f** | **%.2f** | %.2f | %.2f |\n",
+               fx[k].name, 1e3 * median(TS[k][0], n), 1e3 * median(TS[k][1], n), 1e3 * median(TS[k][2], n), 1e3 * median(TS[k][3], n),
+               med_ms(fx[k].r, n), med_ms(fx[k].p, n), t, t / fl, t / fc, t / fs);
     }
-    printf("| floor (draw %.2f + read-back %.2f) | %.2f | %.2f | **%.2f** | 1 | %.2f |\n", med_ms(FL_D, n), med_ms(FL_B, n),
-           med_sum_ms(FL_D, FL_B, -1, n), med_ms(FL_P, n), fl, fl / fc);
-    printf("| floor with close-up (draw %.2f + read-back %.2f) | %.2f | %.2f | **%.2f** | %.2f | 1 |\n", med_ms(FC_D, n), med_ms(FC_B, n),
-           med_sum_ms(FC_D, FC_B, -1, n), med_ms(FC_P, n), fc, fc / fl);
-    printf("\nrender: flexode's fx_renderer_track + fx_renderer_draw (draw, read-back, downsample, text); the floor's draw + read-back. "
-           "Totals and ratios are medians of per-frame sums.\n");
-    printf("floor read-back: at least %ld of %d pixels not background in every frame (%.1f %%); with the close-up %ld (%.1f %%)\n",
-           fg, W * H, 100.0 * fg / (W * H), fgc, 100.0 * fgc / (W * H));
-    if (fg < W * H / 1000 || fgc < W * H / 1000)
+    static const struct { const char *name, *b; int d; double t; } fk[3] = {
+        {"floor", "read-back", FL_D, 0}, {"floor with close-up", "read-back", FC_D, 0}, {"floor with close-up, 2x", "read-back + box filter", FS_D, 0}};
+    double tot[3] = {fl, fc, fs};
+    for (int k = 0; k < 3; k++) {
+        int d = fk[k].d;
+        printf("| %s (draw %.2f + %s %.2f) | %.2f | %.2f | **%.2f** | %.2f | %.2f | %.2f |\n", fk[k].name, med_ms(d, n), fk[k].b,
+               med_ms(d + 1, n), med_sum_ms(d, d + 1, -1, n), med_ms(d + 2, n), tot[k], tot[k] / fl, tot[k] / fc, tot[k] / fs);
+    }
+    printf("\nrender: flexode's fx_renderer_track + fx_renderer_draw (draw, read-back, downsample, text); the floor's draw + read-back "
+           "(+ box filter at 2x). Totals and ratios are medians of per-frame sums.\n");
+    printf("floor read-back: at least %ld of %d pixels not background in every frame (%.1f %%); with the close-up %ld (%.1f %%), at 2x %ld (%.1f %%)\n",
+           fg[K_FL], W * H, 100.0 * fg[K_FL] / (W * H), fg[K_FC], 100.0 * fg[K_FC] / (W * H), fg[K_FS], 100.0 * fg[K_FS] / (W * H));
+    if (fg[K_FL] < W * H / 1000 || fg[K_FC] < W * H / 1000 || fg[K_FS] < W * H / 1000)
         printf("WARNING: the floor's read-back is (almost) all background: the floor did not draw the scene\n");
     if (cam_differs) printf("WARNING: the aa 1 and aa 2 renderers framed %d poses differently (the floor takes aa 1's camera)\n", cam_differs);
     if (skipped) printf("WARNING: the floor skipped %d shapes or meshes it does not draw\n", skipped);
@@ -433,53 +485,57 @@ int main(int argc, char **argv)
 
     fx_tow tow;
     fx_config cfg = {0};
-    static floor_gl fl; /* zero: floor_close is safe before floor_open */
+    static floor_gl fl, fl2; /* zero: floor_close is safe before floor_open */
     fx_renderer *r2 = NULL, *r1 = NULL;
     unsigned char *img = malloc((size_t)W * H * 4);
-    long fg_min = -1, fgc_min = -1;
+    long fg_min[NK] = {0, 0, -1, -1, -1};
     int rc = build(&tow, &cfg, &err);
     if (rc) { fprintf(stderr, "bench-render-floor: %s\n", err.msg); return 1; }
     fx_render_opts o = fx_render_opts_default(); /* 640x480, aa 2: the defaults of --frames */
-    if (!(r2 = fx_renderer_create(&o, &err))) goto done;
+    if (!(r2 = fx_renderer_create(&o, &err))) { rc = FX_EIO; goto done; }
     o.aa = 1;
-    if (!(r1 = fx_renderer_create(&o, &err))) goto done;
-    if ((rc = floor_open(&fl, &err))) goto done;
-    fl.deflection_scale = o.deflection_scale;
+    if (!(r1 = fx_renderer_create(&o, &err))) { rc = FX_EIO; goto done; }
+    if ((rc = floor_open(&fl, 1, &err)) || (rc = floor_open(&fl2, 2, &err))) goto done;
+    fl.deflection_scale = fl2.deflection_scale = o.deflection_scale;
     if (!img) { rc = fx_errf(&err, FX_ENOMEM, "out of memory"); goto done; }
     if (tow.w->space && dSpaceGetNumGeoms(tow.w->space) > 0)
         fprintf(stderr, "bench-render-floor: warning: the world has collision geoms, which flexode draws and the floor does not\n");
     if ((rc = step_to(tow.w, 40.0, &err))) goto done;
-    /* Per pose, one of four orders in turn; the floors take the aa 1
-     * renderer's cameras of the pose, so they come after its frame. */
-    static const int order[4][4] = {{1, 2, 0, 3}, {1, 3, 0, 2}, {0, 1, 2, 3}, {0, 1, 3, 2}};
     int cam_differs = 0;
     for (int i = 0; i < n && !rc; i++) {
-        for (int k = 0; k < 4 && !rc; k++) {
+        /* The order changes from pose to pose: the floors take the aa 1
+         * renderer's cameras of the pose, so they follow its frame; aa 2
+         * goes first on odd poses, else at a rotating place, and the floors
+         * rotate among themselves. */
+        int seq[NK], m = 0;
+        if (i % 2) seq[m++] = K_FX2;
+        seq[m++] = K_FX1;
+        for (int k = 0; k < 3; k++) {
+            if (i % 2 == 0 && k == (i / 2) % 3) seq[m++] = K_FX2;
+            seq[m++] = K_FL + (k + i / 2) % 3;
+        }
+        if (m < NK) seq[m++] = K_FX2;
+        for (int k = 0; k < NK && !rc; k++) {
             long fg = 0;
-            switch (order[i % 4][k]) {
-            case 0: rc = fx_frame(r2, &tow, img, dir, FX2_R, i, &err); break;
-            case 1: rc = fx_frame(r1, &tow, img, dir, FX1_R, i, &err); break;
-            case 2:
-                rc = floor_frame(&fl, r1, tow.w, 0, dir, FL_D, i, &fg, &err);
-                if (fg_min < 0 || fg < fg_min) fg_min = fg;
-                break;
-            default:
-                rc = floor_frame(&fl, r1, tow.w, 1, dir, FC_D, i, &fg, &err);
-                if (fgc_min < 0 || fg < fgc_min) fgc_min = fg;
-                break;
+            switch (seq[k]) {
+            case K_FX2: rc = fx_frame(r2, &tow, img, dir, FX2_R, i, &err); break;
+            case K_FX1: rc = fx_frame(r1, &tow, img, dir, FX1_R, i, &err); break;
+            case K_FL: rc = floor_frame(&fl, r1, tow.w, 0, dir, FL_D, i, &fg, &err); break;
+            case K_FC: rc = floor_frame(&fl, r1, tow.w, 1, dir, FC_D, i, &fg, &err); break;
+            default: rc = floor_frame(&fl2, r1, tow.w, 1, dir, FS_D, i, &fg, &err); break;
             }
+            if (seq[k] >= K_FL && (fg_min[seq[k]] < 0 || fg < fg_min[seq[k]])) fg_min[seq[k]] = fg;
         }
         /* both renderers framed the pose alike (the floors' camera is theirs) */
         cam_differs += memcmp(r1->view.V, r2->view.V, sizeof r1->view.V) || memcmp(r1->view.P, r2->view.P, sizeof r1->view.P);
         if (!rc) rc = step_to(tow.w, tow.w->t + 0.04, &err);
     }
-    if (rc) goto done;
-    report(n, load, fg_min, fgc_min, cam_differs, fl.skipped);
-    if (rc) goto done;
+    if (!rc) report(n, load, fg_min, cam_differs, fl.skipped + fl2.skipped);
 done:
-    if (rc || !r1 || !r2) fprintf(stderr, "bench-render-floor: %s\n", err.msg);
+    if (rc) fprintf(stderr, "bench-render-floor: %s\n", err.msg);
     free(img);
-    if (fl.ctx || fl.win) floor_close(&fl);
+    floor_close(&fl);
+    floor_close(&fl2);
     fx_renderer_destroy(r1);
     fx_renderer_destroy(r2);
     fx_tow_free(&tow);
