@@ -32,10 +32,11 @@
  * Not in any floor: text, scale bar, axes, legend, trails, the thrust plume,
  * the panels' outlines and dashed references, the auto camera's computation
  * (the floors take flexode's matrices). Why an FBO and not OSMesa's client
- * buffer: with several contexts in one process, OSMesa copies a context's
- * image into its client buffer when another context is made current, and
- * that cost (0.4 ms after the 2x floor) fell on whichever frame came next;
- * in an FBO the floor pays for its own frame only (and is cheaper).
+ * buffer: with client buffers and several contexts in one process, the
+ * OSMesaMakeCurrent of the frame after the 2x floor took 0.41 ms (median,
+ * measured) against 0.01 ms otherwise, most likely the copy of the previous
+ * context's image into its buffer, charged to the wrong frame; with FBOs
+ * every OSMesaMakeCurrent took 0.006 ms and the floor's draw was cheaper.
  *
  * Ratios are of medians over the poses (per-frame sums), all from this run.
  * The floors' read-backs are checked not to be background only (a warning
