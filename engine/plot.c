@@ -19,6 +19,7 @@
  * one column), which keeps the drawn envelope while cutting the path to ~4
  * points per column. */
 #include "plot.h"
+#include "png_io.h"
 
 #include <cairo.h>
 #include <errno.h>
@@ -1463,29 +1464,21 @@ static void draw_figure(const fx_plot *p, cairo_t *cr)
     }
 }
 
-/* Writes next to the target and renames, so a failed write never leaves a
- * half PNG under the real name. */
+/* The figure as a PNG through engine/png_io.c (written next to the target and
+ * renamed, so a failed write never leaves a half PNG under the real name) at
+ * zlib level 3 with the Up filter only: a plot is mostly flat colour, rows
+ * repeat. cairo_surface_write_to_png (libpng's defaults: level 6, the
+ * adaptive filter choice) spent 0.19 s of a 0.43 s flexode-tow --case 2 run
+ * on the six plots; this takes 0.03 s for 17 % more bytes, the same pixels
+ * (docs/performance.md, "The plots' PNG encoding"). */
+enum { PLOT_PNG_LEVEL = 3, PLOT_PNG_FILTER = FX_PNG_FILTER_UP };
+
 static int write_png(cairo_surface_t *s, const char *path, fx_err *err)
 {
-    size_t n = strlen(path);
-    char *tmp = malloc(n + 6);
-    cairo_status_t st;
-    int rc = FX_OK;
-    if (!tmp) return fx_errf(err, FX_ENOMEM, "%s: out of memory", path);
-    memcpy(tmp, path, n);
-    memcpy(tmp + n, ".part", 6);
-    errno = 0;
-    st = cairo_surface_write_to_png(s, tmp);
-    if (st != CAIRO_STATUS_SUCCESS) {
-        /* cairo's own message is generic; its fopen leaves errno to say why */
-        rc = fx_errf(err, FX_EIO, "%s: %s", path, errno ? strerror(errno) : cairo_status_to_string(st));
-        remove(tmp);
-    } else if (rename(tmp, path) != 0) {
-        rc = fx_errf(err, FX_EIO, "%s: %s", path, strerror(errno));
-        remove(tmp);
-    }
-    free(tmp);
-    return rc;
+    cairo_surface_flush(s);
+    return fx_png_write_xrgb(path, cairo_image_surface_get_data(s), cairo_image_surface_get_width(s),
+                             cairo_image_surface_get_height(s), cairo_image_surface_get_stride(s), PLOT_PNG_LEVEL,
+                             PLOT_PNG_FILTER, err);
 }
 
 int fx_plot_save(fx_plot *p, const char *png_path, fx_err *err)

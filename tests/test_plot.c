@@ -7,8 +7,10 @@
 #endif
 #include "check.h"
 #include "plot.h"
+#include "png_io.h"
 
 #include <cairo.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -272,6 +274,47 @@ static void test_bad_input(const char *dir)
     CHECK(fx_plot_new(0, 100, 1, 1) == NULL, "a 0-pixel-wide figure was accepted");
 }
 
+/* engine/png_io.c's writer of 32-bit 0x00RRGGBB pixels (the plots' cairo
+ * RGB24 surface) with rows stride bytes apart: read back by libpng
+ * (fx_png_read, RGBA), every pixel must be the word's red, green and blue,
+ * alpha 255. The pattern has r != b almost everywhere, so an encoder that
+ * took the bytes in memory order (B G R on this little-endian machine) fails,
+ * and a stride taken as 4 w shears the rows (negative control: the same
+ * buffer read as if rows were 4 w apart differs). */
+static void test_xrgb(const char *dir)
+{
+    enum { XW = 37, XH = 23, STRIDE = 4 * XW + 12 };
+    unsigned char *buf = calloc(XH, STRIDE), *rgba = NULL;
+    char path[512];
+    fx_err err = {{0}};
+    int w = 0, h = 0, bad = 0, sheared = 0;
+    for (int y = 0; y < XH; y++)
+        for (int x = 0; x < XW; x++) {
+            uint32_t v = (uint32_t)(7 * x) << 16 | (uint32_t)((x * y) & 255) << 8 | (uint32_t)(11 * y);
+            memcpy(buf + (size_t)y * STRIDE + 4 * x, &v, 4);
+        }
+    snprintf(path, sizeof path, "%s/xrgb.png", dir);
+    CHECK(fx_png_write_xrgb(path, buf, XW, XH, STRIDE, 3, FX_PNG_FILTER_UP, &err) == FX_OK, "write: %s", err.msg);
+    CHECK(fx_png_read(path, &rgba, &w, &h, &err) == FX_OK && w == XW && h == XH, "read back: %s (%dx%d)", err.msg, w, h);
+    if (rgba && w == XW && h == XH) {
+        for (int y = 0; y < XH; y++)
+            for (int x = 0; x < XW; x++) {
+                const unsigned char *o = rgba + 4 * ((size_t)y * XW + x);
+                uint32_t v, vs;
+                memcpy(&v, buf + (size_t)y * STRIDE + 4 * x, 4);
+                memcpy(&vs, buf + 4 * ((size_t)y * XW + x), 4); /* the rows 4 w apart */
+                bad += o[0] != (v >> 16 & 255) || o[1] != (v >> 8 & 255) || o[2] != (v & 255) || o[3] != 255;
+                sheared += o[0] != (vs >> 16 & 255) || o[1] != (vs >> 8 & 255) || o[2] != (vs & 255);
+            }
+        CHECK(bad == 0, "xrgb PNG: %d of %d pixels differ from their 0x00RRGGBB words", bad, XW * XH);
+        CHECK(sheared > XW * XH / 2, "negative control: rows read 4 w apart match %d of %d pixels", XW * XH - sheared,
+              XW * XH);
+    }
+    free(rgba);
+    free(buf);
+    remove(path);
+}
+
 int main(void)
 {
     char dir[] = "/tmp/fx_test_plot_XXXXXX";
@@ -284,6 +327,7 @@ int main(void)
     test_envelope(dir, x, y);
     test_bad_path(dir);
     test_bad_input(dir);
+    test_xrgb(dir);
     rmdir(dir);
     free(x);
     free(y);

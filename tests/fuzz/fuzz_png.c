@@ -1,5 +1,5 @@
 /* tests/fuzz/fuzz_png.c — libFuzzer harness for flexode-imgdiff's PNG reader
- * (render/png_io.c fx_png_read): any bytes give either an error naming the
+ * (engine/png_io.c fx_png_read): any bytes give either an error naming the
  * file or an RGBA image of the size it reports (every byte readable). */
 #include "fuzz_util.h"
 #include "png_io.h"

@@ -1,4 +1,4 @@
-/* render/png_io.c — libpng writer (row by row, no copy of the image) and a
+/* engine/png_io.c — libpng writer (row by row, no copy of the image) and a
  * reader through libpng's simplified API (any colour type -> RGBA). */
 #include <errno.h>
 #include <png.h>
@@ -25,8 +25,11 @@ static void png_fail(png_structp png, png_const_charp msg)
 
 static void png_warn(png_structp png, png_const_charp msg) { (void)png; (void)msg; }
 
-/* The libpng part; setjmp lives here, with nothing after it that needs volatile. */
-static int encode(FILE *fp, png_ctx *ctx, const unsigned char *rgba, int w, int h, int level, int filter, fx_err *err)
+/* The libpng part; setjmp lives here, with nothing after it that needs volatile.
+ * xrgb = 0: rows of RGBA bytes; 1: rows of 32-bit 0x00RRGGBB words in the
+ * machine's byte order (cairo's RGB24), stride bytes apart. */
+static int encode(FILE *fp, png_ctx *ctx, const unsigned char *px, int w, int h, size_t stride, int xrgb, int level,
+                  int filter, fx_err *err)
 {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, ctx, png_fail, png_warn);
     png_infop info = png ? png_create_info_struct(png) : NULL;
@@ -44,14 +47,19 @@ static int encode(FILE *fp, png_ctx *ctx, const unsigned char *rgba, int w, int 
     png_set_compression_level(png, level);
     if (filter) png_set_filter(png, 0, filter & PNG_ALL_FILTERS);
     png_write_info(png, info);
-    png_set_filler(png, 0, PNG_FILLER_AFTER); /* rows are RGBA in memory, RGB in the file */
-    for (int y = 0; y < h; y++) png_write_row(png, rgba + (size_t)y * w * 4);
+    /* RGB in the file; in memory RGBA, or B G R x (x R G B on a big-endian machine) */
+    const unsigned one = 1;
+    int little = *(const unsigned char *)&one;
+    if (xrgb && little) png_set_bgr(png);
+    png_set_filler(png, 0, xrgb && !little ? PNG_FILLER_BEFORE : PNG_FILLER_AFTER);
+    for (int y = 0; y < h; y++) png_write_row(png, px + (size_t)y * stride);
     png_write_end(png, info);
     png_destroy_write_struct(&png, &info);
     return FX_OK;
 }
 
-int fx_png_write(const char *path, const unsigned char *rgba, int w, int h, int level, int filter, fx_err *err)
+static int write_file(const char *path, const unsigned char *px, int w, int h, size_t stride, int xrgb, int level,
+                      int filter, fx_err *err)
 {
     char tmp[1024];
     if (snprintf(tmp, sizeof tmp, "%s.tmp", path) >= (int)sizeof tmp)
@@ -60,12 +68,23 @@ int fx_png_write(const char *path, const unsigned char *rgba, int w, int h, int 
     if (!fp) return fx_errf(err, FX_EIO, "%s: cannot write (%s)", tmp, strerror(errno));
     png_ctx ctx = {err, path};
     errno = 0;
-    int rc = encode(fp, &ctx, rgba, w, h, level, filter, err);
+    int rc = encode(fp, &ctx, px, w, h, stride, xrgb, level, filter, err);
     if (rc == FX_OK && (fflush(fp) != 0 || ferror(fp))) rc = fx_errf(err, FX_EIO, "%s: write failed (%s)", path, strerror(errno ? errno : EIO));
     if (fclose(fp) != 0 && rc == FX_OK) rc = fx_errf(err, FX_EIO, "%s: write failed (%s)", path, strerror(errno));
     if (rc == FX_OK && rename(tmp, path) != 0) rc = fx_errf(err, FX_EIO, "%s: cannot rename into place (%s)", path, strerror(errno));
     if (rc != FX_OK) remove(tmp);
     return rc;
+}
+
+int fx_png_write(const char *path, const unsigned char *rgba, int w, int h, int level, int filter, fx_err *err)
+{
+    return write_file(path, rgba, w, h, (size_t)w * 4, 0, level, filter, err);
+}
+
+int fx_png_write_xrgb(const char *path, const unsigned char *xrgb, int w, int h, int stride, int level, int filter,
+                      fx_err *err)
+{
+    return write_file(path, xrgb, w, h, (size_t)stride, 1, level, filter, err);
 }
 
 int fx_png_read(const char *path, unsigned char **rgba, int *w, int *h, fx_err *err)
