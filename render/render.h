@@ -63,6 +63,11 @@ enum { FX_CAM_AUTO = 0, FX_CAM_FIXED, FX_CAM_FOLLOW };
 typedef struct fx_render_opts {
     int width, height;        /* px, output image */
     int aa;                   /* supersampling factor per axis, 1..4 */
+    /* bench and tests only, no render.* key: multisampling, samples per pixel
+     * of the (supersampled) buffer, 0 = off. On Debian 12's llvmpipe (4
+     * samples only) aa 1 + msaa 4 costs more than aa 2 for a picture of the
+     * same quality (bench-render-floor, docs/render.md). */
+    int msaa;
     int camera;               /* FX_CAM_* */
     double eye[3], target[3]; /* m, world; eye is an offset for follow, a direction for auto */
     char follow[32];          /* body name for follow (and the inset) */
@@ -92,7 +97,7 @@ int fx_render_opts_from_config(fx_render_opts *o, const fx_config *cfg, const fx
 typedef struct fx_render_stages {
     double draw;     /* GL commands and rasterization (glFinish) */
     double readback; /* glReadPixels of the supersampled image */
-    double aa;       /* box downsample to the output size */
+    double aa;       /* box downsample to the output size (+ the msaa resolve) */
     double overlay;  /* text, scale bar, legend */
 } fx_render_stages;
 typedef struct fx_render_timing {

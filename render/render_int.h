@@ -64,6 +64,7 @@ struct fx_renderer {
     OSMesaContext ctx;
     unsigned char dummy[4 * 4 * 4]; /* OSMesa wants a window buffer; we draw into an FBO */
     GLuint fbo, rb_color, rb_depth;
+    GLuint fbo_res, rb_res;  /* msaa: the single-sample buffer the samples are resolved into */
     int sw, sh;              /* supersampled size */
     unsigned char *ss;       /* sw*sh*4 read-back, bottom row first */
     rd_font font;

@@ -53,12 +53,49 @@ static int check_opts(const fx_render_opts *o, fx_err *err)
     if (o->width < 16 || o->height < 16 || o->width > 8192 || o->height > 8192)
         return fx_errf(err, FX_EINPUT, "--size %dx%d: expected 16..8192 pixels each", o->width, o->height);
     if (o->aa < 1 || o->aa > 4) return fx_errf(err, FX_EINPUT, "render.aa = %d: must be 1..4", o->aa);
+    if (o->msaa < 0 || o->msaa > 16) return fx_errf(err, FX_EINPUT, "msaa %d: must be 0 (off) or the samples per pixel, up to 16", o->msaa);
     if (!(o->fov_deg > 1 && o->fov_deg < 170)) return fx_errf(err, FX_EINPUT, "fov %g deg: must be in (1, 170)", o->fov_deg);
     if (!(o->deflection_scale > 0)) return fx_errf(err, FX_EINPUT, "render.deflection_scale = %g: must be > 0", o->deflection_scale);
     if (!(o->tension_scale > 0)) return fx_errf(err, FX_EINPUT, "render.tension_scale = %g: must be > 0 (N)", o->tension_scale);
     return FX_OK;
 }
 
+/* msaa: does the current context give exactly n samples per pixel?
+ * (Mesa rounds a count up to one it supports: llvmpipe gives 4 for 2.) */
+static int msaa_samples_ok(int n, fx_err *err)
+{
+    GLint max = 0, got = 0;
+    GLuint rb = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &max);
+    if (n > max) return fx_errf(err, FX_EINPUT, "msaa %d: the rasterizer (%s) offers at most %d samples", n,
+                                (const char *)glGetString(GL_RENDERER), (int)max);
+    glGenRenderbuffers(1, &rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_RGBA8, 16, 16);
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &got);
+    glDeleteRenderbuffers(1, &rb);
+    glGetError();
+    if (got != n) return fx_errf(err, FX_EINPUT, "msaa %d: the rasterizer (%s) gives %d samples for that; use 0 or %d", n,
+                                 (const char *)glGetString(GL_RENDERER), (int)got, (int)got);
+    return FX_OK;
+}
+
+/* A colour and depth renderbuffer pair of w x h with n samples (0: one). */
+static void attach(GLuint *color, GLuint *depth, int w, int h, int n)
+{
+    glGenRenderbuffers(1, color);
+    glBindRenderbuffer(GL_RENDERBUFFER, *color);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_RGBA8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, *color);
+    if (!depth) return;
+    glGenRenderbuffers(1, depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, *depth);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_DEPTH_COMPONENT24, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, *depth);
+}
+
+/* The framebuffer drawn into: sw x sh; with msaa multisampled, and a
+ * single-sample buffer of the same size to resolve it into for the read-back. */
 static int make_fbo(fx_renderer *r, fx_err *err)
 {
     GLint max = 0;
@@ -66,18 +103,18 @@ static int make_fbo(fx_renderer *r, fx_err *err)
     if (r->sw > max || r->sh > max)
         return fx_errf(err, FX_EINPUT, "render.aa = %d: %dx%d supersampled exceeds the rasterizer's %d px; lower render.aa or --size",
                        r->o.aa, r->sw, r->sh, (int)max);
+    if (r->o.msaa && msaa_samples_ok(r->o.msaa, err)) return FX_EINPUT;
     glGenFramebuffers(1, &r->fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, r->fbo);
-    glGenRenderbuffers(1, &r->rb_color);
-    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_color);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, r->sw, r->sh);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_color);
-    glGenRenderbuffers(1, &r->rb_depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_depth);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, r->sw, r->sh);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, r->rb_depth);
+    attach(&r->rb_color, &r->rb_depth, r->sw, r->sh, r->o.msaa);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         return fx_errf(err, FX_EIO, "renderer: OSMesa framebuffer %dx%d incomplete", r->sw, r->sh);
+    if (!r->o.msaa) return FX_OK;
+    glGenFramebuffers(1, &r->fbo_res);
+    glBindFramebuffer(GL_FRAMEBUFFER, r->fbo_res);
+    attach(&r->rb_res, NULL, r->sw, r->sh, 0);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        return fx_errf(err, FX_EIO, "renderer: OSMesa resolve framebuffer %dx%d incomplete", r->sw, r->sh);
     return FX_OK;
 }
 
@@ -125,6 +162,8 @@ void fx_renderer_destroy(fx_renderer *r)
             if (r->fbo) glDeleteFramebuffers(1, &r->fbo);
             if (r->rb_color) glDeleteRenderbuffers(1, &r->rb_color);
             if (r->rb_depth) glDeleteRenderbuffers(1, &r->rb_depth);
+            if (r->fbo_res) glDeleteFramebuffers(1, &r->fbo_res);
+            if (r->rb_res) glDeleteRenderbuffers(1, &r->rb_res);
         }
         OSMesaDestroyContext(r->ctx);
     }
@@ -272,9 +311,11 @@ static void clocks(double t[2])
     t[1] = ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-static fx_render_stages stages(double t[5][2], int k)
+/* t: start, drawn, read back, downsampled, overlaid; tr: resolved (msaa;
+ * = t[1] without), counted with the downsample as the antialiasing stage. */
+static fx_render_stages stages(double t[5][2], const double tr[2], int k)
 {
-    return (fx_render_stages){t[1][k] - t[0][k], t[2][k] - t[1][k], t[3][k] - t[2][k], t[4][k] - t[3][k]};
+    return (fx_render_stages){t[1][k] - t[0][k], t[2][k] - tr[k], t[3][k] - t[2][k] + tr[k] - t[1][k], t[4][k] - t[3][k]};
 }
 
 int fx_renderer_draw(fx_renderer *r, const fx_world *w, const char *const *lines, int nlines, unsigned char *rgba,
@@ -290,6 +331,15 @@ int fx_renderer_draw(fx_renderer *r, const fx_world *w, const char *const *lines
     rd_view_make(&r->view, &r->cam, 0, 0, r->o.width, r->o.height);
     draw_gl(r, w, &ic);
     clocks(t[1]);
+    double tr[2] = {t[1][0], t[1][1]};
+    if (r->o.msaa) { /* resolve: each pixel the mean of its samples, into the single-sample buffer read back */
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo_res);
+        glBlitFramebuffer(0, 0, r->sw, r->sh, 0, 0, r->sw, r->sh, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_FRAMEBUFFER, r->fbo_res);
+        glFinish();
+        clocks(tr);
+    }
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, r->sw, r->sh, GL_RGBA, GL_UNSIGNED_BYTE, r->ss);
     clocks(t[2]);
@@ -297,8 +347,8 @@ int fx_renderer_draw(fx_renderer *r, const fx_world *w, const char *const *lines
     clocks(t[3]);
     if (r->o.text) rd_overlay(r, w, rgba, lines, nlines);
     clocks(t[4]);
-    r->timing.wall = stages(t, 0);
-    r->timing.cpu = stages(t, 1);
+    r->timing.wall = stages(t, tr, 0);
+    r->timing.cpu = stages(t, tr, 1);
     if (glGetError() != GL_NO_ERROR) return fx_errf(err, FX_EIO, "renderer: OpenGL reported an error");
     return FX_OK;
 }

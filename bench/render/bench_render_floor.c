@@ -62,8 +62,10 @@ enum { W = 640, H = 480, MAXF = 2000 };
 typedef struct floor_gl {
     OSMesaContext ctx;
     int s;              /* supersampling per axis: 1, or 2 for the aa 2 floor */
+    int samples;        /* 0, or the MSAA samples of the colour and depth renderbuffers (s = 1) */
     unsigned char win[4 * 4 * 4]; /* the context's window (we draw into an FBO) */
     GLuint fbo, rb[2];  /* colour and depth renderbuffers, 640s x 480s */
+    GLuint fbo_res, rb_res; /* MSAA: the single-sample 640x480 colour buffer it is resolved into */
     unsigned char *ss;  /* the read-back, 640s x 480s, bottom row first */
     unsigned char *img; /* the 640x480 image, bottom row first (ss itself when s = 1) */
     GLfloat box[24][2][3];                             /* unit box: 6 quads, normal and vertex */
@@ -73,10 +75,11 @@ typedef struct floor_gl {
     double deflection_scale;
 } floor_gl;
 
-static int floor_open(floor_gl *f, int s, fx_err *err)
+static int floor_open(floor_gl *f, int s, int samples, fx_err *err)
 {
     memset(f, 0, sizeof *f);
     f->s = s;
+    f->samples = samples;
     setenv("LP_NUM_THREADS", "0", 0); /* as fx_renderer_create: the calling thread rasterizes */
     f->ss = malloc((size_t)W * H * 4 * s * s);
     f->img = s == 1 ? f->ss : malloc((size_t)W * H * 4);
@@ -87,12 +90,26 @@ static int floor_open(floor_gl *f, int s, fx_err *err)
     glBindFramebuffer(GL_FRAMEBUFFER, f->fbo);
     glGenRenderbuffers(2, f->rb);
     glBindRenderbuffer(GL_RENDERBUFFER, f->rb[0]);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, W * s, H * s);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, W * s, H * s);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, f->rb[0]);
     glBindRenderbuffer(GL_RENDERBUFFER, f->rb[1]);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, W * s, H * s);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, W * s, H * s);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, f->rb[1]);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) return fx_errf(err, FX_EIO, "floor: framebuffer incomplete");
+    if (samples) {
+        GLint got = 0;
+        glBindRenderbuffer(GL_RENDERBUFFER, f->rb[0]);
+        glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &got);
+        if (got != samples) return fx_errf(err, FX_EIO, "floor: %d MSAA samples asked, %d given", samples, (int)got);
+        glGenFramebuffers(1, &f->fbo_res);
+        glBindFramebuffer(GL_FRAMEBUFFER, f->fbo_res);
+        glGenRenderbuffers(1, &f->rb_res);
+        glBindRenderbuffer(GL_RENDERBUFFER, f->rb_res);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, W, H);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, f->rb_res);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) return fx_errf(err, FX_EIO, "floor: resolve framebuffer incomplete");
+        glBindFramebuffer(GL_FRAMEBUFFER, f->fbo);
+    }
     /* the unit box as render/scene.c's draw_box: corners counter-clockwise from outside */
     static const float n[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
     for (int q = 0; q < 6; q++) {
@@ -114,13 +131,15 @@ static int floor_open(floor_gl *f, int s, fx_err *err)
                 f->sph[i][j][k][1] = (float)(sin(th) * sin(ph));
                 f->sph[i][j][k][2] = (float)cos(th);
             }
+    if (samples) glBindFramebuffer(GL_FRAMEBUFFER, f->fbo_res); /* a multisampled buffer cannot be read */
     glClearColor(0.035f, 0.045f, 0.09f, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, f->bg[0]);
     glClearColor(0.05f, 0.06f, 0.1f, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, f->bg[1]);
-    return FX_OK;
+    glBindFramebuffer(GL_FRAMEBUFFER, f->fbo);
+    return glGetError() == GL_NO_ERROR ? FX_OK : fx_errf(err, FX_EIO, "floor: OpenGL reported an error at set-up");
 }
 
 static void floor_close(floor_gl *f)
@@ -325,10 +344,10 @@ static void floor_box2(floor_gl *f)
 
 /* ---- the benchmark ---- */
 
-/* per frame, s: flexode aa 2 and aa 1 (render, PNG), floor and floor+close-up (draw, read-back, PNG) */
-enum { FX2_R, FX2_P, FX1_R, FX1_P, FL_D, FL_B, FL_P, FC_D, FC_B, FC_P, FS_D, FS_B, FS_P, NST };
+/* per frame, s: flexode aa 2, aa 1 and aa 1 + msaa 4 (render, PNG); the floors (draw, read-back, PNG) */
+enum { FX2_R, FX2_P, FX1_R, FX1_P, FXM_R, FXM_P, FL_D, FL_B, FL_P, FC_D, FC_B, FC_P, FS_D, FS_B, FS_P, FM_D, FM_B, FM_P, NST };
 static double T[NST][MAXF];
-static double TS[2][4][MAXF]; /* flexode aa 2, aa 1: draw, read-back, downsample, text (fx_renderer_timing) */
+static double TS[3][4][MAXF]; /* flexode aa 2, aa 1, msaa: draw, read-back, downsample (+ resolve), text (fx_renderer_timing) */
 
 static int build(fx_tow *tow, fx_config *cfg, fx_err *err)
 {
@@ -365,6 +384,7 @@ static double med_sum_ms(int a, int b, int c, int n)
 /* flexode's frame: what --frames does per frame (track, draw), then the PNG frames.c writes */
 static int fx_frame(fx_renderer *r, const fx_tow *tow, unsigned char *img, const char *dir, int st, int i, fx_err *err)
 {
+    const int kind = (st - FX2_R) / 2; /* 0 aa 2, 1 aa 1, 2 msaa */
     char line[64], path[512];
     snprintf(line, sizeof line, "t = %6.2f s   case 2   bench", tow->w->t);
     const char *lines[1] = {line};
@@ -373,13 +393,13 @@ static int fx_frame(fx_renderer *r, const fx_tow *tow, unsigned char *img, const
     fx_renderer_track(r, tow->w);
     int rc = fx_renderer_draw(r, tow->w, lines, 1, img, err);
     double t1 = cpu_now();
-    snprintf(path, sizeof path, "%s/bench_floor_flexode_aa%d.png", dir, o->aa);
+    if (o->msaa) snprintf(path, sizeof path, "%s/bench_floor_flexode_aa%d_msaa%d.png", dir, o->aa, o->msaa);
+    else snprintf(path, sizeof path, "%s/bench_floor_flexode_aa%d.png", dir, o->aa);
     if (!rc) rc = fx_png_write(path, img, o->width, o->height, 1, FX_PNG_FILTER_SUB, err);
     T[st][i] = t1 - t0;
     T[st + 1][i] = cpu_now() - t1;
     fx_render_stages c = fx_renderer_timing(r).cpu;
-    double *ts[4] = {&TS[o->aa == 1][0][i], &TS[o->aa == 1][1][i], &TS[o->aa == 1][2][i], &TS[o->aa == 1][3][i]};
-    *ts[0] = c.draw; *ts[1] = c.readback; *ts[2] = c.aa; *ts[3] = c.overlay;
+    TS[kind][0][i] = c.draw; TS[kind][1][i] = c.readback; TS[kind][2][i] = c.aa; TS[kind][3][i] = c.overlay;
     return rc;
 }
 
@@ -410,11 +430,21 @@ static int floor_frame(floor_gl *f, const fx_renderer *r, const fx_world *w, int
     if (closeup) floor_scene(f, w, &iv, ivp, bg_inset);
     glFinish();
     double t1 = cpu_now();
+    if (f->samples) { /* resolve: the samples' mean into the single-sample buffer, read from there */
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, f->fbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, f->fbo_res);
+        glBlitFramebuffer(0, 0, W, H, 0, 0, W, H, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_FRAMEBUFFER, f->fbo_res);
+    }
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, W * s, H * s, GL_RGBA, GL_UNSIGNED_BYTE, f->ss);
+    if (f->samples) glBindFramebuffer(GL_FRAMEBUFFER, f->fbo);
     if (s == 2) floor_box2(f);
     double t2 = cpu_now();
-    snprintf(path, sizeof path, "%s/bench_floor%s%s.png", dir, closeup ? "_closeup" : "", s == 2 ? "_aa2" : "");
+    char tag[16] = "";
+    if (s == 2) snprintf(tag, sizeof tag, "_aa2");
+    if (f->samples) snprintf(tag, sizeof tag, "_msaa%d", f->samples);
+    snprintf(path, sizeof path, "%s/bench_floor%s%s.png", dir, closeup ? "_closeup" : "", tag);
     int rc = floor_png(path, f->img, err);
     double t3 = cpu_now();
     T[st][i] = t1 - t0; T[st + 1][i] = t2 - t1; T[st + 2][i] = t3 - t2;
@@ -433,41 +463,55 @@ static double loadavg(void)
     return l;
 }
 
-/* The five kinds of frame: flexode aa 2 and aa 1, the floor, with the close-up, and with the close-up at 2x. */
-enum { K_FX2, K_FX1, K_FL, K_FC, K_FS, NK };
+/* The kinds of frame: flexode aa 2, aa 1 and aa 1 + msaa 4; the floor, with
+ * the close-up, with the close-up at 2x, and with the close-up at msaa 4. */
+enum { K_FX2, K_FX1, K_FXM, K_FL, K_FC, K_FS, K_FM, NK };
 
 static void report(int n, double load0, const long fg[NK], int cam_differs, int skipped)
 {
     const char *lp = getenv("LP_NUM_THREADS");
-    double fl = med_sum_ms(FL_D, FL_B, FL_P, n), fc = med_sum_ms(FC_D, FC_B, FC_P, n), fs = med_sum_ms(FS_D, FS_B, FS_P, n);
+    double fl = med_sum_ms(FL_D, FL_B, FL_P, n), fc = med_sum_ms(FC_D, FC_B, FC_P, n), fs = med_sum_ms(FS_D, FS_B, FS_P, n),
+           fm = med_sum_ms(FM_D, FM_B, FM_P, n);
     printf("ms of CPU per frame (process CPU time), median of %d poses of the tow (case 2, from t = 40 s, 1/25 s apart), "
-           "640x480, the five kinds interleaved pose by pose in one process; LP_NUM_THREADS=%s; load average %.2f at start, %.2f at end\n\n",
-           n, lp ? lp : "0 (the renderer's default)", load0, loadavg());
-    printf("| frame | render | PNG L1 SUB | total | total / floor | total / floor with close-up | total / floor with close-up, 2x |\n"
-           "|---|---|---|---|---|---|---|\n");
-    static const struct { const char *name; int r, p; } fx[2] = {{"flexode, aa 2 (default)", FX2_R, FX2_P}, {"flexode, aa 1", FX1_R, FX1_P}};
-    for (int k = 0; k < 2; k++) {
-        double t = med_sum_ms(fx[k].r, fx[k].p, -1, n);
-        printf("| %s (draw %.2f + read-back %.2f + downsample %.2f + text %.2f) | %.2f | %.2f | **%.2f** | **%.2f** | %.2f | %.2f |\n",
-               fx[k].name, 1e3 * median(TS[k][0], n), 1e3 * median(TS[k][1], n), 1e3 * median(TS[k][2], n), 1e3 * median(TS[k][3], n),
-               med_ms(fx[k].r, n), med_ms(fx[k].p, n), t, t / fl, t / fc, t / fs);
-    }
-    static const struct { const char *name, *b; int d; double t; } fk[3] = {
-        {"floor", "read-back", FL_D, 0}, {"floor with close-up", "read-back", FC_D, 0}, {"floor with close-up, 2x", "read-back + box filter", FS_D, 0}};
-    double tot[3] = {fl, fc, fs};
+           "640x480, the %d kinds interleaved pose by pose in one process; LP_NUM_THREADS=%s; load average %.2f at start, %.2f at end\n\n",
+           n, NK, lp ? lp : "0 (the renderer's default)", load0, loadavg());
+    printf("| frame | render | PNG L1 SUB | total | total / floor | / floor with close-up | / floor with close-up, 2x | / floor with close-up, msaa 4 |\n"
+           "|---|---|---|---|---|---|---|---|\n");
+    static const struct { const char *name, *aa; int r, p; } fx[3] = {
+        {"flexode, aa 2 (default)", "downsample", FX2_R, FX2_P},
+        {"flexode, aa 1", "downsample", FX1_R, FX1_P},
+        {"flexode, aa 1, msaa 4", "resolve + copy", FXM_R, FXM_P}};
     for (int k = 0; k < 3; k++) {
-        int d = fk[k].d;
-        printf("| %s (draw %.2f + %s %.2f) | %.2f | %.2f | **%.2f** | %.2f | %.2f | %.2f |\n", fk[k].name, med_ms(d, n), fk[k].b,
-               med_ms(d + 1, n), med_sum_ms(d, d + 1, -1, n), med_ms(d + 2, n), tot[k], tot[k] / fl, tot[k] / fc, tot[k] / fs);
+        double t = med_sum_ms(fx[k].r, fx[k].p, -1, n);
+        printf("| %s (draw %.2f + read-back %.2f + %s %.2f + text %.2f) | %.2f | %.2f | **%.2f** | **%.2f** | %.2f | %.2f | %.2f |\n",
+               fx[k].name, 1e3 * median(TS[k][0], n), 1e3 * median(TS[k][1], n), fx[k].aa, 1e3 * median(TS[k][2], n),
+               1e3 * median(TS[k][3], n), med_ms(fx[k].r, n), med_ms(fx[k].p, n), t, t / fl, t / fc, t / fs, t / fm);
     }
-    printf("\nrender: flexode's fx_renderer_track + fx_renderer_draw (draw, read-back, downsample, text); the floor's draw + read-back "
-           "(+ box filter at 2x). Totals and ratios are medians of per-frame sums.\n");
-    printf("floor read-back: at least %ld of %d pixels not background in every frame (%.1f %%); with the close-up %ld (%.1f %%), at 2x %ld (%.1f %%)\n",
-           fg[K_FL], W * H, 100.0 * fg[K_FL] / (W * H), fg[K_FC], 100.0 * fg[K_FC] / (W * H), fg[K_FS], 100.0 * fg[K_FS] / (W * H));
-    if (fg[K_FL] < W * H / 1000 || fg[K_FC] < W * H / 1000 || fg[K_FS] < W * H / 1000)
+    static const struct { const char *name, *b; int d; } fk[4] = {
+        {"floor", "read-back", FL_D}, {"floor with close-up", "read-back", FC_D},
+        {"floor with close-up, 2x", "read-back + box filter", FS_D}, {"floor with close-up, msaa 4", "resolve + read-back", FM_D}};
+    double tot[4] = {fl, fc, fs, fm};
+    for (int k = 0; k < 4; k++) {
+        int d = fk[k].d;
+        printf("| %s (draw %.2f + %s %.2f) | %.2f | %.2f | **%.2f** | %.2f | %.2f | %.2f | %.2f |\n", fk[k].name, med_ms(d, n), fk[k].b,
+               med_ms(d + 1, n), med_sum_ms(d, d + 1, -1, n), med_ms(d + 2, n), tot[k], tot[k] / fl, tot[k] / fc, tot[k] / fs,
+               tot[k] / fm);
+    }
+    printf("\nrender: flexode's fx_renderer_track + fx_renderer_draw (draw, read-back, downsample or msaa resolve, text); the floor's draw + "
+           "read-back (+ box filter at 2x, + resolve at msaa 4). Totals and ratios are medians of per-frame sums.\n");
+    printf("floor read-back: at least %ld of %d pixels not background in every frame (%.1f %%); with the close-up %ld (%.1f %%), "
+           "at 2x %ld (%.1f %%), at msaa 4 %ld (%.1f %%)\n",
+           fg[K_FL], W * H, 100.0 * fg[K_FL] / (W * H), fg[K_FC], 100.0 * fg[K_FC] / (W * H), fg[K_FS], 100.0 * fg[K_FS] / (W * H),
+           fg[K_FM], 100.0 * fg[K_FM] / (W * H));
+    if (fg[K_FL] < W * H / 1000 || fg[K_FC] < W * H / 1000 || fg[K_FS] < W * H / 1000 || fg[K_FM] < W * H / 1000)
         printf("WARNING: the floor's read-back is (almost) all background: the floor did not draw the scene\n");
-    if (cam_differs) printf("WARNING: the aa 1 and aa 2 renderers framed %d poses differently (the floor takes aa 1's camera)\n", cam_differs);
+    if (cam_differs) printf("WARNING: the flexode renderers framed %d poses differently (the floor takes aa 1's camera)\n", cam_differs);
     if (skipped) printf("WARNING: the floor skipped %d shapes or meshes it does not draw\n", skipped);
+}
+
+static int views_differ(const fx_renderer *a, const fx_renderer *b)
+{
+    return memcmp(a->view.V, b->view.V, sizeof a->view.V) || memcmp(a->view.P, b->view.P, sizeof a->view.P);
 }
 
 int main(int argc, char **argv)
@@ -486,18 +530,20 @@ int main(int argc, char **argv)
 
     fx_tow tow;
     fx_config cfg = {0};
-    static floor_gl fl, fl2; /* zero: floor_close is safe before floor_open */
-    fx_renderer *r2 = NULL, *r1 = NULL;
+    static floor_gl fl, fl2, flm; /* zero: floor_close is safe before floor_open */
+    fx_renderer *r2 = NULL, *r1 = NULL, *rm = NULL;
     unsigned char *img = malloc((size_t)W * H * 4);
-    long fg_min[NK] = {0, 0, -1, -1, -1};
+    long fg_min[NK] = {0, 0, 0, -1, -1, -1, -1};
     int rc = build(&tow, &cfg, &err);
     if (rc) { fprintf(stderr, "bench-render-floor: %s\n", err.msg); return 1; }
     fx_render_opts o = fx_render_opts_default(); /* 640x480, aa 2: the defaults of --frames */
     if (!(r2 = fx_renderer_create(&o, &err))) { rc = FX_EIO; goto done; }
     o.aa = 1;
     if (!(r1 = fx_renderer_create(&o, &err))) { rc = FX_EIO; goto done; }
-    if ((rc = floor_open(&fl, 1, &err)) || (rc = floor_open(&fl2, 2, &err))) goto done;
-    fl.deflection_scale = fl2.deflection_scale = o.deflection_scale;
+    o.msaa = 4; /* render.aa=1 render.msaa=4: llvmpipe's only sample count */
+    if (!(rm = fx_renderer_create(&o, &err))) { rc = FX_EIO; goto done; }
+    if ((rc = floor_open(&fl, 1, 0, &err)) || (rc = floor_open(&fl2, 2, 0, &err)) || (rc = floor_open(&flm, 1, 4, &err))) goto done;
+    fl.deflection_scale = fl2.deflection_scale = flm.deflection_scale = o.deflection_scale;
     if (!img) { rc = fx_errf(&err, FX_ENOMEM, "out of memory"); goto done; }
     if (tow.w->space && dSpaceGetNumGeoms(tow.w->space) > 0)
         fprintf(stderr, "bench-render-floor: warning: the world has collision geoms, which flexode draws and the floor does not\n");
@@ -505,40 +551,40 @@ int main(int argc, char **argv)
     int cam_differs = 0;
     for (int i = 0; i < n && !rc; i++) {
         /* The order changes from pose to pose: the floors take the aa 1
-         * renderer's cameras of the pose, so they follow its frame; aa 2
-         * goes first on odd poses, else at a rotating place, and the floors
-         * rotate among themselves. */
-        int seq[NK], m = 0;
-        if (i % 2) seq[m++] = K_FX2;
-        seq[m++] = K_FX1;
-        for (int k = 0; k < 3; k++) {
-            if (i % 2 == 0 && k == (i / 2) % 3) seq[m++] = K_FX2;
-            seq[m++] = K_FL + (k + i / 2) % 3;
-        }
-        if (m < NK) seq[m++] = K_FX2;
+         * renderer's cameras of the pose, so aa 1 goes first; the six
+         * other kinds follow in an order rotated by one every pose, so
+         * each takes each place equally often. */
+        static const int rest[NK - 1] = {K_FX2, K_FL, K_FXM, K_FC, K_FS, K_FM};
+        int seq[NK];
+        seq[0] = K_FX1;
+        for (int k = 0; k < NK - 1; k++) seq[1 + k] = rest[(k + i) % (NK - 1)];
         for (int k = 0; k < NK && !rc; k++) {
             long fg = 0;
             switch (seq[k]) {
             case K_FX2: rc = fx_frame(r2, &tow, img, dir, FX2_R, i, &err); break;
             case K_FX1: rc = fx_frame(r1, &tow, img, dir, FX1_R, i, &err); break;
+            case K_FXM: rc = fx_frame(rm, &tow, img, dir, FXM_R, i, &err); break;
             case K_FL: rc = floor_frame(&fl, r1, tow.w, 0, dir, FL_D, i, &fg, &err); break;
             case K_FC: rc = floor_frame(&fl, r1, tow.w, 1, dir, FC_D, i, &fg, &err); break;
-            default: rc = floor_frame(&fl2, r1, tow.w, 1, dir, FS_D, i, &fg, &err); break;
+            case K_FS: rc = floor_frame(&fl2, r1, tow.w, 1, dir, FS_D, i, &fg, &err); break;
+            default: rc = floor_frame(&flm, r1, tow.w, 1, dir, FM_D, i, &fg, &err); break;
             }
             if (seq[k] >= K_FL && (fg_min[seq[k]] < 0 || fg < fg_min[seq[k]])) fg_min[seq[k]] = fg;
         }
-        /* both renderers framed the pose alike (the floors' camera is theirs) */
-        cam_differs += memcmp(r1->view.V, r2->view.V, sizeof r1->view.V) || memcmp(r1->view.P, r2->view.P, sizeof r1->view.P);
+        /* the renderers framed the pose alike (the floors' camera is aa 1's) */
+        cam_differs += views_differ(r1, r2) || views_differ(r1, rm);
         if (!rc) rc = step_to(tow.w, tow.w->t + 0.04, &err);
     }
-    if (!rc) report(n, load, fg_min, cam_differs, fl.skipped + fl2.skipped);
+    if (!rc) report(n, load, fg_min, cam_differs, fl.skipped + fl2.skipped + flm.skipped);
 done:
     if (rc) fprintf(stderr, "bench-render-floor: %s\n", err.msg);
     free(img);
     floor_close(&fl);
     floor_close(&fl2);
+    floor_close(&flm);
     fx_renderer_destroy(r1);
     fx_renderer_destroy(r2);
+    fx_renderer_destroy(rm);
     fx_tow_free(&tow);
     fx_config_free(&cfg);
     dCloseODE();
