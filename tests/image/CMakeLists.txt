@@ -29,4 +29,11 @@ target_include_directories(test_render_frame PRIVATE ${PROJECT_SOURCE_DIR}/tests
 add_test(NAME test_render_frame COMMAND test_render_frame ${PROJECT_SOURCE_DIR}/scenarios/scenes/net_catch.cfg)
 set_tests_properties(test_render_frame PROPERTIES LABELS image TIMEOUT 60)
 
+# multisampling (the bench's msaa frame) antialiases edges like aa 2, text untouched
+add_executable(test_render_msaa test_render_msaa.c)
+target_link_libraries(test_render_msaa PRIVATE fx_render fx_engine)
+target_include_directories(test_render_msaa PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_test(NAME test_render_msaa COMMAND test_render_msaa)
+set_tests_properties(test_render_msaa PROPERTIES LABELS image TIMEOUT 60)
+
 fx_scale_timeouts()
