@@ -6,7 +6,10 @@
  * the read-back is an explicit glReadPixels (measured on its own by the
  * benchmark) and the supersampled image never needs a y-flip pass of its own
  * (the downsample reads rows bottom-up). Antialiasing is supersampling with a
- * box filter: exact, deterministic, and the same on every Mesa version. */
+ * box filter: exact, deterministic, and the same on every Mesa version.
+ * (fx_render_opts.msaa, for the benchmark and a test only, draws into a
+ * multisampled framebuffer resolved by glBlitFramebuffer instead: on
+ * llvmpipe it costs more than supersampling, docs/render.md.) */
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>

@@ -3,11 +3,13 @@
  * 640x480 read-back and PNG level 1; docs/render.md). Never fails.
  *
  * One process, one world: the tow (case 2) stepped 1/25 s between frames
- * from t = 40 s, as bench-render and --frames do. At every pose five frames
+ * from t = 40 s, as bench-render and --frames do. At every pose seven frames
  * are made, in an order that changes from pose to pose, and timed in process
  * CPU time:
  *
- *  - flexode, aa 2 (the default) and aa 1: fx_renderer_track +
+ *  - flexode, aa 2 (the default), aa 1, and aa 1 with 4-sample multisampling
+ *    (fx_render_opts.msaa: drawn at 640x480 into a multisampled framebuffer,
+ *    resolved by glBlitFramebuffer, then read back): fx_renderer_track +
  *    fx_renderer_draw (draw, read-back, downsample, text) into an RGBA
  *    buffer, then fx_png_write at zlib level 1 with the SUB filter, as
  *    render/frames.c writes every frame (there on a writer thread);
@@ -27,7 +29,12 @@
  *    (the picture's content like for like, still without aa, text or lines);
  *  - the floor with the close-up at 2x: the same at 1280x960 (line widths
  *    doubled), read back at 1280x960 and box-filtered 2x2 -> 1 by a plain
- *    C loop: what aa 2 costs without flexode's code.
+ *    C loop: what aa 2 costs without flexode's code;
+ *  - the floor with the close-up at msaa 4: the same at 640x480 into
+ *    multisampled colour and depth renderbuffers (4 samples: llvmpipe's only
+ *    count), resolved by glBlitFramebuffer into a single-sample 640x480
+ *    buffer, read back from that: what multisampling costs without flexode's
+ *    code.
  *
  * Not in any floor: text, scale bar, axes, legend, trails, the thrust plume,
  * the panels' outlines and dashed references, the auto camera's computation
@@ -575,7 +582,14 @@ int main(int argc, char **argv)
         cam_differs += views_differ(r1, r2) || views_differ(r1, rm);
         if (!rc) rc = step_to(tow.w, tow.w->t + 0.04, &err);
     }
-    if (!rc) report(n, load, fg_min, cam_differs, fl.skipped + fl2.skipped + flm.skipped);
+    if (!rc) {
+        report(n, load, fg_min, cam_differs, fl.skipped + fl2.skipped + flm.skipped);
+        GLint ms = 0;
+        OSMesaMakeCurrent(flm.ctx, flm.win, GL_UNSIGNED_BYTE, 4, 4);
+        glGetIntegerv(GL_MAX_SAMPLES, &ms);
+        printf("GL_RENDERER %s, GL_VERSION %s, GL_MAX_SAMPLES %d\n", (const char *)glGetString(GL_RENDERER),
+               (const char *)glGetString(GL_VERSION), (int)ms);
+    }
 done:
     if (rc) fprintf(stderr, "bench-render-floor: %s\n", err.msg);
     free(img);
