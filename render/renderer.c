@@ -97,8 +97,24 @@ static void attach(GLuint *color, GLuint *depth, int w, int h, int n)
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, *depth);
 }
 
-/* The framebuffer drawn into: sw x sh; with msaa multisampled, and a
- * single-sample buffer of the same size to resolve it into for the read-back. */
+/* Colour and depth textures of w x h attached to the bound framebuffer. */
+static void attach_tex(GLuint *color, GLuint *depth, int w, int h)
+{
+    glGenTextures(1, color);
+    glBindTexture(GL_TEXTURE_2D, *color);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, *color, 0);
+    glGenTextures(1, depth);
+    glBindTexture(GL_TEXTURE_2D, *depth);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, w, h, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, NULL);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, *depth, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+/* The framebuffer drawn into: sw x sh; with msaa multisampled renderbuffers,
+ * and a single-sample buffer of the same size to resolve it into for the
+ * read-back; without, textures (so the close-up's background can be filled
+ * by glClearTexSubImage, draw_inset). */
 static int make_fbo(fx_renderer *r, fx_err *err)
 {
     GLint max = 0;
@@ -109,10 +125,17 @@ static int make_fbo(fx_renderer *r, fx_err *err)
     if (r->o.msaa && msaa_samples_ok(r->o.msaa, err)) return FX_EINPUT;
     glGenFramebuffers(1, &r->fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, r->fbo);
-    attach(&r->rb_color, &r->rb_depth, r->sw, r->sh, r->o.msaa);
+    if (r->o.msaa) attach(&r->rb_color, &r->rb_depth, r->sw, r->sh, r->o.msaa);
+    else attach_tex(&r->tex_color, &r->tex_depth, r->sw, r->sh);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         return fx_errf(err, FX_EIO, "renderer: OSMesa framebuffer %dx%d incomplete", r->sw, r->sh);
-    if (!r->o.msaa) return FX_OK;
+    if (!r->o.msaa) { /* the close-up's clear colour as glClear stores it, to fill with the same bytes */
+        glClearColor(RD_INSET_BG);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, r->inset_bg);
+        return glGetError() == GL_NO_ERROR ? FX_OK : fx_errf(err, FX_EIO, "renderer: OpenGL reported an error making the framebuffer");
+    }
     glGenFramebuffers(1, &r->fbo_res);
     glBindFramebuffer(GL_FRAMEBUFFER, r->fbo_res);
     attach(&r->rb_res, NULL, r->sw, r->sh, 0);
@@ -165,6 +188,8 @@ void fx_renderer_destroy(fx_renderer *r)
             if (r->fbo) glDeleteFramebuffers(1, &r->fbo);
             if (r->rb_color) glDeleteRenderbuffers(1, &r->rb_color);
             if (r->rb_depth) glDeleteRenderbuffers(1, &r->rb_depth);
+            if (r->tex_color) glDeleteTextures(1, &r->tex_color);
+            if (r->tex_depth) glDeleteTextures(1, &r->tex_depth);
             if (r->fbo_res) glDeleteFramebuffers(1, &r->fbo_res);
             if (r->rb_res) glDeleteRenderbuffers(1, &r->rb_res);
         }
@@ -249,17 +274,28 @@ static int plan_inset(fx_renderer *r, const fx_world *w, rd_camera *ic)
     return 2 * fx_v3_norm(e) <= scene;
 }
 
-/* The close-up in the bottom-right corner: its own background and camera. */
+/* The close-up in the bottom-right corner: its own background and camera.
+ * Its background and depth are filled by glClearTexSubImage, which llvmpipe
+ * does as a memory fill, where a scissored glClear is a shaded quad: 0.8 ms
+ * of the 3.9 ms draw at 640x480 aa 2 (bench-render-floor); the same bytes
+ * (the colour glClear stores, read back in make_fbo; depth 1). */
 static void draw_inset(fx_renderer *r, const fx_world *w, const rd_camera *c)
 {
     int H = r->o.height, a = r->o.aa, s = inset_size(r), m = r->font.px / 2;
     rd_view *v = &r->inset_view;
     v->vx = r->o.width - s - m; v->vy = H - s - m; v->vw = s; v->vh = s;
-    glViewport(v->vx * a, (H - v->vy - s) * a, s * a, s * a);
-    glScissor(v->vx * a, (H - v->vy - s) * a, s * a, s * a);
+    int x = v->vx * a, y = (H - v->vy - s) * a;
+    glViewport(x, y, s * a, s * a);
+    glScissor(x, y, s * a, s * a);
     glEnable(GL_SCISSOR_TEST);
-    glClearColor(0.05f, 0.06f, 0.1f, 1);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (r->tex_color) {
+        static const GLfloat far = 1;
+        glClearTexSubImage(r->tex_color, 0, x, y, 0, s * a, s * a, 1, GL_RGBA, GL_UNSIGNED_BYTE, r->inset_bg);
+        glClearTexSubImage(r->tex_depth, 0, x, y, 0, s * a, s * a, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &far);
+    } else {
+        glClearColor(RD_INSET_BG);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
     rd_draw_world(r, w, c, a);
     glDisable(GL_SCISSOR_TEST);
 }
