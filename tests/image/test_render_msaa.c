@@ -33,7 +33,12 @@
  * Text: with the text on, the block of the first text line (drawn after the
  * downsample or resolve, render/text.c, over the flat background in this
  * view) is byte-identical at aa 1, aa 2 and msaa 4, and holds text (pixels
- * off the background), so the check cannot pass on an empty block. */
+ * off the background), so the check cannot pass on an empty block.
+ *
+ * Close-up: its background is filled by glClearTexSubImage without msaa and
+ * by a scissored glClear with it (render/renderer.c draw_inset): along the
+ * square's bottom and right edges the two give the same bytes, which are not
+ * the main background's (the close-up is drawn). */
 #include "check.h"
 #include "render_probe.h"
 
@@ -47,17 +52,19 @@ typedef struct frame {
     double a[W * H]; /* covered fraction from the colour */
 } frame;
 
-static int render(fx_world *w, frame *f, int text, const char *line)
+static int render(fx_world *w, frame *f, int text, const char *line, int inset)
 {
     fx_render_opts o = fx_render_opts_default();
-    o.width = W; o.height = H; o.camera = FX_CAM_FIXED; o.text = text; o.inset = 0; o.trail_s = 0;
+    o.width = W; o.height = H; o.camera = FX_CAM_FIXED; o.text = text; o.inset = inset; o.trail_s = 0;
+    snprintf(o.follow, sizeof o.follow, "cube");
     o.aa = f->aa; o.msaa = f->msaa;
-    fx_v3_set(o.eye, 0, -D, 0);
+    fx_v3_set(o.eye, 0, inset ? -4 * D : -D, 0); /* the close-up is drawn only when it zooms in 2x or more */
     fx_v3_set(o.target, 0, 0, 0);
     fx_err err;
     fx_renderer *r = fx_renderer_create(&o, &err);
     if (!r) { printf("renderer (%s): %s\n", f->name, err.msg); return 1; }
     const char *lines[1] = {line};
+    fx_renderer_track(r, w); /* the close-up's reach */
     int rc = fx_renderer_draw(r, w, lines, line ? 1 : 0, f->img, &err);
     if (rc) printf("draw (%s): %s\n", f->name, err.msg);
     fx_renderer_destroy(r);
@@ -168,7 +175,7 @@ int main(void)
     double area = exact(b, astar);
     stats s[3];
     for (int i = 0; i < 3; i++) {
-        CHECK(!render(w, &f[i], 0, NULL), "render %s", f[i].name);
+        CHECK(!render(w, &f[i], 0, NULL, 0), "render %s", f[i].name);
         coverage(&f[i]);
         s[i] = measure(&f[i], astar);
         /* away from the edges the image is a* (the face where predicted, nothing else) */
@@ -190,7 +197,7 @@ int main(void)
 
     /* text: the same bytes in every mode, and there is text */
     const char *line = "t = 12.34 s   msaa";
-    for (int i = 0; i < 3; i++) CHECK(!render(w, &f[i], 1, line), "render %s with text", f[i].name);
+    for (int i = 0; i < 3; i++) CHECK(!render(w, &f[i], 1, line, 0), "render %s with text", f[i].name);
     int y1 = H / 12, x1 = W / 2, differ = 0, ink = 0; /* the first line's block: top left, clear of the cube */
     for (int y = 0; y < y1; y++)
         for (int x = 0; x < x1; x++) {
@@ -201,6 +208,26 @@ int main(void)
     printf("text block %dx%d: %d text pixels, %d pixels differ from aa 1 (aa 2 and msaa 4)\n", x1, y1, ink, differ);
     CHECK(ink > 50, "the text block holds text: %d pixels", ink);
     CHECK(differ == 0, "the text is the same bytes at aa 1, aa 2 and msaa 4: %d pixels differ", differ);
+
+    /* the close-up's background: filled by glClearTexSubImage without msaa,
+     * a scissored glClear with it (render/renderer.c draw_inset); the same
+     * bytes along the square's bottom and right edges (clear of the cube),
+     * and not the main background (the close-up is there) */
+    for (int i = 0; i < 3; i += 2) CHECK(!render(w, &f[i], 0, NULL, 1), "render %s with the close-up", f[i].name);
+    int side = H / 2, m = (H / 36 > 9 ? H / 36 : 9) / 2, vx = W - side - m, vy = H - side - m, ring = 0, bgdiff = 0;
+    differ = 0;
+    for (int k = 1; k < side - 1; k++) {
+        int px[2][2] = {{vx + k, vy + side - 2}, {vx + side - 2, vy + k}};
+        for (int e = 0; e < 2; e++) {
+            const unsigned char *p0 = f[0].img + 4 * (px[e][1] * W + px[e][0]), *p2 = f[2].img + 4 * (px[e][1] * W + px[e][0]);
+            ring++;
+            differ += memcmp(p0, p2, 3) != 0;
+            bgdiff += memcmp(p0, f[0].img, 3) != 0; /* pixel (0, 0): the main background */
+        }
+    }
+    printf("close-up edge: %d pixels, %d differ between aa 1 (fill) and msaa 4 (glClear), %d not the main background\n", ring, differ, bgdiff);
+    CHECK(bgdiff == ring, "the close-up is drawn: %d of %d edge pixels are its background", bgdiff, ring);
+    CHECK(differ == 0, "the close-up's filled background is glClear's bytes: %d pixels differ", differ);
     fx_world_destroy(w);
     dCloseODE();
     return fx_check_report();
