@@ -55,7 +55,8 @@ typedef struct rd_bounds {
     int n;
 } rd_bounds;
 
-/* The close-up's background (glClearColor arguments). */
+/* The scene's and the close-up's backgrounds (glClearColor arguments). */
+#define RD_BG 0.035f, 0.045f, 0.09f, 1
 #define RD_INSET_BG 0.05f, 0.06f, 0.1f, 1
 
 /* Unit sphere, lat-long, as a triangle-strip list (positions = normals). */
@@ -68,7 +69,7 @@ struct fx_renderer {
     unsigned char dummy[4 * 4 * 4]; /* OSMesa wants a window buffer; we draw into an FBO */
     GLuint fbo, rb_color, rb_depth;
     GLuint tex_color, tex_depth; /* without msaa the FBO's attachments are textures (the close-up's cheap clear) */
-    unsigned char inset_bg[4];   /* the close-up's background as glClear writes it (read back once) */
+    unsigned char bg[4], inset_bg[4]; /* the backgrounds (scene, close-up) as glClear writes them (read back once) */
     GLuint fbo_res, rb_res;  /* msaa: the single-sample buffer the samples are resolved into */
     int sw, sh;              /* supersampled size */
     unsigned char *ss;       /* sw*sh*4 read-back, bottom row first */

@@ -129,10 +129,13 @@ static int make_fbo(fx_renderer *r, fx_err *err)
     else attach_tex(&r->tex_color, &r->tex_depth, r->sw, r->sh);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         return fx_errf(err, FX_EIO, "renderer: OSMesa framebuffer %dx%d incomplete", r->sw, r->sh);
-    if (!r->o.msaa) { /* the close-up's clear colour as glClear stores it, to fill with the same bytes */
+    if (!r->o.msaa) { /* the clear colours as glClear stores them, to fill with the same bytes */
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glClearColor(RD_BG);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, r->bg);
         glClearColor(RD_INSET_BG);
         glClear(GL_COLOR_BUFFER_BIT);
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
         glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, r->inset_bg);
         return glGetError() == GL_NO_ERROR ? FX_OK : fx_errf(err, FX_EIO, "renderer: OpenGL reported an error making the framebuffer");
     }
@@ -324,10 +327,18 @@ static void draw_gl(fx_renderer *r, const fx_world *w, const rd_camera *ic)
     glViewport(0, 0, r->sw, r->sh);
     glDisable(GL_SCISSOR_TEST);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    /* a flat clear, not a gradient quad: llvmpipe clears untouched tiles
-     * cheaply, but a full-screen quad costs ~2 ms at 1280x960 (bench/render) */
-    glClearColor(0.035f, 0.045f, 0.09f, 1);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    /* a flat clear, not a gradient quad (a full-screen quad costs ~2 ms at
+     * 1280x960, bench/render); and a memory fill of the textures, not
+     * glClear: llvmpipe clears each 64x64 tile as it rasterizes it, which cost
+     * 1.29 ms at 1280x960 against 0.35 ms for glClearTexImage (docs/render.md) */
+    if (r->tex_color) {
+        static const GLfloat far = 1;
+        glClearTexImage(r->tex_color, 0, GL_RGBA, GL_UNSIGNED_BYTE, r->bg);
+        glClearTexImage(r->tex_depth, 0, GL_DEPTH_COMPONENT, GL_FLOAT, &far);
+    } else {
+        glClearColor(RD_BG);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE); /* alpha stays 1: the image is opaque */
     r->max_tension = NAN;
     r->nstrips = 0;
