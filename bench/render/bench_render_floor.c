@@ -3,7 +3,7 @@
  * 640x480 read-back and PNG level 1; docs/render.md). Never fails.
  *
  * One process, one world: the tow (case 2) stepped 1/25 s between frames
- * from t = 40 s, as bench-render and --frames do. At every pose seven frames
+ * from t = 40 s, as bench-render and --frames do. At every pose eight frames
  * are made, in an order that changes from pose to pose, and timed in process
  * CPU time:
  *
@@ -34,7 +34,11 @@
  *    multisampled colour and depth renderbuffers (4 samples: llvmpipe's only
  *    count), resolved by glBlitFramebuffer into a single-sample 640x480
  *    buffer, read back from that: what multisampling costs without flexode's
- *    code.
+ *    code;
+ *  - the floor, filled: the plain floor with texture attachments whose
+ *    background and depth are filled by glClearTexImage instead of glClear,
+ *    as render/renderer.c does (llvmpipe's glClear clears tile by tile,
+ *    slower): the floor with flexode's own clear.
  *
  * Not in any floor: text, scale bar, axes, legend, trails, the thrust plume,
  * the panels' outlines and dashed references, the auto camera's computation
@@ -73,6 +77,8 @@ typedef struct floor_gl {
     unsigned char win[4 * 4 * 4]; /* the context's window (we draw into an FBO) */
     GLuint fbo, rb[2];  /* colour and depth renderbuffers, 640s x 480s */
     GLuint fbo_res, rb_res; /* MSAA: the single-sample 640x480 colour buffer it is resolved into */
+    int fill;           /* 1: texture attachments filled by glClearTexImage instead of glClear (render/renderer.c's way) */
+    GLuint tex[2];      /* fill: colour and depth textures */
     unsigned char *ss;  /* the read-back, 640s x 480s, bottom row first */
     unsigned char *img; /* the 640x480 image, bottom row first (ss itself when s = 1) */
     GLfloat box[24][2][3];                             /* unit box: 6 quads, normal and vertex */
@@ -95,6 +101,19 @@ static int floor_open(floor_gl *f, int s, int samples, fx_err *err)
     if (!OSMesaMakeCurrent(f->ctx, f->win, GL_UNSIGNED_BYTE, 4, 4)) return fx_errf(err, FX_EIO, "floor: OSMesaMakeCurrent failed");
     glGenFramebuffers(1, &f->fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, f->fbo);
+    if (samples < 0) { /* the filled floor: textures */
+        f->samples = 0;
+        f->fill = 1;
+        glGenTextures(2, f->tex);
+        glBindTexture(GL_TEXTURE_2D, f->tex[0]);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, W * s, H * s, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, f->tex[0], 0);
+        glBindTexture(GL_TEXTURE_2D, f->tex[1]);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, W * s, H * s, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, NULL);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, f->tex[1], 0);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        samples = 0;
+    } else {
     glGenRenderbuffers(2, f->rb);
     glBindRenderbuffer(GL_RENDERBUFFER, f->rb[0]);
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, W * s, H * s);
@@ -102,6 +121,7 @@ static int floor_open(floor_gl *f, int s, int samples, fx_err *err)
     glBindRenderbuffer(GL_RENDERBUFFER, f->rb[1]);
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, W * s, H * s);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, f->rb[1]);
+    }
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) return fx_errf(err, FX_EIO, "floor: framebuffer incomplete");
     if (samples) {
         GLint got = 0;
@@ -288,11 +308,18 @@ static void floor_mesh(void *ctx, const double *p, int nx, int ny)
 static void floor_scene(floor_gl *f, const fx_world *w, const rd_view *v, const int vp[4], const float bg[3])
 {
     glViewport(vp[0], vp[1], vp[2], vp[3]);
-    glScissor(vp[0], vp[1], vp[2], vp[3]);
-    glEnable(GL_SCISSOR_TEST);
-    glClearColor(bg[0], bg[1], bg[2], 1);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glDisable(GL_SCISSOR_TEST);
+    if (f->fill) { /* the clear colour's bytes as glClear stores them (floor_open), depth 1 */
+        static const GLfloat far = 1;
+        const unsigned char *b = vp[0] == 0 && vp[1] == 0 ? f->bg[0] : f->bg[1];
+        glClearTexSubImage(f->tex[0], 0, vp[0], vp[1], 0, vp[2], vp[3], 1, GL_RGBA, GL_UNSIGNED_BYTE, b);
+        glClearTexSubImage(f->tex[1], 0, vp[0], vp[1], 0, vp[2], vp[3], 1, GL_DEPTH_COMPONENT, GL_FLOAT, &far);
+    } else {
+        glScissor(vp[0], vp[1], vp[2], vp[3]);
+        glEnable(GL_SCISSOR_TEST);
+        glClearColor(bg[0], bg[1], bg[2], 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glDisable(GL_SCISSOR_TEST);
+    }
     lights();
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixd(v->P);
@@ -352,7 +379,8 @@ static void floor_box2(floor_gl *f)
 /* ---- the benchmark ---- */
 
 /* per frame, s: flexode aa 2, aa 1 and aa 1 + msaa 4 (render, PNG); the floors (draw, read-back, PNG) */
-enum { FX2_R, FX2_P, FX1_R, FX1_P, FXM_R, FXM_P, FL_D, FL_B, FL_P, FC_D, FC_B, FC_P, FS_D, FS_B, FS_P, FM_D, FM_B, FM_P, NST };
+enum { FX2_R, FX2_P, FX1_R, FX1_P, FXM_R, FXM_P, FL_D, FL_B, FL_P, FC_D, FC_B, FC_P, FS_D, FS_B, FS_P, FM_D, FM_B, FM_P,
+       FF_D, FF_B, FF_P, NST };
 static double T[NST][MAXF];
 static double TS[3][4][MAXF]; /* flexode aa 2, aa 1, msaa: draw, read-back, downsample (+ resolve), text (fx_renderer_timing) */
 
@@ -451,6 +479,7 @@ static int floor_frame(floor_gl *f, const fx_renderer *r, const fx_world *w, int
     char tag[16] = "";
     if (s == 2) snprintf(tag, sizeof tag, "_aa2");
     if (f->samples) snprintf(tag, sizeof tag, "_msaa%d", f->samples);
+    if (f->fill) snprintf(tag, sizeof tag, "_filled");
     snprintf(path, sizeof path, "%s/bench_floor%s%s.png", dir, closeup ? "_closeup" : "", tag);
     int rc = floor_png(path, f->img, err);
     double t3 = cpu_now();
@@ -472,13 +501,13 @@ static double loadavg(void)
 
 /* The kinds of frame: flexode aa 2, aa 1 and aa 1 + msaa 4; the floor, with
  * the close-up, with the close-up at 2x, and with the close-up at msaa 4. */
-enum { K_FX2, K_FX1, K_FXM, K_FL, K_FC, K_FS, K_FM, NK };
+enum { K_FX2, K_FX1, K_FXM, K_FL, K_FC, K_FS, K_FM, K_FF, NK };
 
 static void report(int n, double load0, const long fg[NK], int cam_differs, int skipped)
 {
     const char *lp = getenv("LP_NUM_THREADS");
     double fl = med_sum_ms(FL_D, FL_B, FL_P, n), fc = med_sum_ms(FC_D, FC_B, FC_P, n), fs = med_sum_ms(FS_D, FS_B, FS_P, n),
-           fm = med_sum_ms(FM_D, FM_B, FM_P, n);
+           fm = med_sum_ms(FM_D, FM_B, FM_P, n), ff = med_sum_ms(FF_D, FF_B, FF_P, n);
     printf("ms of CPU per frame (process CPU time), median of %d poses of the tow (case 2, from t = 40 s, 1/25 s apart), "
            "640x480, the %d kinds interleaved pose by pose in one process; LP_NUM_THREADS=%s; load average %.2f at start, %.2f at end\n\n",
            n, NK, lp ? lp : "0 (the renderer's default)", load0, loadavg());
@@ -494,23 +523,27 @@ static void report(int n, double load0, const long fg[NK], int cam_differs, int 
                fx[k].name, 1e3 * median(TS[k][0], n), 1e3 * median(TS[k][1], n), fx[k].aa, 1e3 * median(TS[k][2], n),
                1e3 * median(TS[k][3], n), med_ms(fx[k].r, n), med_ms(fx[k].p, n), t, t / fl, t / fc, t / fs, t / fm);
     }
-    static const struct { const char *name, *b; int d; } fk[4] = {
+    static const struct { const char *name, *b; int d; } fk[5] = {
         {"floor", "read-back", FL_D}, {"floor with close-up", "read-back", FC_D},
-        {"floor with close-up, 2x", "read-back + box filter", FS_D}, {"floor with close-up, msaa 4", "resolve + read-back", FM_D}};
-    double tot[4] = {fl, fc, fs, fm};
-    for (int k = 0; k < 4; k++) {
+        {"floor with close-up, 2x", "read-back + box filter", FS_D}, {"floor with close-up, msaa 4", "resolve + read-back", FM_D},
+        {"floor, filled (glClearTexImage, not glClear)", "read-back", FF_D}};
+    double tot[5] = {fl, fc, fs, fm, ff};
+    for (int k = 0; k < 5; k++) {
         int d = fk[k].d;
         printf("| %s (draw %.2f + %s %.2f) | %.2f | %.2f | **%.2f** | %.2f | %.2f | %.2f | %.2f |\n", fk[k].name, med_ms(d, n), fk[k].b,
                med_ms(d + 1, n), med_sum_ms(d, d + 1, -1, n), med_ms(d + 2, n), tot[k], tot[k] / fl, tot[k] / fc, tot[k] / fs,
                tot[k] / fm);
     }
+    printf("\nagainst the filled floor: flexode aa 2 %.2f, aa 1 %.2f, aa 1 + msaa 4 %.2f\n", med_sum_ms(FX2_R, FX2_P, -1, n) / ff,
+           med_sum_ms(FX1_R, FX1_P, -1, n) / ff, med_sum_ms(FXM_R, FXM_P, -1, n) / ff);
     printf("\nrender: flexode's fx_renderer_track + fx_renderer_draw (draw, read-back, downsample or msaa resolve, text); the floor's draw + "
            "read-back (+ box filter at 2x, + resolve at msaa 4). Totals and ratios are medians of per-frame sums.\n");
     printf("floor read-back: at least %ld of %d pixels not background in every frame (%.1f %%); with the close-up %ld (%.1f %%), "
            "at 2x %ld (%.1f %%), at msaa 4 %ld (%.1f %%)\n",
            fg[K_FL], W * H, 100.0 * fg[K_FL] / (W * H), fg[K_FC], 100.0 * fg[K_FC] / (W * H), fg[K_FS], 100.0 * fg[K_FS] / (W * H),
            fg[K_FM], 100.0 * fg[K_FM] / (W * H));
-    if (fg[K_FL] < W * H / 1000 || fg[K_FC] < W * H / 1000 || fg[K_FS] < W * H / 1000 || fg[K_FM] < W * H / 1000)
+    if (fg[K_FL] < W * H / 1000 || fg[K_FC] < W * H / 1000 || fg[K_FS] < W * H / 1000 || fg[K_FM] < W * H / 1000 ||
+        fg[K_FF] < W * H / 1000)
         printf("WARNING: the floor's read-back is (almost) all background: the floor did not draw the scene\n");
     if (cam_differs) printf("WARNING: the flexode renderers framed %d poses differently (the floor takes aa 1's camera)\n", cam_differs);
     if (skipped) printf("WARNING: the floor skipped %d shapes or meshes it does not draw\n", skipped);
@@ -537,10 +570,10 @@ int main(int argc, char **argv)
 
     fx_tow tow;
     fx_config cfg = {0};
-    static floor_gl fl, fl2, flm; /* zero: floor_close is safe before floor_open */
+    static floor_gl fl, fl2, flm, flf; /* zero: floor_close is safe before floor_open */
     fx_renderer *r2 = NULL, *r1 = NULL, *rm = NULL;
     unsigned char *img = malloc((size_t)W * H * 4);
-    long fg_min[NK] = {0, 0, 0, -1, -1, -1, -1};
+    long fg_min[NK] = {0, 0, 0, -1, -1, -1, -1, -1};
     int rc = build(&tow, &cfg, &err);
     if (rc) { fprintf(stderr, "bench-render-floor: %s\n", err.msg); return 1; }
     fx_render_opts o = fx_render_opts_default(); /* 640x480, aa 2: the defaults of --frames */
@@ -549,8 +582,10 @@ int main(int argc, char **argv)
     if (!(r1 = fx_renderer_create(&o, &err))) { rc = FX_EIO; goto done; }
     o.msaa = 4; /* render.aa=1 render.msaa=4: llvmpipe's only sample count */
     if (!(rm = fx_renderer_create(&o, &err))) { rc = FX_EIO; goto done; }
-    if ((rc = floor_open(&fl, 1, 0, &err)) || (rc = floor_open(&fl2, 2, 0, &err)) || (rc = floor_open(&flm, 1, 4, &err))) goto done;
-    fl.deflection_scale = fl2.deflection_scale = flm.deflection_scale = o.deflection_scale;
+    if ((rc = floor_open(&fl, 1, 0, &err)) || (rc = floor_open(&fl2, 2, 0, &err)) || (rc = floor_open(&flm, 1, 4, &err)) ||
+        (rc = floor_open(&flf, 1, -1, &err)))
+        goto done;
+    fl.deflection_scale = fl2.deflection_scale = flm.deflection_scale = flf.deflection_scale = o.deflection_scale;
     if (!img) { rc = fx_errf(&err, FX_ENOMEM, "out of memory"); goto done; }
     if (tow.w->space && dSpaceGetNumGeoms(tow.w->space) > 0)
         fprintf(stderr, "bench-render-floor: warning: the world has collision geoms, which flexode draws and the floor does not\n");
@@ -558,10 +593,10 @@ int main(int argc, char **argv)
     int cam_differs = 0;
     for (int i = 0; i < n && !rc; i++) {
         /* The order changes from pose to pose: the floors take the aa 1
-         * renderer's cameras of the pose, so aa 1 goes first; the six
+         * renderer's cameras of the pose, so aa 1 goes first; the seven
          * other kinds follow in an order rotated by one every pose, so
          * each takes each place equally often. */
-        static const int rest[NK - 1] = {K_FX2, K_FL, K_FXM, K_FC, K_FS, K_FM};
+        static const int rest[NK - 1] = {K_FX2, K_FL, K_FXM, K_FC, K_FF, K_FS, K_FM};
         int seq[NK];
         seq[0] = K_FX1;
         for (int k = 0; k < NK - 1; k++) seq[1 + k] = rest[(k + i) % (NK - 1)];
@@ -574,7 +609,8 @@ int main(int argc, char **argv)
             case K_FL: rc = floor_frame(&fl, r1, tow.w, 0, dir, FL_D, i, &fg, &err); break;
             case K_FC: rc = floor_frame(&fl, r1, tow.w, 1, dir, FC_D, i, &fg, &err); break;
             case K_FS: rc = floor_frame(&fl2, r1, tow.w, 1, dir, FS_D, i, &fg, &err); break;
-            default: rc = floor_frame(&flm, r1, tow.w, 1, dir, FM_D, i, &fg, &err); break;
+            case K_FM: rc = floor_frame(&flm, r1, tow.w, 1, dir, FM_D, i, &fg, &err); break;
+            default: rc = floor_frame(&flf, r1, tow.w, 0, dir, FF_D, i, &fg, &err); break;
             }
             if (seq[k] >= K_FL && (fg_min[seq[k]] < 0 || fg < fg_min[seq[k]])) fg_min[seq[k]] = fg;
         }
@@ -583,7 +619,7 @@ int main(int argc, char **argv)
         if (!rc) rc = step_to(tow.w, tow.w->t + 0.04, &err);
     }
     if (!rc) {
-        report(n, load, fg_min, cam_differs, fl.skipped + fl2.skipped + flm.skipped);
+        report(n, load, fg_min, cam_differs, fl.skipped + fl2.skipped + flm.skipped + flf.skipped);
         GLint ms = 0;
         OSMesaMakeCurrent(flm.ctx, flm.win, GL_UNSIGNED_BYTE, 4, 4);
         glGetIntegerv(GL_MAX_SAMPLES, &ms);
@@ -596,6 +632,7 @@ done:
     floor_close(&fl);
     floor_close(&fl2);
     floor_close(&flm);
+    floor_close(&flf);
     fx_renderer_destroy(r1);
     fx_renderer_destroy(r2);
     fx_renderer_destroy(rm);
