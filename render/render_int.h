@@ -72,6 +72,7 @@ struct fx_renderer {
     unsigned char bg[4], inset_bg[4]; /* the backgrounds (scene, close-up) as glClear writes them (read back once) */
     GLuint fbo_res, rb_res;  /* msaa: the single-sample buffer the samples are resolved into */
     int sw, sh;              /* supersampled size */
+    int pack_invert;         /* GL_MESA_pack_invert: at aa 1 glReadPixels writes the image top row first itself */
     unsigned char *ss;       /* sw*sh*4 read-back, bottom row first */
     rd_font font;
     rd_trail *trails; int ntrails;

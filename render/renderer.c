@@ -147,6 +147,10 @@ static int make_fbo(fx_renderer *r, fx_err *err)
     return FX_OK;
 }
 
+#ifndef GL_PACK_INVERT_MESA
+#define GL_PACK_INVERT_MESA 0x8758
+#endif
+
 static int make_context(fx_renderer *r, fx_err *err)
 {
     /* Must precede the first context: llvmpipe reads it when its screen is
@@ -157,6 +161,8 @@ static int make_context(fx_renderer *r, fx_err *err)
     if (!r->ctx) return fx_errf(err, FX_EIO, "renderer: cannot create an OSMesa context (libosmesa6)");
     if (!OSMesaMakeCurrent(r->ctx, r->dummy, GL_UNSIGNED_BYTE, 4, 4))
         return fx_errf(err, FX_EIO, "renderer: OSMesaMakeCurrent failed");
+    const char *ext = (const char *)glGetString(GL_EXTENSIONS);
+    r->pack_invert = ext && strstr(ext, "GL_MESA_pack_invert") != NULL;
     return make_fbo(r, err);
 }
 
@@ -391,9 +397,16 @@ int fx_renderer_draw(fx_renderer *r, const fx_world *w, const char *const *lines
         clocks(tr);
     }
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, r->sw, r->sh, GL_RGBA, GL_UNSIGNED_BYTE, r->ss);
-    clocks(t[2]);
-    rd_downsample(r, rgba);
+    if (r->o.aa == 1 && r->pack_invert) { /* no filter: read straight into the output, flipped by Mesa (saves a copy) */
+        glPixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);
+        glReadPixels(0, 0, r->sw, r->sh, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+        glPixelStorei(GL_PACK_INVERT_MESA, GL_FALSE);
+        clocks(t[2]);
+    } else {
+        glReadPixels(0, 0, r->sw, r->sh, GL_RGBA, GL_UNSIGNED_BYTE, r->ss);
+        clocks(t[2]);
+        rd_downsample(r, rgba);
+    }
     clocks(t[3]);
     if (r->o.text) rd_overlay(r, w, rgba, lines, nlines);
     clocks(t[4]);
