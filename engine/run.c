@@ -29,6 +29,9 @@ static long every(double dt, double h)
     return n < 1 ? 1 : n;
 }
 
+/* The smallest multiple of n (> 0) that is >= k (>= 0: w->steps). */
+static long next_multiple(long k, long n) { return (k + n - 1) / n * n; }
+
 static void progress(fx_run *r, double t0, int final)
 {
     double el = fx_wall_now() - t0;
@@ -106,14 +109,25 @@ int fx_run_loop(fx_run *r)
     memset(&r->err, 0, sizeof r->err);
     fx_vtk *vtk = NULL;
     if (r->vtk_dir && !(vtk = fx_vtk_open(r->vtk_dir, &r->err))) return FX_EIO;
+    /* A sample at every step k with k % ns == 0, a frame where k % nf == 0:
+     * the division once per sample or frame, not at every step (a 64-bit
+     * division is tens of cycles). next_s and next_f are the first such k
+     * not reached yet; k (w->steps) grows by one a step (fx_world_step). */
+    long next_s = ns ? next_multiple(w->steps, ns) : 0, next_f = nf ? next_multiple(w->steps, nf) : 0;
     for (;;) {
         long k = w->steps;
-        if (ns && k % ns == 0) {
-            if ((rc = audit(r))) break;
-            if (r->sample && (rc = r->sample(r, r->data))) break;
-            if (vtk && (rc = fx_vtk_write(vtk, w, &r->err))) break;
+        if (ns && k >= next_s) {
+            next_s = next_multiple(k + 1, ns);
+            if (k % ns == 0) {
+                if ((rc = audit(r))) break;
+                if (r->sample && (rc = r->sample(r, r->data))) break;
+                if (vtk && (rc = fx_vtk_write(vtk, w, &r->err))) break;
+            }
         }
-        if (nf && k % nf == 0 && r->frame && (rc = r->frame(r, r->data))) break;
+        if (nf && k >= next_f) {
+            next_f = next_multiple(k + 1, nf);
+            if (k % nf == 0 && r->frame && (rc = r->frame(r, r->data))) break;
+        }
         if (k >= nsteps || (r->stop && r->stop(r, r->data))) break;
         if (fx_signal_caught()) { /* SIGINT/SIGTERM: stop here, the caller writes everything */
             /* the time series ends at the time reached, as the summary's t_end does */
