@@ -226,9 +226,11 @@ static const char EXP4[233] = "e-40e-39e-38e-37e-36e-35e-34e-33e-32e-31e-30e-29e
 /* The fast path's layout, as layout() lays it out, written straight into o
  * (stores only: copying from a scratch just written stalls the load):
  * the decimal a.V[0]..V[n-2] x 10^X, a the first digit, V the next 16
- * ('0' past the last digit), -40 <= X <= 17. Where stores overlap, the
- * later one wins. */
-static inline int layout16(char *o, char a, __m128i V, int n, int X)
+ * ('0' past the last digit), -40 <= X <= 17, then term (0 for a string,
+ * ',' in a row). Where stores overlap, the later one wins. Returns where
+ * term went (the text's end: the row goes on after it, no length to add
+ * up). */
+static inline char *layout16(char *o, char a, __m128i V, int n, int X, char term)
 {
     char *p = o;
     if ((unsigned)X < 17u) { /* plain: o[1 + i] = V[i] for i < X, '.' at i = X, V[i - 1] after */
@@ -256,10 +258,22 @@ static inline int layout16(char *o, char a, __m128i V, int n, int X)
         memcpy(p, EXP4 + 4 * (X + 40), 4);
         p += 4;
     }
-    *p = 0;
-    return (int)(p - o);
+    *p = term;
+    return p;
 }
 #endif
+
+/* X0[be - 893] = floor(e2 log10 2) for the biased exponents be = 893..1079
+ * of the exact paths (e2 = be - 1023), made at compile time: 78913 / 2^18 =
+ * log10(2) - 2.5e-7 gives it exactly for |e2| < 1650 (the 64 keeps the
+ * dividend positive, so / is floor); a load instead of the multiply and
+ * shifts at every value. Entries past 1079 are not read. */
+#define X0F(be) ((((be) - 1023) * 78913 + (64 << 18)) / (1 << 18) - 64)
+#define X0_1(b) X0F(b)
+#define X0_4(b) X0_1(b), X0_1((b) + 1), X0_1((b) + 2), X0_1((b) + 3)
+#define X0_16(b) X0_4(b), X0_4((b) + 4), X0_4((b) + 8), X0_4((b) + 12)
+static const int8_t X0[192] = {X0_16(893), X0_16(909), X0_16(925), X0_16(941), X0_16(957), X0_16(973),
+                               X0_16(989), X0_16(1005), X0_16(1021), X0_16(1037), X0_16(1053), X0_16(1069)};
 
 /* C_16 - f and C_15 - f from f mod 200 (the last two digits r2 and the
  * parity of the third) and whether anything is left below f (nzr): index
@@ -281,8 +295,8 @@ static const int8_t CAND[400][2] = {CAND_50(0),   CAND_50(50),  CAND_50(100), CA
 
 /* The decimal 10^8 h9 + lo (h9 < 10^9 the first nine of 17 digits, lo <
  * 10^8 the last eight; or h9 = 10^9, lo = 0: 10^17) times 10^(X - 16), as
- * text; -40 <= X <= 16. */
-static inline __attribute__((always_inline)) int emit(char *o, uint64_t h9, uint32_t lo, int X)
+ * text followed by term; -40 <= X <= 16. Returns where term went. */
+static inline __attribute__((always_inline)) char *emit(char *o, uint64_t h9, uint32_t lo, int X, char term)
 {
 #ifdef FX_NUMFMT_SSE2
     char a0;
@@ -301,7 +315,7 @@ static inline __attribute__((always_inline)) int emit(char *o, uint64_t h9, uint
         unsigned nz = ~(unsigned)_mm_movemask_epi8(_mm_cmpeq_epi8(V, _mm_set1_epi8('0'))) & 0xffffu;
         n = 32 - __builtin_clz(2 * nz + 1);
     }
-    return layout16(o, a0, V, n, X);
+    return layout16(o, a0, V, n, X, term);
 #else
     char d[34];
     memset(d + 17, '0', 17);
@@ -318,7 +332,9 @@ static inline __attribute__((always_inline)) int emit(char *o, uint64_t h9, uint
         put8(d + 9, lo);
         while (n > 1 && d[n - 1] == '0') n--;
     }
-    return layout(o, d, n, X);
+    char *p = o + layout(o, d, n, X);
+    *p = term;
+    return p;
 #endif
 }
 
@@ -351,23 +367,28 @@ static __attribute__((noinline)) int fmt_tiny(char *buf, double v, int X)
     f += rem > half || (rem == half && (f & 1)); /* half-even (a tie needs 60 trailing zero bits in m 5^s: none) */
     uint64_t h9 = f / 100000000u;
     buf[0] = '-';
-    return neg + emit(buf + neg, h9, (uint32_t)(f - h9 * 100000000u), X);
+    return (int)(emit(buf + neg, h9, (uint32_t)(f - h9 * 100000000u), X, 0) - buf);
 }
 
 /* Normal doubles with 2^-130 <= |v| < 2^57: the exact path for |v| in
- * [1e-11, 1e17), fmt_tiny() below, slow_signed() for the rest. */
-static inline __attribute__((always_inline)) int fmt_normal_body(char *buf, double v)
+ * [1e-11, 1e17), fmt_tiny() below, slow_signed() for the rest; the text,
+ * then term (0: fx_fmt_double's NUL, ',': fx_fmt_row's comma). Returns
+ * where term went. */
+static inline __attribute__((always_inline)) char *fmt_normal_body(char *buf, double v, char term)
 {
     uint64_t bits;
     memcpy(&bits, &v, sizeof bits);
-    int be = (int)(bits >> 52 & 0x7ff), e2 = be - 1023;
-    /* X = floor(log10 |v|): X0 = floor(e2 log10 2) (78913 / 2^18 = log10(2) -
-     * 2.5e-7, exact for |e2| < 1650; the 64 keeps the shifted value
-     * positive), then X0 + 1 if |v| >= 10^(X0+1) */
-    int X = ((e2 * 78913 + (64 << 18)) >> 18) - 64;
+    int be = (int)(bits >> 52 & 0x7ff);
+    /* X = floor(log10 |v|): X0 = floor(e2 log10 2) (the table), then X0 + 1
+     * if |v| >= 10^(X0+1) */
+    int X = X0[be - 893];
     X += fabs(v) >= P10UP[(unsigned)(X + 40)]; /* (unsigned: no sign extension) */
     int s = 16 - X;
-    if ((unsigned)s > 27u) return s >= 28 && s <= 55 ? fmt_tiny(buf, v, X) : slow_signed(buf, v);
+    if ((unsigned)s > 27u) {
+        char *p = buf + (s >= 28 && s <= 55 ? fmt_tiny(buf, v, X) : slow_signed(buf, v));
+        *p = term;
+        return p;
+    }
     uint64_t fr = bits & ((1ull << 52) - 1), m = fr | 1ull << 52, g = P5[(unsigned)s];
     /* v = m 2^E, E = be - 1075; v 10^s = m 5^s 2^-k = f + rem / 2^k in
      * [1e16, 1e17) (f < 2^57), k = -(E + s): for k > 0, k <= 62
@@ -417,17 +438,13 @@ static inline __attribute__((always_inline)) int fmt_normal_body(char *buf, doub
     int64_t c = in2 ? d2 : d1, m1 = -(int64_t)in1;
     uint32_t lo = l8 + (uint32_t)(d0 ^ ((d0 ^ c) & m1)); /* in [0, 10^8]: the offset >= -(f mod 100) */
     uint32_t cy = lo >= 100000000u;
-#ifdef FX_NUMFMT_SSE2
-    int neg = _mm_movemask_pd(_mm_set_sd(v)) & 1; /* the sign bit, from the vector register v is in */
-#else
-    int neg = v < 0; /* v is not 0 here */
-#endif
+    int neg = (int)(bits >> 63); /* the sign bit (v is not 0 here) */
     buf[0] = '-';
-    return neg + emit(buf + neg, h9 + cy, lo - cy * 100000000u, X);
+    return emit(buf + neg, h9 + cy, lo - cy * 100000000u, X, term);
 }
 
 /* fx_fmt_double's call of it: out of line, its fast path a jump */
-static __attribute__((noinline)) int fmt_normal(char *buf, double v) { return fmt_normal_body(buf, v); }
+static __attribute__((noinline)) int fmt_normal(char *buf, double v) { return (int)(fmt_normal_body(buf, v, 0) - buf); }
 
 /* A double outside the exact range (be the biased exponent): NaN, inf and
  * 0 as glibc prints them, the rest (subnormal, tiny, huge) by glibc. */
@@ -462,7 +479,9 @@ int fx_fmt_double(char *buf, double v)
 /* fx_fmt_double's cases in a loop, the exact path and the rest inlined in
  * it: no call and no saved registers per value of the row (fmt_normal_body
  * is the code fx_fmt_double jumps to, fmt_rest its other cases: the same
- * bytes). A broken panel's NaN columns take fmt_rest's first case. */
+ * bytes). The exact path writes the comma where fx_fmt_double writes its
+ * NUL and returns the pointer past the text, so the row moves on without
+ * a length. A broken panel's NaN columns take fmt_rest's first case. */
 size_t fx_fmt_row(char *buf, const double *v, int n)
 {
     char *p = buf;
@@ -470,8 +489,11 @@ size_t fx_fmt_row(char *buf, const double *v, int n)
         uint64_t bits;
         memcpy(&bits, &v[i], sizeof bits);
         int be = (int)(bits >> 52 & 0x7ff);
-        p += (unsigned)(be - 893) <= 186u ? fmt_normal_body(p, v[i]) : fmt_rest(p, v[i], bits, be);
-        *p++ = ',';
+        if ((unsigned)(be - 893) <= 186u) p = fmt_normal_body(p, v[i], ',') + 1;
+        else {
+            p += fmt_rest(p, v[i], bits, be);
+            *p++ = ',';
+        }
     }
     if (n > 0) p--; /* the last value's comma */
     *p++ = '\n';
