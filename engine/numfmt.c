@@ -482,20 +482,31 @@ int fx_fmt_double(char *buf, double v)
  * bytes). The exact path writes the comma where fx_fmt_double writes its
  * NUL and returns the pointer past the text, so the row moves on without
  * a length. A broken panel's NaN columns take fmt_rest's first case. */
-size_t fx_fmt_row(char *buf, const double *v, int n)
+static inline __attribute__((always_inline)) size_t fmt_row(char *buf, const double *v, int n, int *odd)
 {
     char *p = buf;
+    int nf = 0;
     for (int i = 0; i < n; i++) {
         uint64_t bits;
         memcpy(&bits, &v[i], sizeof bits);
         int be = (int)(bits >> 52 & 0x7ff);
         if ((unsigned)(be - 893) <= 186u) p = fmt_normal_body(p, v[i], ',') + 1;
         else {
+            nf |= be == 0x7ff; /* NaN or inf: only here, off the exact path */
             p += fmt_rest(p, v[i], bits, be);
             *p++ = ',';
         }
     }
     if (n > 0) p--; /* the last value's comma */
     *p++ = '\n';
+    *odd |= nf;
     return (size_t)(p - buf);
 }
+
+size_t fx_fmt_row(char *buf, const double *v, int n)
+{
+    int odd = 0;
+    return fmt_row(buf, v, n, &odd);
+}
+
+size_t fx_fmt_row_odd(char *buf, const double *v, int n, int *odd) { return fmt_row(buf, v, n, odd); }

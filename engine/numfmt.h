@@ -30,6 +30,12 @@ int fx_fmt_double(char *buf, double v);
  * length. The same bytes as fx_fmt_double value by value, faster. */
 size_t fx_fmt_row(char *buf, const double *v, int n);
 
+/* fx_fmt_row, and *odd set to 1 when a value of the row is NaN or infinite
+ * (left as it was otherwise): the CSV recorder's check of a row
+ * (scenarios/series.c) rides on the formatter's own sorting of the values,
+ * no second pass over the row. */
+size_t fx_fmt_row_odd(char *buf, const double *v, int n, int *odd);
+
 /* How many calls took the glibc path (the unit test checks the exact path
  * did the rest). */
 extern long fx_numfmt_slow_calls;

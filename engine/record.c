@@ -43,6 +43,12 @@ int fx_csv_row(fx_csv *c, const double *v)
     return FX_OK;
 }
 
+size_t fx_csv_stage(fx_csv *c, const double *v, int *odd)
+{
+    if (c->cap - c->len < c->row_max) return 0;
+    return fx_fmt_row_odd(c->buf + c->len, v, c->ncols, odd);
+}
+
 /* fclose's result, and ferror's before it: errno from whichever failed. */
 static int close_checked(FILE *f, const char *path, fx_err *err)
 {

@@ -29,6 +29,13 @@ int fx_csv_open(fx_csv *c, const char *path, const char *const *cols, int ncols,
  * the file): rows are written a buffer at a time, so the error shows at the
  * row that fills it or at fx_csv_close. */
 int fx_csv_row(fx_csv *c, const double *vals);
+/* A row that may yet be refused: formatted into the buffer but not kept,
+ * its length returned, *odd as fx_fmt_row_odd sets it; fx_csv_keep(c, n)
+ * then keeps it (nothing else in between), or a next row overwrites it. 0
+ * when the buffer has no room for a row: then nothing was formatted (check
+ * the row, then fx_csv_row, which writes the buffer first). */
+size_t fx_csv_stage(fx_csv *c, const double *vals, int *odd);
+static inline void fx_csv_keep(fx_csv *c, size_t n) { c->len += n; }
 /* Closes; FX_EIO naming the file and the system's reason when anything written
  * since the open was lost (a full disk shows at the flush or the close). */
 int fx_csv_close(fx_csv *c, fx_err *err);

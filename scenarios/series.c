@@ -30,8 +30,8 @@ void fx_series_allow_nan(fx_series *s, int col)
  * finite value, 0 for an inf, 1 .. 2^52 - 1 for a NaN; span is 2^52 - 1, or
  * 0 where NaN is a value. So a value passes iff d or span - d is negative:
  * the sign bit of d | (span - d). 1 when every value of row[0..n) passes;
- * two values a vector (GCC's vector extension: SSE2 on x86-64), at every
- * sample. */
+ * two values a vector (GCC's vector extension: SSE2 on x86-64), for the
+ * rows that find the CSV buffer full (fx_series_add). */
 typedef uint64_t u64x2 __attribute__((vector_size(16)));
 static int row_passes(const double *row, const uint64_t *span, int n)
 {
@@ -56,9 +56,18 @@ static int row_passes(const double *row, const uint64_t *span, int n)
     return (int)(a >> 63);
 }
 
+/* The row is formatted into the CSV's buffer first (fx_csv_stage), which
+ * says whether a value is not finite on the way (the formatter sorts them
+ * out anyway): only then are the columns looked at, and the row is kept
+ * after the checks, in the order they had with row_passes first. When the
+ * buffer is full (once in some hundreds of rows), row_passes checks the row
+ * and fx_csv_row writes the buffer out and formats it: a failed write is
+ * still never reported for a row that is refused. */
 int fx_series_add(fx_series *s, const double *row, fx_err *err)
 {
-    if (!row_passes(row, s->span, s->ncols)) /* which column, and what it is */
+    int odd = 0;
+    size_t staged = fx_csv_stage(&s->csv, row, &odd);
+    if (staged ? odd : !row_passes(row, s->span, s->ncols)) /* which column, and what it is */
         for (int c = 0; c < s->ncols; c++)
             if (!isfinite(row[c]) && !(isnan(row[c]) && s->span[c] == 0))
                 return fx_errf(err, FX_ENUMERIC, "t = %.6g s: timeseries.csv column %s is %s", row[0], s->names[c],
@@ -72,6 +81,10 @@ int fx_series_add(fx_series *s, const double *row, fx_err *err)
     }
     memcpy(s->data + (size_t)s->nrows * s->ncols, row, (size_t)s->ncols * sizeof *row);
     s->nrows++;
+    if (staged) {
+        fx_csv_keep(&s->csv, staged);
+        return FX_OK;
+    }
     errno = 0;
     if (fx_csv_row(&s->csv, row))
         return fx_errf(err, FX_EIO, "%s: write failed (%s)", s->csv.path, errno ? strerror(errno) : "I/O error");

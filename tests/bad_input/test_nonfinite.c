@@ -4,7 +4,8 @@
  * first sample, fx_series_add refuses a non-finite value naming its column
  * (a NaN only where the scenario declared it a value), and fx_errf keeps a
  * message on one line with its reason. Oracles: the exact texts of
- * engine/run.c, scenarios/series.c and engine/fx.c. Negative controls: the
+ * engine/run.c, scenarios/series.c and engine/fx.c; for the rows kept at
+ * the CSV buffer's edge, the file's bytes. Negative controls: the
  * untouched world passes the check, a declared-NaN column takes NaN. */
 #include <float.h>
 #include <stdlib.h>
@@ -13,6 +14,7 @@
 
 #include "check.h"
 #include "cli.h"
+#include "numfmt.h"
 #include "run.h"
 #include "series.h"
 #include "tow.h"
@@ -96,6 +98,47 @@ int main(void)
           refused_ok);
     CHECK(s.nrows == 6, "the kept rows only: %d", s.nrows);
     CHECK(fx_series_close(&s, &err) == FX_OK, "%s", err.msg);
+
+    /* at the CSV buffer's edge: a row is formatted into the buffer before it
+     * is checked (fx_csv_stage), or checked first (row_passes) when the
+     * buffer has no room left and is written out by the row that follows.
+     * A refused row after every kept one, over more than three buffers
+     * (engine/record.c: CSV_BUF = 256 KiB), so that refused rows meet the
+     * full buffer too. Oracle: the file is the header and the kept rows
+     * (fx_fmt_row of each), no byte of a refused one; every refused row
+     * named its column. */
+    CHECK(fx_series_open(&s, path, wide, NC, &err) == FX_OK, "%s", err.msg);
+    fx_series_allow_nan(&s, 5);
+    enum { NPAIR = 8000 };
+    size_t cap = 16 + (size_t)NPAIR * NC * (FX_NUMFMT_MAX + 1), want_len = 0;
+    char *want = malloc(cap);
+    CHECK(want != NULL, "malloc");
+    want_len = (size_t)snprintf(want, cap, "t,a,b,c,d,e,f\n");
+    int refused_edge = 0, kept_edge = 0;
+    for (int i = 0; i < NPAIR; i++) {
+        double good[NC], bad[NC];
+        for (int c = 0; c < NC; c++) good[c] = bad[c] = (i + 1) * 0.1234567890123 + c / 7.0; /* 16-17 digits */
+        if (i % 3 == 0) good[5] = NAN; /* declared: kept */
+        bad[1 + i % (NC - 1)] = i % 2 ? INFINITY : NAN; /* NaN in column e is a value: inf there (i odd) */
+        if (1 + i % (NC - 1) == 5) bad[5] = INFINITY;
+        rc = fx_series_add(&s, good, &err);
+        kept_edge += rc == FX_OK;
+        if (rc == FX_OK && want) want_len += fx_fmt_row(want + want_len, good, NC);
+        rc = fx_series_add(&s, bad, &err);
+        refused_edge += rc == FX_ENUMERIC && strstr(err.msg, "timeseries.csv column ") != NULL;
+    }
+    CHECK(kept_edge == NPAIR && refused_edge == NPAIR, "kept %d, refused %d of %d each", kept_edge, refused_edge, NPAIR);
+    CHECK(s.nrows == NPAIR, "rows kept: %d", s.nrows);
+    CHECK(fx_series_close(&s, &err) == FX_OK, "%s", err.msg);
+    FILE *f = fopen(path, "rb");
+    char *got = malloc(want_len + 2);
+    size_t got_len = f && got ? fread(got, 1, want_len + 1, f) : 0;
+    if (f) fclose(f);
+    CHECK(want_len > 3 * (1u << 18), "the rows span more than three buffers: %zu bytes", want_len);
+    CHECK(got_len == want_len && want && got && !memcmp(got, want, want_len),
+          "the file is the kept rows alone: %zu bytes, want %zu", got_len, want_len);
+    free(got);
+    free(want);
     remove(path);
 
     /* one line, reason kept */
