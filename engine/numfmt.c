@@ -485,21 +485,19 @@ int fx_fmt_double(char *buf, double v)
 static inline __attribute__((always_inline)) size_t fmt_row(char *buf, const double *v, int n, int *odd)
 {
     char *p = buf;
-    int nf = 0;
     for (int i = 0; i < n; i++) {
         uint64_t bits;
         memcpy(&bits, &v[i], sizeof bits);
         int be = (int)(bits >> 52 & 0x7ff);
         if ((unsigned)(be - 893) <= 186u) p = fmt_normal_body(p, v[i], ',') + 1;
         else {
-            nf |= be == 0x7ff; /* NaN or inf: only here, off the exact path */
+            if (be == 0x7ff) *odd = 1; /* NaN or inf: only here, off the exact path (a store, no register) */
             p += fmt_rest(p, v[i], bits, be);
             *p++ = ',';
         }
     }
     if (n > 0) p--; /* the last value's comma */
     *p++ = '\n';
-    *odd |= nf;
     return (size_t)(p - buf);
 }
 
