@@ -10,7 +10,8 @@
  * and the new formatter, for valgrind --tool=callgrind's instruction counts) — with no file, log-uniform random doubles
  * in [1e-10, 1e16) (random sign: the exact range, no glibc fallback); each CSV (e.g. flexode-tow's
  * timeseries.csv) gives its numeric fields, row by row as the recorder
- * formats them. */
+ * formats them, and then the same values as that file's rows through
+ * fx_fmt_row (ns per row, the recorder's call). */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdint.h>
@@ -64,6 +65,28 @@ static double run(int which, const double *v, long n, int reps)
 }
 
 static int once; /* --once: one pass of each (for callgrind's instruction counts) */
+
+/* fx_fmt_row over the values as rows of nc (the CSV recorder's call), ns per
+ * row: the median of 15 rounds (once: one pass, for callgrind) */
+static void bench_rows(const char *name, const double *v, long n, int nc)
+{
+    long rows = n / nc;
+    if (rows < 1) return;
+    char *b = malloc((size_t)nc * (FX_NUMFMT_MAX + 1) + 1);
+    enum { ROUNDS = 15 };
+    int reps = once ? 1 : (int)(2000000 / n) + 1, nr = once ? 1 : ROUNDS;
+    double t[ROUNDS];
+    for (int r = 0; r < nr; r++) {
+        double t0 = now();
+        for (int k = 0; k < reps; k++)
+            for (long i = 0; i < rows; i++) sink += (unsigned)fx_fmt_row(b, v + i * nc, nc) + (unsigned char)b[0];
+        t[r] = (now() - t0) / ((double)rows * reps) * 1e9;
+    }
+    if (once) printf("%s: %ld rows of %d once (fx_fmt_row)\n", name, rows, nc);
+    else printf("  fx_fmt_row, %ld rows of %d: %.1f ns per row (%.2f ns per value), median of %d rounds\n", rows, nc,
+                median(t, ROUNDS), median(t, ROUNDS) / nc, ROUNDS);
+    free(b);
+}
 
 static void bench(const char *name, const double *v, long n)
 {
@@ -123,9 +146,15 @@ int main(int argc, char **argv)
             return 2;
         }
         long n = 0, cap = 1 << 16;
+        int nc = 0, first = 1; /* the header's columns: the rows' width */
         double *v = malloc(sizeof *v * (size_t)cap);
         char line[65536];
         while (fgets(line, sizeof line, f)) {
+            if (first) {
+                nc = 1;
+                for (const char *c = line; *c; c++) nc += *c == ',';
+                first = 0;
+            }
             for (char *p = line; *p;) {
                 char *e;
                 double x = strtod(p, &e);
@@ -140,6 +169,7 @@ int main(int argc, char **argv)
         }
         fclose(f);
         if (n) bench(argv[a], v, n);
+        if (n) bench_rows(argv[a], v, n, nc);
         free(v);
     }
     return (int)(sink & 0); /* sink keeps the work */
