@@ -1,4 +1,5 @@
 /* scenarios/series.c — sampled columns, streamed and kept. */
+#define _DEFAULT_SOURCE /* madvise */
 #include "series.h"
 
 #include <errno.h>
@@ -7,6 +8,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 int fx_series_open(fx_series *s, const char *path, const char *const *names, int ncols, fx_err *err)
 {
@@ -56,6 +59,35 @@ static int row_passes(const double *row, const uint64_t *span, int n)
     return (int)(a >> 63);
 }
 
+/* The kept rows' pages, mapped 64 kB at a time ahead of the rows: one
+ * madvise (MADV_POPULATE_WRITE, Linux 5.14) maps a dozen pages instead of a
+ * page fault at each (on the VM of docs/performance.md a fresh page cost
+ * about 2.6 us by its fault, 1.8 us this way; a tow row is 224 bytes). Only
+ * within the allocation (cap rows); the pages' contents are not changed
+ * (mapping a page already written is nothing), so this is memory only, no
+ * byte of any output. Where the call is unknown or fails, nothing more is
+ * tried and the pages fault in as before. */
+static void map_ahead(fx_series *s)
+{
+#ifdef MADV_POPULATE_WRITE
+    enum { AHEAD = 1 << 16 };
+    long used = (long)((size_t)s->nrows * s->ncols * sizeof *s->data), end = (long)((size_t)s->cap * s->ncols * sizeof *s->data);
+    if (s->ahead < 0 || used + AHEAD / 4 < s->ahead) return; /* failed before, or enough ahead */
+    long page = sysconf(_SC_PAGESIZE);
+    if (page <= 0) return;
+    char *base = (char *)s->data;
+    uintptr_t from = ((uintptr_t)(base + (used > s->ahead ? used : s->ahead)) + (uintptr_t)page - 1) & ~((uintptr_t)page - 1);
+    long to = used + AHEAD < end ? used + AHEAD : end;
+    if ((char *)from < base + to && madvise((void *)from, (size_t)(base + to - (char *)from), MADV_POPULATE_WRITE) != 0) {
+        s->ahead = -1; /* not here: faults, as before */
+        return;
+    }
+    s->ahead = to;
+#else
+    (void)s;
+#endif
+}
+
 /* The row is formatted into the CSV's buffer first (fx_csv_stage), which
  * says whether a value is not finite on the way (the formatter sorts them
  * out anyway): only then are the columns looked at, and the row is kept
@@ -76,9 +108,11 @@ int fx_series_add(fx_series *s, const double *row, fx_err *err)
         int nc = s->cap ? 2 * s->cap : 1024;
         double *p = realloc(s->data, (size_t)nc * s->ncols * sizeof *p);
         if (!p) return fx_errf(err, FX_ENOMEM, "out of memory for the time series");
+        if (p != s->data && s->ahead > 0) s->ahead = 0; /* moved: what was mapped moved with it, the rest is new */
         s->data = p;
         s->cap = nc;
     }
+    map_ahead(s);
     memcpy(s->data + (size_t)s->nrows * s->ncols, row, (size_t)s->ncols * sizeof *row);
     s->nrows++;
     if (staged) {

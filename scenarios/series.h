@@ -15,6 +15,7 @@ typedef struct fx_series {
     const char *names[FX_SERIES_MAX_COLS];
     double *data;  /* row-major, nrows x ncols */
     int nrows, cap;
+    long ahead;    /* bytes of data from its start whose pages are mapped ahead of the rows (series.c) */
     fx_csv csv;
     /* the row check's (series.c): 2^52 - 1, or 0 where NaN is a value (a broken-off panel's q) */
     uint64_t span[FX_SERIES_MAX_COLS];

@@ -129,6 +129,19 @@ int main(void)
     }
     CHECK(kept_edge == NPAIR && refused_edge == NPAIR, "kept %d, refused %d of %d each", kept_edge, refused_edge, NPAIR);
     CHECK(s.nrows == NPAIR, "rows kept: %d", s.nrows);
+    /* the kept rows in memory (the plots' data) through its growth and the
+     * pages mapped ahead of it (series.c, map_ahead): the values added, bit
+     * for bit */
+    int same = 0;
+    for (int c = 0; c < NC; c++) {
+        double *col = fx_series_get(&s, c);
+        for (int i = 0; col && i < s.nrows; i++) {
+            double w = c == 5 && i % 3 == 0 ? NAN : (i + 1) * 0.1234567890123 + c / 7.0;
+            same += !memcmp(&col[i], &w, sizeof w) || (isnan(w) && isnan(col[i]));
+        }
+        free(col);
+    }
+    CHECK(same == NC * NPAIR, "kept values: %d of %d as added", same, NC * NPAIR);
     CHECK(fx_series_close(&s, &err) == FX_OK, "%s", err.msg);
     FILE *f = fopen(path, "rb");
     char *got = malloc(want_len + 2);
