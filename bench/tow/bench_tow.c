@@ -19,7 +19,8 @@
  * Usage: bench-tow [seconds simulated, 200] [--once: one run of each at 2 ms,
  * for callgrind (bench/run.sh: the inclusive cost of floor_two, floor_same,
  * floor_one, tow_bare, tow_all_in)] [--once --phase floor|floor-same|floor-one|bare|all: one run
- * of that one, for a profiler] */
+ * of that one, for a profiler; all also prints the sample callback's own
+ * time, a second line] */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <stdlib.h>
@@ -92,7 +93,32 @@ __attribute__((noinline)) static double floor_run(double h, double T, double ct,
     return el;
 }
 
-static int out_sample(fx_run *r, void *data) { return fx_scene_out_sample((fx_scene_out *)data, r); }
+/* --phase all: the sample callback's own time as well (fx_scene_out_sample:
+ * the row, the series, timeseries.csv and events.csv; not the audit), read
+ * by CLOCK_MONOTONIC around each call, the pair of reads included (about 30
+ * ns on the machine of docs/performance.md): a wall time, so compare the
+ * medians of several runs. A single run, as flexode-tow's: the kept rows'
+ * first pages are in it, which the interleaved rounds above mostly reuse. */
+static int g_time_sample;
+static double g_sample_s;
+static long g_sample_n;
+
+static double mono_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static int out_sample(fx_run *r, void *data)
+{
+    if (!g_time_sample) return fx_scene_out_sample((fx_scene_out *)data, r);
+    double t0 = mono_now();
+    int rc = fx_scene_out_sample((fx_scene_out *)data, r);
+    g_sample_s += mono_now() - t0;
+    g_sample_n++;
+    return rc;
+}
 
 /* Wall seconds of the run loop; all_in: with flexode-tow's recorders into dir. */
 static double g_tb[FX_MAX_PANELS]; /* the last flexode run's panel break times, ascending */
@@ -192,8 +218,14 @@ int main(int argc, char **argv)
         if (!strcmp(phase, "floor")) c = floor_two(h, T);
         else if (!strcmp(phase, "floor-same")) { tow_bare(h, T); c = floor_same(h, T); }
         else if (!strcmp(phase, "floor-one")) { tow_bare(h, T); c = floor_one(h, T); }
-        else c = !strcmp(phase, "bare") ? tow_bare(h, T) : tow_all_in(h, T, dir, &ns);
+        else {
+            g_time_sample = !strcmp(phase, "all");
+            c = g_time_sample ? tow_all_in(h, T, dir, &ns) : tow_bare(h, T);
+        }
         printf("%s: %ld steps, %.3f s CPU\n", phase, (long)(T / h + 0.5), c);
+        if (g_sample_n)
+            printf("the sample callback: %.1f ns per sample (%ld samples; wall clock around each call)\n",
+                   1e9 * g_sample_s / g_sample_n, g_sample_n);
         cleanup(dir);
         dCloseODE();
         return 0;
