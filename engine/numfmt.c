@@ -295,8 +295,10 @@ static const int8_t CAND[400][2] = {CAND_50(0),   CAND_50(50),  CAND_50(100), CA
 
 /* The decimal 10^8 h9 + lo (h9 < 10^9 the first nine of 17 digits, lo <
  * 10^8 the last eight; or h9 = 10^9, lo = 0: 10^17) times 10^(X - 16), as
- * text followed by term; -40 <= X <= 16. Returns where term went. */
-static inline __attribute__((always_inline)) char *emit(char *o, uint64_t h9, uint32_t lo, int X, char term)
+ * text followed by term; -40 <= X <= 16. nk: its digits without the
+ * trailing zeros when the caller knows them (fmt_normal_body), 0 to count
+ * them here. Returns where term went. */
+static inline __attribute__((always_inline)) char *emit(char *o, uint64_t h9, uint32_t lo, int X, char term, int nk)
 {
 #ifdef FX_NUMFMT_SSE2
     char a0;
@@ -311,15 +313,21 @@ static inline __attribute__((always_inline)) char *emit(char *o, uint64_t h9, ui
         uint32_t h = (uint32_t)h9, a = h / 100000000u;
         a0 = (char)('0' + a);
         V = digits16(h - a * 100000000u, lo);
-        /* n: up to the last digit that is not 0 (2 nz + 1: n = 1 when all are) */
-        unsigned nz = ~(unsigned)_mm_movemask_epi8(_mm_cmpeq_epi8(V, _mm_set1_epi8('0'))) & 0xffffu;
-        n = 32 - __builtin_clz(2 * nz + 1);
+        /* n: up to the last digit that is not 0, given (nk: then the
+         * layout's length does not wait for the digits' vector chain) or
+         * counted from the digits (2 nz + 1: n = 1 when all are) */
+        if (__builtin_expect(nk != 0, 1)) n = nk;
+        else {
+            unsigned nz = ~(unsigned)_mm_movemask_epi8(_mm_cmpeq_epi8(V, _mm_set1_epi8('0'))) & 0xffffu;
+            n = 32 - __builtin_clz(2 * nz + 1);
+        }
     }
     return layout16(o, a0, V, n, X, term);
 #else
     char d[34];
     memset(d + 17, '0', 17);
     int n = 17;
+    (void)nk; /* the portable path counts the zeros itself */
     if (h9 >= 1000000000u) { /* rounded up to 10^17: the decimal 1 x 10^(X+1) */
         memset(d, '0', 17);
         d[0] = '1';
@@ -367,7 +375,7 @@ static __attribute__((noinline)) int fmt_tiny(char *buf, double v, int X)
     f += rem > half || (rem == half && (f & 1)); /* half-even (a tie needs 60 trailing zero bits in m 5^s: none) */
     uint64_t h9 = f / 100000000u;
     buf[0] = '-';
-    return (int)(emit(buf + neg, h9, (uint32_t)(f - h9 * 100000000u), X, 0) - buf);
+    return (int)(emit(buf + neg, h9, (uint32_t)(f - h9 * 100000000u), X, 0, 0) - buf);
 }
 
 /* Normal doubles with 2^-130 <= |v| < 2^57: the exact path for |v| in
@@ -440,7 +448,22 @@ static inline __attribute__((always_inline)) char *fmt_normal_body(char *buf, do
     uint32_t cy = lo >= 100000000u;
     int neg = (int)(bits >> 63); /* the sign bit (v is not 0 here) */
     buf[0] = '-';
-    return emit(buf + neg, h9 + cy, lo - cy * 100000000u, X, term);
+    /* The digits without trailing zeros, known here without the digits
+     * but where C_15 is kept and ends in 000: C_17 kept (C_16 does not
+     * parse back) does not end in 0, or C_16 = C_17 would (the exact value
+     * is within half a unit of C_17, so a multiple of 10 there is also the
+     * nearest), and C_16 kept but not C_15 does not end in 00, likewise;
+     * C_15 ends in 00. So n = 17, 16 or 15, by arithmetic on in1 and in2
+     * (as ?: GCC makes branches of it, mispredicted), and 0 (emit counts
+     * them from the digits) when C_15 ends in 000: rare but for the
+     * columns whose values have few digits, where it follows the column. */
+    uint32_t L = lo - cy * 100000000u;
+    /* L a multiple of 1000 = 2^3 125: (L 125^-1 mod 2^32) rotated right by 3
+     * is at most (2^32 - 1) / 1000 */
+    uint32_t r3 = L * 0x26e978d5u;
+    int z3 = (r3 >> 3 | r3 << 29) <= 4294967u;
+    int c15 = in1 & in2, nk = (17 - in1 - c15) & -(int)!(c15 & z3);
+    return emit(buf + neg, h9 + cy, L, X, term, nk);
 }
 
 /* fx_fmt_double's call of it: out of line, its fast path a jump */
