@@ -68,7 +68,7 @@ struct fx_renderer {
     OSMesaContext ctx;
     unsigned char dummy[4 * 4 * 4]; /* OSMesa wants a window buffer; we draw into an FBO */
     GLuint fbo, rb_color, rb_depth;
-    GLuint tex_color, tex_depth; /* without msaa the FBO's attachments are textures (the close-up's cheap clear) */
+    GLuint tex_color, tex_depth; /* without msaa the FBO's attachments are textures, cleared by memory fills (glClearTexImage) */
     unsigned char bg[4], inset_bg[4]; /* the backgrounds (scene, close-up) as glClear writes them (read back once) */
     GLuint fbo_res, rb_res;  /* msaa: the single-sample buffer the samples are resolved into */
     int sw, sh;              /* supersampled size */
