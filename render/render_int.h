@@ -111,6 +111,10 @@ int rd_project(const rd_view *v, const double p[3], double *px, double *py);
 double rd_body_extent(const fx_body *b);
 
 /* scene.c */
+/* The scene's two lights (fixed to the camera) and a material (front and
+ * back colour, shininess): the renderer's GL state, shared with bench/render's floor. */
+void rd_lights(void);
+void rd_material(const float front[3], const float back[3], float shininess);
 void rd_scene_init(fx_renderer *r);
 void rd_draw_world(fx_renderer *r, const fx_world *w, const rd_camera *c, int aa_lines);
 void rd_draw_axes(const fx_renderer *r, const rd_camera *c, int px, int py, int size);

@@ -46,7 +46,7 @@ void rd_tension_rgb(double u, float rgb[3])
     for (int k = 0; k < 3; k++) rgb[k] = (float)((1 - f) * stops[i][k] + f * stops[i + 1][k]);
 }
 
-static void setup_lights(void)
+void rd_lights(void)
 {
     /* a key light a little above and left of the viewer, a fill from the
      * right: both fixed to the camera, so every frame is lit alike and a face
@@ -69,7 +69,7 @@ static void setup_lights(void)
     glShadeModel(GL_SMOOTH);
 }
 
-static void material(const float front[3], const float back[3], float shininess)
+void rd_material(const float front[3], const float back[3], float shininess)
 {
     GLfloat f[4] = {front[0], front[1], front[2], 1}, b[4] = {back[0], back[1], back[2], 1};
     GLfloat s[4] = {0.35f, 0.35f, 0.35f, 1};
@@ -157,9 +157,9 @@ static void shape_material(int shape, const double dims[3])
     static const float foil[3] = {0.85f, 0.66f, 0.28f}, metal[3] = {0.72f, 0.74f, 0.78f};
     static const float cell[3] = {0.16f, 0.26f, 0.62f};
     double lo = fmin(dims[0], fmin(dims[1], dims[2])), hi = fmax(dims[0], fmax(dims[1], dims[2]));
-    if (is_plate(shape, dims)) material(cell, cell, 40);
-    else if (shape == FX_SHAPE_BOX && lo > 0.2 * hi) material(foil, foil, 20);
-    else material(metal, metal, 60);
+    if (is_plate(shape, dims)) rd_material(cell, cell, 40);
+    else if (shape == FX_SHAPE_BOX && lo > 0.2 * hi) rd_material(foil, foil, 20);
+    else rd_material(metal, metal, 60);
 }
 
 /* The twelve edges of the unit box, light: a plate seen edge-on stays visible. */
@@ -325,7 +325,7 @@ static void strip_normal(const double *A, const double *B, const double *C, int 
 static void strip_faces(const double *A, const double *B, const double *C, int n)
 {
     static const float cell[3] = {0.16f, 0.26f, 0.62f}, back[3] = {0.42f, 0.44f, 0.5f};
-    material(cell, back, 40);
+    rd_material(cell, back, 40);
     glEnable(GL_LIGHTING);
     glBegin(GL_TRIANGLE_STRIP);
     for (int k = 0; k < n; k++) {
@@ -444,7 +444,7 @@ static void cb_mesh(void *ctx, const double *p, int nx, int ny)
 {
     static const float front[3] = {0.78f, 0.8f, 0.72f}, back[3] = {0.62f, 0.66f, 0.58f};
     if (nx < 2 || ny < 2) return;
-    material(front, back, 30);
+    rd_material(front, back, 30);
     glEnable(GL_LIGHTING);
     glEnable(GL_POLYGON_OFFSET_FILL); /* the grid lines win the depth test */
     glPolygonOffset(1, 1);
@@ -549,7 +549,7 @@ void rd_draw_world(fx_renderer *r, const fx_world *w, const rd_camera *c, int aa
     GLint vp[4];
     glGetIntegerv(GL_VIEWPORT, vp);
     rd_view_make(&v, c, vp[0], vp[1], vp[2], vp[3]);
-    setup_lights();
+    rd_lights();
     load_view(&v);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_LIGHTING);

@@ -176,37 +176,7 @@ static void floor_close(floor_gl *f)
     free(f->ss);
 }
 
-/* render/scene.c's setup_lights and material, the same values */
-static void lights(void)
-{
-    static const GLfloat key_pos[4] = {-0.35f, 0.45f, 1.0f, 0}, key_col[4] = {0.8f, 0.8f, 0.76f, 1};
-    static const GLfloat fill_pos[4] = {0.8f, -0.2f, 0.4f, 0}, fill_col[4] = {0.3f, 0.32f, 0.4f, 1};
-    static const GLfloat amb[4] = {0.18f, 0.18f, 0.2f, 1}, spec[4] = {0.4f, 0.4f, 0.4f, 1};
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glLightfv(GL_LIGHT0, GL_POSITION, key_pos);
-    glLightfv(GL_LIGHT0, GL_DIFFUSE, key_col);
-    glLightfv(GL_LIGHT0, GL_SPECULAR, spec);
-    glLightfv(GL_LIGHT1, GL_POSITION, fill_pos);
-    glLightfv(GL_LIGHT1, GL_DIFFUSE, fill_col);
-    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, amb);
-    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
-    glEnable(GL_LIGHT0);
-    glEnable(GL_LIGHT1);
-    glEnable(GL_NORMALIZE);
-    glShadeModel(GL_SMOOTH);
-}
-
-static void material(const float front[3], const float back[3], float shininess)
-{
-    GLfloat fr[4] = {front[0], front[1], front[2], 1}, b[4] = {back[0], back[1], back[2], 1};
-    GLfloat s[4] = {0.35f, 0.35f, 0.35f, 1};
-    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, fr);
-    glMaterialfv(GL_BACK, GL_AMBIENT_AND_DIFFUSE, b);
-    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, s);
-    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, shininess);
-}
-
+/* The lights and materials are render/scene.c's own (rd_lights, rd_material). */
 /* A body at its geometric pose: a box (the bus, in foil when it is no plate
  * or rod) or a sphere (the tug, bare metal). */
 static void floor_body(floor_gl *f, const fx_body *b)
@@ -222,13 +192,13 @@ static void floor_body(floor_gl *f, const fx_body *b)
     glMultMatrixd(M);
     if (b->shape == FX_SHAPE_BOX) {
         double lo = fmin(d[0], fmin(d[1], d[2])), hi = fmax(d[0], fmax(d[1], d[2]));
-        material(lo > 0.2 * hi ? foil : metal, lo > 0.2 * hi ? foil : metal, lo > 0.2 * hi ? 20 : 60);
+        rd_material(lo > 0.2 * hi ? foil : metal, lo > 0.2 * hi ? foil : metal, lo > 0.2 * hi ? 20 : 60);
         glScaled(0.5 * d[0], 0.5 * d[1], 0.5 * d[2]);
         glNormalPointer(GL_FLOAT, 6 * sizeof(GLfloat), f->box[0][0]);
         glVertexPointer(3, GL_FLOAT, 6 * sizeof(GLfloat), f->box[0][1]);
         glDrawArrays(GL_QUADS, 0, 24);
     } else if (b->shape == FX_SHAPE_SPHERE) {
-        material(metal, metal, 60);
+        rd_material(metal, metal, 60);
         glScaled(d[0], d[0], d[0]);
         glNormalPointer(GL_FLOAT, 0, f->sph);
         glVertexPointer(3, GL_FLOAT, 0, f->sph);
@@ -270,7 +240,7 @@ static void floor_strip(void *ctx, const double *a, const double *b, int n)
             C[k][j] += r[j];
         }
     }
-    material(cell, back, 40);
+    rd_material(cell, back, 40);
     glBegin(GL_TRIANGLE_STRIP);
     for (int k = 0; k < n; k++) {
         double tv[3], wv[3], nv[3];
@@ -320,7 +290,7 @@ static void floor_scene(floor_gl *f, const fx_world *w, const rd_view *v, const 
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glDisable(GL_SCISSOR_TEST);
     }
-    lights();
+    rd_lights();
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixd(v->P);
     glMatrixMode(GL_MODELVIEW);
