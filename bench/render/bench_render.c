@@ -18,6 +18,8 @@
 #include "run.h"
 #include "tow.h"
 
+#include "bench_render_common.h"
+
 /* Per-frame seconds of each stage: draw, read-back, downsample, text, 4 encoders. */
 enum { NST = 8, MAXF = 2000 };
 typedef struct acc { double t[NST][MAXF]; size_t bytes[4]; } acc;
@@ -26,37 +28,6 @@ static const struct { int level, filter; const char *name; } encs[4] = {
     {1, FX_PNG_FILTER_SUB, "L1 sub"}, {1, FX_PNG_FILTER_DEFAULT, "L1 adaptive"},
     {6, FX_PNG_FILTER_SUB, "L6 sub"}, {6, FX_PNG_FILTER_DEFAULT, "L6 adaptive"},
 };
-
-static int build(fx_tow *tow, fx_config *cfg, fx_err *err)
-{
-    static const char *const set[] = {"case=2", NULL};
-    int rc = fx_config_init(cfg, fx_tow_keys, err);
-    for (int i = 0; !rc && set[i]; i++) rc = fx_config_assign(cfg, set[i], "set", err);
-    for (const char *const *row = fx_tow_case_rows(2); !rc && *row; row++) rc = fx_config_assign(cfg, *row, "case", err);
-    return rc ? rc : fx_tow_build(tow, cfg, err);
-}
-
-static int step_to(fx_world *w, double t, fx_err *err)
-{
-    while (w->t < t - 0.5 * w->h)
-        if (fx_world_step(w)) { *err = w->err; return FX_ENUMERIC; }
-    return FX_OK;
-}
-
-static double cpu_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-/* The median of n samples (sorts them). */
-static int cmp_d(const void *a, const void *b) { double x = *(const double *)a, y = *(const double *)b; return (x > y) - (x < y); }
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp_d);
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 static int frame(fx_renderer *r, fx_tow *tow, unsigned char *img, const char *dir, int i, acc *a, fx_err *err)
 {
@@ -100,7 +71,7 @@ static int bench(int w, int h, int aa, int n, const char *dir, fx_err *err)
     }
     if (rc) goto done;
     double med[NST];
-    for (int st = 0; st < NST; st++) med[st] = 1e3 * median(a.t[st], n);
+    for (int st = 0; st < NST; st++) med[st] = 1e3 * median_sort(a.t[st], n);
     printf("| %dx%d | %d | %.2f | %.2f | %.2f | %.2f | **%.2f** |", w, h, aa, med[0], med[1], med[2], med[3],
            med[0] + med[1] + med[2] + med[3]);
     for (int e = 0; e < 4; e++) printf(" %.2f (%zu kB) |", med[4 + e], a.bytes[e] / n / 1024);

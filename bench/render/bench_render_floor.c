@@ -66,6 +66,8 @@
 #include "run.h"
 #include "tow.h"
 
+#include "bench_render_common.h"
+
 enum { W = 640, H = 480, MAXF = 2000 };
 
 /* ---- the floor: a plain OSMesa context and the scene's meshes ---- */
@@ -302,13 +304,6 @@ static void floor_scene(floor_gl *f, const fx_world *w, const rd_view *v, const 
     fx_world_draw(w, &out);
 }
 
-static double cpu_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
 /* libpng straight: RGB from the RGBA read-back, bottom row first in memory. */
 static int floor_png(const char *path, const unsigned char *img, fx_err *err)
 {
@@ -354,36 +349,19 @@ enum { FX2_R, FX2_P, FX1_R, FX1_P, FXM_R, FXM_P, FL_D, FL_B, FL_P, FC_D, FC_B, F
 static double T[NST][MAXF];
 static double TS[3][4][MAXF]; /* flexode aa 2, aa 1, msaa: draw, read-back, downsample (+ resolve), text (fx_renderer_timing) */
 
-static int build(fx_tow *tow, fx_config *cfg, fx_err *err)
-{
-    static const char *const set[] = {"case=2", NULL};
-    int rc = fx_config_init(cfg, fx_tow_keys, err);
-    for (int i = 0; !rc && set[i]; i++) rc = fx_config_assign(cfg, set[i], "set", err);
-    for (const char *const *row = fx_tow_case_rows(2); !rc && *row; row++) rc = fx_config_assign(cfg, *row, "case", err);
-    return rc ? rc : fx_tow_build(tow, cfg, err);
-}
-
-static int step_to(fx_world *w, double t, fx_err *err)
-{
-    while (w->t < t - 0.5 * w->h)
-        if (fx_world_step(w)) { *err = w->err; return FX_ENUMERIC; }
-    return FX_OK;
-}
-
-static int cmp_d(const void *a, const void *b) { double x = *(const double *)a, y = *(const double *)b; return (x > y) - (x < y); }
+/* The median of v[0..n), v left as it is. */
 static double median(const double *v, int n)
 {
     static double s[MAXF];
     memcpy(s, v, sizeof *v * n);
-    qsort(s, (size_t)n, sizeof *s, cmp_d);
-    return n % 2 ? s[n / 2] : 0.5 * (s[n / 2 - 1] + s[n / 2]);
+    return median_sort(s, n);
 }
 static double med_ms(int st, int n) { return 1e3 * median(T[st], n); }
 static double med_sum_ms(int a, int b, int c, int n)
 {
     static double s[MAXF];
     for (int i = 0; i < n; i++) s[i] = T[a][i] + T[b][i] + (c >= 0 ? T[c][i] : 0);
-    return 1e3 * median(s, n);
+    return 1e3 * median_sort(s, n);
 }
 
 /* flexode's frame: what --frames does per frame (track, draw), then the PNG frames.c writes */
