@@ -452,36 +452,36 @@ int fx_world_step(fx_world *w)
     return fx_world_step_state(w);
 }
 
-double fx_world_energy(const fx_world *w)
+/* The world's energy and, when p is not NULL, its linear momentum from the
+ * same pass (the bodies' mass and velocity read once, an element's
+ * energy_momentum op where it has one): fx_world_energy and
+ * fx_world_energy_momentum. */
+static double world_audit(const fx_world *w, double p[3])
 {
     double e = 0;
-    for (int i = 0; i < w->nbodies; i++) e += fx_body_energy(w->bodies[i]);
-    for (int i = 0; i < w->nelems; i++) e += w->elems[i]->ops->energy(w->elems[i]);
-    return e;
-}
-
-double fx_world_energy_momentum(const fx_world *w, double p[3])
-{
-    double e = 0;
-    fx_v3_set(p, 0, 0, 0);
+    if (p) fx_v3_set(p, 0, 0, 0);
     for (int i = 0; i < w->nbodies; i++) {
         double pb[3];
-        e += body_audit(w->bodies[i], pb);
-        fx_v3_add(p, p, pb);
+        e += body_audit(w->bodies[i], p ? pb : NULL);
+        if (p) fx_v3_add(p, p, pb);
     }
     for (int i = 0; i < w->nelems; i++) {
         const fx_elem *el = w->elems[i];
         double pe[3];
-        if (el->ops->energy_momentum) e += el->ops->energy_momentum(el, pe);
+        if (p && el->ops->energy_momentum) e += el->ops->energy_momentum(el, pe);
         else {
             e += el->ops->energy(el);
-            if (!el->ops->momentum) continue;
+            if (!p || !el->ops->momentum) continue;
             el->ops->momentum(el, pe);
         }
         fx_v3_add(p, p, pe);
     }
     return e;
 }
+
+double fx_world_energy(const fx_world *w) { return world_audit(w, NULL); }
+
+double fx_world_energy_momentum(const fx_world *w, double p[3]) { return world_audit(w, p); }
 
 void fx_world_momentum(const fx_world *w, double p[3])
 {
