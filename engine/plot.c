@@ -22,7 +22,6 @@
 #include "png_io.h"
 
 #include <cairo.h>
-#include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
