@@ -71,12 +71,12 @@ typedef struct fx_modal {
  * SSE2's two-operand code, and the constant count unrolls the mode loops;
  * the operations and their order are the baseline's (AVX has no FMA, and
  * -std=c11 does not contract), and so are the results, bit for bit
- * (tests/test_modal.c, two_copies). The element runs the fast copy when
+ * (tests/tow/test_modal.c, two_copies). The element runs the fast copy when
  * the CPU has AVX and every panel has three modes (modal_fast_ok).
  * FX_INLINE puts the helpers with mode loops into each copy; nm is the mode
  * count of every panel in the copy (0: each panel's own). host_solve,
  * momentum_force and quat_rotate are left to the compiler: forced into the
- * fast copy as well, it had 70 fewer instructions a step but ran slower
+ * fast copy as well, it had 130 fewer instructions a step but ran slower
  * (bench/tow, 1.62x against 1.56x the floor all in, alternating). */
 #define FX_INLINE static inline __attribute__((always_inline))
 #if defined(__x86_64__) && defined(__GNUC__)
