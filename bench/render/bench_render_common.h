@@ -1,10 +1,11 @@
 /* bench/render/bench_render_common.h — what bench-render and
  * bench-render-floor share: the case-2 tow they render, stepping it to a
- * time, process CPU time, and the median of a run of samples. */
+ * time, process CPU time, the median of a run of samples, and the options. */
 #ifndef FX_BENCH_RENDER_COMMON_H
 #define FX_BENCH_RENDER_COMMON_H
 
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "cli.h"
@@ -42,6 +43,19 @@ static double median_sort(double *v, int n)
 {
     qsort(v, (size_t)n, sizeof *v, cmp_d);
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/* The benches' options: --frames N (200; 1..maxf) and --out DIR (/tmp, where the PNGs go). */
+static void parse_args(int argc, char **argv, int maxf, int *n, const char **dir)
+{
+    *n = 200;
+    *dir = "/tmp";
+    for (int i = 1; i + 1 < argc; i += 2) {
+        if (!strcmp(argv[i], "--frames")) *n = atoi(argv[i + 1]);
+        else if (!strcmp(argv[i], "--out")) *dir = argv[i + 1];
+    }
+    if (*n < 1) *n = 1;
+    if (*n > maxf) *n = maxf;
 }
 
 #endif

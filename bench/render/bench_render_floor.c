@@ -504,14 +504,9 @@ static int views_differ(const fx_renderer *a, const fx_renderer *b)
 
 int main(int argc, char **argv)
 {
-    int n = 200;
-    const char *dir = "/tmp";
-    for (int i = 1; i + 1 < argc; i += 2) {
-        if (!strcmp(argv[i], "--frames")) n = atoi(argv[i + 1]);
-        else if (!strcmp(argv[i], "--out")) dir = argv[i + 1];
-    }
-    if (n < 1) n = 1;
-    if (n > MAXF) n = MAXF;
+    int n;
+    const char *dir;
+    parse_args(argc, argv, MAXF, &n, &dir);
     fx_err err = {{0}};
     dInitODE2(0);
     double load = loadavg();
