@@ -60,6 +60,18 @@ fx_world *fx_world_create_on(dWorldID ode, double h)
     return w;
 }
 
+/* The accessors' pointers into the ODE body (fx_body's note). */
+static void cache_ode(fx_body *b)
+{
+    b->pos = dBodyGetPosition(b->id);
+    b->R = dBodyGetRotation(b->id);
+    b->quat = dBodyGetQuaternion(b->id);
+    b->lvel = dBodyGetLinearVel(b->id);
+    b->avel = dBodyGetAngularVel(b->id);
+    b->facc = dBodyGetForce(b->id);
+    b->tacc = dBodyGetTorque(b->id);
+}
+
 fx_body *fx_world_attach_body(fx_world *w, dBodyID id, const char *name, fx_err *err)
 {
     if (!id) {
@@ -77,6 +89,7 @@ fx_body *fx_world_attach_body(fx_world *w, dBodyID id, const char *name, fx_err 
     if (!b) { fx_errf(err, FX_ENOMEM, "out of memory"); return NULL; }
     snprintf(b->name, sizeof b->name, "%s", name ? name : "body");
     b->id = id;
+    cache_ode(b);
     b->borrowed = 1; /* geometric frame = the ODE body frame, com_g = 0 */
     w->bodies[w->nbodies++] = b;
     return b;
@@ -131,6 +144,7 @@ fx_body *fx_world_add_body(fx_world *w, const fx_body_def *d, fx_err *err)
     if (!b) return NULL;
     snprintf(b->name, sizeof b->name, "%s", d->name ? d->name : "body");
     b->id = dBodyCreate(w->ode);
+    cache_ode(b);
     b->shape = d->shape;
     fx_v3_copy(b->dims, d->dims);
     fx_v3_copy(b->com_g, d->com_g);
@@ -186,7 +200,7 @@ fx_body *fx_world_find_body(const fx_world *w, const char *name)
 
 void fx_body_rot(const fx_body *b, double Rm[9])
 {
-    const dReal *R = dBodyGetRotation(b->id);
+    const dReal *R = b->R;
     double t[9] = {R[0], R[1], R[2], R[4], R[5], R[6], R[8], R[9], R[10]};
     memcpy(Rm, t, sizeof t);
 }
@@ -196,7 +210,7 @@ void fx_body_point_w(const fx_body *b, const double p_g[3], double out[3])
     double r[3];
     fx_v3_sub(r, p_g, b->com_g);
     /* fx_m3_mul of fx_body_rot's matrix, ODE's read in place (rows of 4) */
-    const dReal *R = dBodyGetRotation(b->id), *x = dBodyGetPosition(b->id);
+    const dReal *R = b->R, *x = b->pos;
     double o0 = R[0] * r[0] + R[1] * r[1] + R[2] * r[2];
     double o1 = R[4] * r[0] + R[5] * r[1] + R[6] * r[2];
     double o2 = R[8] * r[0] + R[9] * r[1] + R[10] * r[2];
@@ -377,7 +391,7 @@ static void account_thrusters(fx_world *w)
         fx_thruster *t = w->thrusters[i];
         double v[3];
         if (at_com(t)) {
-            const dReal *vb = dBodyGetLinearVel(t->body->id);
+            const dReal *vb = t->body->lvel;
             fx_v3_set(v, vb[0], vb[1], vb[2]);
         } else {
             fx_body_point_vel_w(t->body, t->point_g, v);
@@ -396,7 +410,7 @@ static void near_cb(void *data, dGeomID a, dGeomID b)
 static int check_bodies(fx_world *w)
 {
     for (int i = 0; i < w->nbodies; i++) {
-        const dReal *x = dBodyGetPosition(w->bodies[i]->id), *v = dBodyGetLinearVel(w->bodies[i]->id);
+        const dReal *x = w->bodies[i]->pos, *v = w->bodies[i]->lvel;
         if (!isfinite(x[0] + x[1] + x[2] + v[0] + v[1] + v[2]))
             return fx_errf(&w->err, FX_ENUMERIC, "step %ld (t = %.6g s): body %s has a non-finite state",
                            w->steps, w->t, w->bodies[i]->name);

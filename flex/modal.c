@@ -185,13 +185,22 @@ typedef struct host_state {
     double R[9], v_w[3], w_b[3], w_w[3];
 } host_state;
 
-static void read_host(const fx_body *b, host_state *hs)
+/* R, w_w and w_b, read from the body's ODE state in place (fx_body's
+ * pointers: engine/world.c); v_w is left unset (the step does not need it). */
+static void read_host_rot(const fx_body *b, host_state *hs)
 {
-    fx_body_rot(b, hs->R);
-    const dReal *v = dBodyGetLinearVel(b->id), *w = dBodyGetAngularVel(b->id);
-    fx_v3_set(hs->v_w, v[0], v[1], v[2]);
+    const dReal *R = b->R, *w = b->avel;
+    double t[9] = {R[0], R[1], R[2], R[4], R[5], R[6], R[8], R[9], R[10]}; /* fx_body_rot's */
+    memcpy(hs->R, t, sizeof t);
     fx_v3_set(hs->w_w, w[0], w[1], w[2]);
     fx_m3_tmul(hs->w_b, hs->R, hs->w_w);
+}
+
+static void read_host(const fx_body *b, host_state *hs)
+{
+    read_host_rot(b, hs);
+    const dReal *v = b->lvel;
+    fx_v3_set(hs->v_w, v[0], v[1], v[2]);
 }
 
 /* Elastic momentum of the attached panels in host axes: w x c + sum n W',
@@ -424,7 +433,7 @@ static void momentum_force(const fx_modal *md, const host_state *hs, const momen
     fx_m3_mul(dw, hs->R, alpha_b);
     fx_v3_copy(wn, hs->w_w);
     fx_v3_axpy(wn, h, dw);
-    const dReal *q = dBodyGetQuaternion(md->host->id);
+    const dReal *q = md->host->quat;
     double qn[4] = {
         q[0] + h * 0.5 * (-wn[0] * q[1] - wn[1] * q[2] - wn[2] * q[3]),
         q[1] + h * 0.5 * (wn[0] * q[0] + wn[1] * q[3] - wn[2] * q[2]),
@@ -445,8 +454,8 @@ FX_INLINE int apply_body(fx_elem *e, fx_world *w, int nm)
 {
     fx_modal *md = (fx_modal *)e;
     host_state hs;
-    read_host(md->host, &hs);
-    const dReal *F = dBodyGetForce(md->host->id), *T = dBodyGetTorque(md->host->id);
+    read_host_rot(md->host, &hs);
+    const dReal *F = md->host->facc, *T = md->host->tacc;
     double Fw[3] = {F[0], F[1], F[2]}, Tw[3] = {T[0], T[1], T[2]}, Fb[3], Tb[3], x[6];
     moments mo;
     fx_m3_tmul(Fb, hs.R, Fw);

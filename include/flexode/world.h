@@ -56,6 +56,13 @@ typedef struct fx_body {
     int shape;
     double dims[3];
     int borrowed;      /* 1: the caller's dBodyID (fx_world_attach_body): flexode never destroys it */
+    /* ODE's state of the body where its accessors find it: dBodyGetPosition,
+     * GetRotation, GetQuaternion, GetLinearVel, GetAngularVel, GetForce and
+     * GetTorque return the addresses of members of the dxBody, which ODE
+     * never moves while the body lives. Taken once when the fx_body is made,
+     * so the step reads them without a call (read only: forces still go
+     * through dBodyAdd*). R is ODE's dMatrix3 (rows of 4). */
+    const dReal *pos, *R, *quat, *lvel, *avel, *facc, *tacc;
 } fx_body;
 
 /* A definition with identity orientation and no shape. */
