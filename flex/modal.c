@@ -55,7 +55,8 @@ typedef struct fx_modal {
     double bus_mass, bus_I[9], bus_com_g[3];
     double I_rigid[9];      /* composite inertia the ODE body carries, host axes */
     double mass;            /* kg, composite mass the ODE body carries */
-    double Kinv[36];        /* inverse Schur complement of the undeformed system */
+    double KinvT[36];       /* inverse Schur complement of the undeformed system, transposed:
+                               KinvT[6 c + a] = Kinv[a][c] (host_solve) */
     double x_prev[6];       /* last step's (A, alpha): lags the O(q) mass terms */
     int np;
     int n_attached;         /* panels still clamped (refresh_host_mass) */
@@ -177,7 +178,10 @@ static void refresh_host_mass(fx_modal *md)
                 for (int c = 0; c < 6; c++) A[6 * a + c] -= B[a] * B[c] / p->M[j];
         }
     }
-    invert6(A, md->Kinv);
+    double Kinv[36];
+    invert6(A, Kinv);
+    for (int a = 0; a < 6; a++)
+        for (int c = 0; c < 6; c++) md->KinvT[6 * c + a] = Kinv[6 * a + c];
 }
 
 /* Host state in host axes. */
@@ -279,14 +283,26 @@ static void mode_column(const panel *p, int j, double B[6])
     fx_v3_axpy(B + 3, p->S[j], p->wdir);
 }
 
-/* x = (A, alpha) = Kinv rhs, kept as the next step's x_prev. */
+/* x = (A, alpha) = Kinv rhs, kept as the next step's x_prev. Each x[a] is
+ * the sum over c = 0..5 in that order, started at +0; taken a column of
+ * Kinv at a time (KinvT's rows), the six sums are independent lanes: GCC's
+ * vector types (4 + 2 lanes) do them with the same operations, elementwise
+ * IEEE products and sums, in one AVX or two SSE2 registers each. */
+typedef double v4d __attribute__((vector_size(32)));
+typedef double v2d __attribute__((vector_size(16)));
+
 static void host_solve(fx_modal *md, const double rhs[6], double x[6])
 {
-    for (int a = 0; a < 6; a++) {
-        double s = 0;
-        for (int c = 0; c < 6; c++) s += md->Kinv[6 * a + c] * rhs[c];
-        x[a] = s;
+    v4d s0 = {0, 0, 0, 0}, k0;
+    v2d s1 = {0, 0}, k1;
+    for (int c = 0; c < 6; c++) {
+        memcpy(&k0, md->KinvT + 6 * c, sizeof k0);
+        memcpy(&k1, md->KinvT + 6 * c + 4, sizeof k1);
+        s0 += k0 * rhs[c];
+        s1 += k1 * rhs[c];
     }
+    memcpy(x, &s0, sizeof s0);
+    memcpy(x + 4, &s1, sizeof s1);
     memcpy(md->x_prev, x, sizeof md->x_prev);
 }
 
@@ -407,14 +423,19 @@ FX_INLINE void solve_rigid(fx_modal *md, const double g[3], const double F_b[3],
     host_solve(md, rhs, x);
 }
 
-/* out = q v q* for a unit quaternion (w, x, y, z). */
-static void quat_rotate(const double q[4], const double v[3], double out[3])
+/* out = q v q* for a unit quaternion (w, x, y, z), of two vectors: a = q v q*,
+ * b = q u q* (one call, the quaternion read once). */
+static void quat_rotate2(const double q[4], const double v[3], const double u2[3], double a[3], double b[3])
 {
     double u[3] = {q[1], q[2], q[3]}, t[3], t2[3];
     fx_v3_cross(t, u, v);
     fx_v3_scale(t, t, 2.0);
     fx_v3_cross(t2, u, t);
-    for (int k = 0; k < 3; k++) out[k] = v[k] + q[0] * t[k] + t2[k];
+    for (int k = 0; k < 3; k++) a[k] = v[k] + q[0] * t[k] + t2[k];
+    fx_v3_cross(t, u, u2);
+    fx_v3_scale(t, t, 2.0);
+    fx_v3_cross(t2, u, t);
+    for (int k = 0; k < 3; k++) b[k] = u2[k] + q[0] * t[k] + t2[k];
 }
 
 /* The force that changes the host's momentum by the external impulse minus
@@ -443,8 +464,7 @@ static void momentum_force(const fx_modal *md, const host_state *hs, const momen
     double l = 1.0 / sqrt(qn[0] * qn[0] + qn[1] * qn[1] + qn[2] * qn[2] + qn[3] * qn[3]);
     for (int k = 0; k < 4; k++) qn[k] *= l;
     double En[3], ih = 1.0 / h;
-    quat_rotate(qn, cn, Rc);
-    quat_rotate(qn, dn, Rd);
+    quat_rotate2(qn, cn, dn, Rc, Rd);
     fx_v3_cross(En, wn, Rc);
     fx_v3_add(En, En, Rd);
     for (int k = 0; k < 3; k++) f[k] = (E[k] - En[k]) * ih;
@@ -579,21 +599,6 @@ __attribute__((target("avx"))) static int advance_fast(fx_elem *e, fx_world *w, 
 }
 #endif
 
-static int modal_apply(fx_elem *e, fx_world *w)
-{
-#ifdef MODAL_AVX
-    if (((fx_modal *)e)->fast) return apply_fast(e, w);
-#endif
-    return apply_base(e, w);
-}
-
-static int modal_advance(fx_elem *e, fx_world *w, double h)
-{
-#ifdef MODAL_AVX
-    if (((fx_modal *)e)->fast) return advance_fast(e, w, h);
-#endif
-    return advance_base(e, w, h);
-}
 
 /* Whether the fast copy can run: the CPU has AVX and every panel has FAST_MODES modes. */
 static int modal_fast_ok(const fx_modal *md)
@@ -685,16 +690,41 @@ static void modal_draw(const fx_elem *e, fx_draw *out)
     }
 }
 
+/* One table per copy: the element's ops point at the copy it runs
+ * (fx_modal_create, fx_modal_set_fast), so the world calls that copy
+ * directly, without a dispatch on md->fast in between. */
 static const fx_elem_ops modal_ops = {
     .kind = "modal_appendage",
     .pass = 1,
-    .apply = modal_apply,
-    .advance = modal_advance,
+    .apply = apply_base,
+    .advance = advance_base,
     .energy = modal_energy,
     .momentum = modal_momentum,
     .energy_momentum = modal_energy_momentum,
     .draw = modal_draw,
 };
+#ifdef MODAL_AVX
+static const fx_elem_ops modal_ops_fast = {
+    .kind = "modal_appendage",
+    .pass = 1,
+    .apply = apply_fast,
+    .advance = advance_fast,
+    .energy = modal_energy,
+    .momentum = modal_momentum,
+    .energy_momentum = modal_energy_momentum,
+    .draw = modal_draw,
+};
+#endif
+
+/* The ops of the copy md->fast says. */
+static void modal_set_ops(fx_modal *md)
+{
+#ifdef MODAL_AVX
+    md->base.ops = md->fast ? &modal_ops_fast : &modal_ops;
+#else
+    md->base.ops = &modal_ops;
+#endif
+}
 
 static int check_panel(const fx_panel_params *pp, int i, fx_err *err)
 {
@@ -757,6 +787,7 @@ fx_elem *fx_modal_create(fx_body *host, double bus_mass, const double bus_I[9], 
         if (init_panel(&md->pn[i], &panels[i], err)) { free(md); return NULL; }
     refresh_host_mass(md);
     md->fast = modal_fast_ok(md);
+    modal_set_ops(md);
     return &md->base;
 }
 
@@ -791,5 +822,6 @@ int fx_modal_set_fast(fx_elem *e, int on)
 {
     fx_modal *md = (fx_modal *)e;
     md->fast = on && modal_fast_ok(md);
+    modal_set_ops(md);
     return md->fast;
 }
