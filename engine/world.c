@@ -115,7 +115,7 @@ void fx_world_destroy(fx_world *w)
         free((void *)w->thrusters[i]->shaper);
         free(w->thrusters[i]);
     }
-    free(w->elems); free(w->bodies); free(w->thrusters); free(w->events);
+    free(w->elems); free(w->by_pass); free(w->bodies); free(w->thrusters); free(w->events);
     dJointGroupDestroy(w->contacts);
     dSpaceDestroy(w->space); /* destroys the geoms it holds */
     if (!w->borrowed) dWorldDestroy(w->ode);
@@ -313,6 +313,7 @@ fx_thruster *fx_world_add_thruster(fx_world *w, const fx_thruster *def)
     memset(t->f_w, 0, sizeof t->f_w);
     memset(t->impulse, 0, sizeof t->impulse);
     t->work = 0;
+    t->at_com = 0; /* apply_thrusters sets it each step, before account_thrusters reads it */
     w->thrusters[w->nthrusters++] = t;
     return t;
 }
@@ -324,7 +325,20 @@ int fx_world_add_elem(fx_world *w, fx_elem *e, fx_err *err)
         void *p = realloc(w->elems, (size_t)nc * sizeof *w->elems);
         if (!p) return fx_errf(err, FX_ENOMEM, "out of memory adding element %s", e->name);
         w->elems = p;
+        p = realloc(w->by_pass, (size_t)nc * sizeof *w->by_pass);
+        if (!p) return fx_errf(err, FX_ENOMEM, "out of memory adding element %s", e->name);
+        w->by_pass = p;
         w->cap_elems = nc;
+    }
+    /* by_pass: the force pass's order (fx_world_step_forces), pass 0's
+     * elements before pass 1's, each pass in the order registered; an
+     * element of another pass never applies (as with the two loops over
+     * elems that this list replaces) */
+    if (e->ops->pass == 0) {
+        memmove(w->by_pass + w->npass0 + 1, w->by_pass + w->npass0, (size_t)w->npass1 * sizeof *w->by_pass);
+        w->by_pass[w->npass0++] = e;
+    } else if (e->ops->pass == 1) {
+        w->by_pass[w->npass0 + w->npass1++] = e;
     }
     w->elems[w->nelems++] = e;
     return FX_OK;
@@ -364,6 +378,7 @@ static void apply_thrusters(fx_world *w)
 {
     for (int i = 0; i < w->nthrusters; i++) {
         fx_thruster *t = w->thrusters[i];
+        t->at_com = at_com(t); /* account_thrusters' too: com_g changes only in advance, after it */
         double scale = t->shaper ? fx_shaper_scale_mean(t->shaper, t->t_on, t->t_off, w->t, w->t + w->h) : 1.0;
         int on = t->shaper ? scale > 0 : w->t >= t->t_on && w->t < t->t_off;
         if (!on) {
@@ -378,7 +393,7 @@ static void apply_thrusters(fx_world *w)
             fx_v3_copy(t->f_w, t->force);
         }
         if (t->shaper) fx_v3_scale(t->f_w, t->f_w, scale);
-        if (at_com(t)) dBodyAddForce(t->body->id, t->f_w[0], t->f_w[1], t->f_w[2]);
+        if (t->at_com) dBodyAddForce(t->body->id, t->f_w[0], t->f_w[1], t->f_w[2]);
         else fx_body_add_force_at(t->body, t->f_w, t->point_g);
     }
 }
@@ -390,7 +405,7 @@ static void account_thrusters(fx_world *w)
     for (int i = 0; i < w->nthrusters; i++) {
         fx_thruster *t = w->thrusters[i];
         double v[3];
-        if (at_com(t)) {
+        if (t->at_com) { /* apply_thrusters' at_com(t) of this step */
             const dReal *vb = t->body->lvel;
             fx_v3_set(v, vb[0], vb[1], vb[2]);
         } else {
@@ -423,16 +438,15 @@ int fx_world_step_forces(fx_world *w)
     int rc;
     if (w->control && (rc = w->control(w, w->control_data)) != FX_OK) return rc;
     apply_thrusters(w);
-    for (int pass = 0; pass < 2; pass++)
-        for (int i = 0; i < w->nelems; i++) {
-            fx_elem *e = w->elems[i];
-            if (e->ops->pass != pass) continue;
-            if ((rc = e->ops->apply(e, w)) != FX_OK) {
-                if (rc == FX_ENUMERIC && !w->err.msg[0])
-                    fx_errf(&w->err, rc, "step %ld (t = %.6g s): element %s failed in apply", w->steps, w->t, e->name);
-                return rc;
-            }
+    /* pass 0, then pass 1 (by_pass: fx_world_add_elem) */
+    for (int i = 0, n = w->npass0 + w->npass1; i < n; i++) {
+        fx_elem *e = w->by_pass[i];
+        if ((rc = e->ops->apply(e, w)) != FX_OK) {
+            if (rc == FX_ENUMERIC && !w->err.msg[0])
+                fx_errf(&w->err, rc, "step %ld (t = %.6g s): element %s failed in apply", w->steps, w->t, e->name);
+            return rc;
         }
+    }
     return FX_OK;
 }
 

@@ -104,6 +104,8 @@ typedef struct fx_thruster {
     double f_w[3];     /* N, the world force applied this step (output, for drawing) */
     double impulse[3]; /* N s, integral of f_w (output) */
     double work;       /* J, integral of f_w . v(point) (output, energy audit) */
+    int at_com;        /* (the world's) whether point_g is the body's CoM, as the step's force pass
+                          found it; the state pass after dWorldStep reuses it (engine/world.c) */
 } fx_thruster;
 
 fx_thruster *fx_world_add_thruster(fx_world *w, const fx_thruster *def);
@@ -192,6 +194,8 @@ struct fx_world {
     fx_body **bodies;  int nbodies, cap_bodies;
     fx_thruster **thrusters; int nthrusters, cap_thrusters;
     fx_elem **elems;   int nelems, cap_elems;
+    fx_elem **by_pass; int npass0, npass1;        /* elems again, pass 0's then pass 1's, each in the order
+                                                     registered (fx_world_add_elem; capacity cap_elems) */
     fx_event *events;  int nevents, cap_events;
 
     fx_control_fn control; void *control_data;  /* optional controller */

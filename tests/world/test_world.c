@@ -2,6 +2,8 @@
  * closed forms (docs/model.md, "The step"): one explicit step of a free body
  * is v' = v + h F / m, w' = w + h I^-1 (r x F) (no gyroscopic term at rest), so
  * every check below is exact to rounding; tolerances 1e-12 relative. */
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "check.h"
@@ -18,6 +20,31 @@ static fx_body *body(fx_world *w, double m, double J, const double pos[3])
     memcpy(d.pos_w, pos, sizeof d.pos_w);
     return fx_world_add_body(w, &d, &err);
 }
+
+/* An element that logs its apply: the pass order of fx_world_step_forces. */
+typedef struct log_elem {
+    fx_elem base;
+    char id;
+    char *log;
+} log_elem;
+
+static int log_apply(fx_elem *e, fx_world *w)
+{
+    (void)w;
+    log_elem *l = (log_elem *)e;
+    size_t n = strlen(l->log);
+    l->log[n] = l->id;
+    l->log[n + 1] = 0;
+    return FX_OK;
+}
+
+static double log_energy(const fx_elem *e) { (void)e; return 0; }
+
+static const fx_elem_ops log_ops[3] = {
+    {.kind = "log0", .pass = 0, .apply = log_apply, .energy = log_energy},
+    {.kind = "log1", .pass = 1, .apply = log_apply, .energy = log_energy},
+    {.kind = "log2", .pass = 2, .apply = log_apply, .energy = log_energy},
+};
 
 int main(void)
 {
@@ -147,6 +174,45 @@ int main(void)
         CHECK(dBodyGetNumJoints(b1->id) == 0 && dBodyGetNumJoints(b2->id) == 0, "a borrowed world adds no joint");
         fx_world_destroy(wb);
         dWorldDestroy(own);
+    }
+    /* The force pass (world.h): every pass-0 element, then every pass-1
+     * element, each in the order registered; an element of another pass
+     * never applies. Registered a1 b0 c1 d0 e2 f0: two steps log "bdfac" twice. */
+    {
+        fx_world *w = fx_world_create(h);
+        fx_err err;
+        char log[64] = "";
+        const char ids[] = "abcdef";
+        const int pass[] = {1, 0, 1, 0, 2, 0};
+        for (int i = 0; i < 6; i++) {
+            log_elem *l = calloc(1, sizeof *l);
+            l->base.ops = &log_ops[pass[i]];
+            snprintf(l->base.name, sizeof l->base.name, "log%c", ids[i]);
+            l->id = ids[i];
+            l->log = log;
+            CHECK(fx_world_add_elem(w, &l->base, &err) == FX_OK, "add element %c", ids[i]);
+        }
+        CHECK(fx_world_step(w) == FX_OK && fx_world_step(w) == FX_OK, "two steps");
+        CHECK(strcmp(log, "bdfacbdfac") == 0, "pass 0 in order, then pass 1 in order, pass 2 never: %s", log);
+        /* negative control: the registration order itself is another order */
+        CHECK(strncmp(log, "abcdf", 5) != 0, "the check above tells the pass order from the registration order");
+        fx_world_destroy(w);
+    }
+    /* fx_body's pointers into the ODE body are what the accessors return,
+     * after steps and after a re-centring (fx_body_set_mass) */
+    {
+        fx_world *w = fx_world_create(h);
+        fx_body *b = body(w, m, J, (double[3]){1, 2, 3});
+        dBodySetAngularVel(b->id, 0.1, 0.2, 0.3);
+        for (int k = 0; k < 5; k++) CHECK(fx_world_step(w) == FX_OK, "step");
+        double I[9] = {J, 0, 0, 0, J, 0, 0, 0, J}, com[3] = {0.1, 0, 0};
+        fx_body_set_mass(b, m, I, com);
+        CHECK(fx_world_step(w) == FX_OK, "step");
+        dBodyID id = b->id;
+        CHECK(b->pos == dBodyGetPosition(id) && b->R == dBodyGetRotation(id) && b->quat == dBodyGetQuaternion(id) &&
+              b->lvel == dBodyGetLinearVel(id) && b->avel == dBodyGetAngularVel(id) && b->facc == dBodyGetForce(id) &&
+              b->tacc == dBodyGetTorque(id), "fx_body's ODE state pointers are the accessors'");
+        fx_world_destroy(w);
     }
     dCloseODE();
     return fx_check_report();
