@@ -425,7 +425,7 @@ FX_INLINE void solve_rigid(fx_modal *md, const double g[3], const double F_b[3],
 
 /* out = q v q* for a unit quaternion (w, x, y, z), of two vectors: a = q v q*,
  * b = q u q* (one call, the quaternion read once). */
-static void quat_rotate2(const double q[4], const double v[3], const double u2[3], double a[3], double b[3])
+FX_INLINE void quat_rotate2(const double q[4], const double v[3], const double u2[3], double a[3], double b[3])
 {
     double u[3] = {q[1], q[2], q[3]}, t[3], t2[3];
     fx_v3_cross(t, u, v);
@@ -443,8 +443,8 @@ static void quat_rotate2(const double q[4], const double v[3], const double u2[3
  * d = sum n W', host axes) from now to the predicted next step (cn, dn:
  * solve_coupled). The next orientation is ODE's own (dxStepBody:
  * q' = normalize(q + h dq(w', q))), so the prediction error is round-off. */
-static void momentum_force(const fx_modal *md, const host_state *hs, const moments *mo, const double alpha_b[3],
-                           double h, double f[3])
+FX_INLINE void momentum_force_body(const fx_modal *md, const host_state *hs, const moments *mo,
+                                   const double alpha_b[3], double h, double f[3])
 {
     const double *c = mo->c, *d = mo->d, *cn = mo->cn, *dn = mo->dn;
     double E[3], Eb[3], Rc[3], Rd[3], wn[3], dw[3];
@@ -469,6 +469,22 @@ static void momentum_force(const fx_modal *md, const host_state *hs, const momen
     fx_v3_add(En, En, Rd);
     for (int k = 0; k < 3; k++) f[k] = (E[k] - En[k]) * ih;
 }
+
+/* The momentum force of each copy: its own function (inlined into the copy's
+ * apply it ran slower, modal.c's note), for the fast copy also in AVX. */
+__attribute__((noinline)) static void momentum_force(const fx_modal *md, const host_state *hs, const moments *mo, const double alpha_b[3],
+                           double h, double f[3])
+{
+    momentum_force_body(md, hs, mo, alpha_b, h, f);
+}
+#ifdef MODAL_AVX
+__attribute__((target("avx"), noinline)) static void momentum_force_fast(const fx_modal *md, const host_state *hs,
+                                                               const moments *mo, const double alpha_b[3], double h,
+                                                               double f[3])
+{
+    momentum_force_body(md, hs, mo, alpha_b, h, f);
+}
+#endif
 
 FX_INLINE int apply_body(fx_elem *e, fx_world *w, int nm)
 {
@@ -497,7 +513,11 @@ FX_INLINE int apply_body(fx_elem *e, fx_world *w, int nm)
     /* with every panel broken off there is no elastic momentum: the force
      * would be -0.0, and adding it changes no accumulator (a rigid host) */
     if (!md->n_attached) return FX_OK;
-    momentum_force(md, &hs, &mo, x + 3, w->h, f);
+#ifdef MODAL_AVX
+    if (nm == FAST_MODES) momentum_force_fast(md, &hs, &mo, x + 3, w->h, f);
+    else
+#endif
+        momentum_force(md, &hs, &mo, x + 3, w->h, f);
     dBodyAddForce(md->host->id, f[0], f[1], f[2]);
     return FX_OK;
 }
