@@ -473,9 +473,12 @@ int fx_world_step(fx_world *w)
 {
     int rc = fx_world_step_forces(w);
     if (rc) return rc;
-    if (w->collide) dSpaceCollide(w->space, w, near_cb);
+    int collide = w->collide != NULL;
+    if (collide) dSpaceCollide(w->space, w, near_cb);
     int ok = w->quickstep ? dWorldQuickStep(w->ode, w->h) : dWorldStep(w->ode, w->h);
-    dJointGroupEmpty(w->contacts);
+    /* contact joints come only from the near callback (world.h), so without
+     * a collision pass the group is already empty */
+    if (collide) dJointGroupEmpty(w->contacts);
     if (!ok) return fx_errf(&w->err, FX_ENUMERIC, "step %ld (t = %.6g s): ODE step failed (out of memory)", w->steps, w->t);
     return fx_world_step_state(w);
 }

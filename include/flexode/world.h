@@ -184,7 +184,8 @@ typedef void (*fx_collide_fn)(fx_world *w, void *data, dGeomID a, dGeomID b);
 struct fx_world {
     dWorldID ode;
     dSpaceID space;
-    dJointGroupID contacts;
+    dJointGroupID contacts; /* the near callback's contact joints (fx_rigid_contact_collide); emptied after each
+                               fx_world_step that ran the collision pass, so only the callback may add to it */
     double t;          /* s */
     double h;          /* s, fixed step */
     long steps;
