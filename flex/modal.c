@@ -75,10 +75,13 @@ typedef struct fx_modal {
  * (tests/tow/test_modal.c, two_copies). The element runs the fast copy when
  * the CPU has AVX and every panel has three modes (modal_fast_ok).
  * FX_INLINE puts the helpers with mode loops into each copy; nm is the mode
- * count of every panel in the copy (0: each panel's own). host_solve,
- * momentum_force and quat_rotate are left to the compiler: forced into the
- * fast copy as well, it had 130 fewer instructions a step but ran slower
- * (bench/tow, 1.62x against 1.56x the floor all in, alternating). */
+ * count of every panel in the copy (0: each panel's own). host_solve is
+ * left to the compiler, and the momentum force is a function of its own in
+ * each copy (momentum_force, momentum_force_fast: AVX as well): forced into
+ * the fast copy's apply with quat_rotate and host_solve, it had 130 fewer
+ * instructions a step but ran slower (bench/tow, 1.62x against 1.56x the
+ * floor all in, alternating). Each copy has its own ops table (modal_ops,
+ * modal_ops_fast), so the world calls it without a dispatch. */
 #define FX_INLINE static inline __attribute__((always_inline))
 #if defined(__x86_64__) && defined(__GNUC__)
 #define MODAL_AVX 1
