@@ -210,8 +210,9 @@ static void elastic_momentum_b(const fx_modal *md, const double w_b[3], double o
     fx_v3_add(out, out, nd);
 }
 
-/* Deformation part of the inertia about the host CoM, added to I. */
-static void add_delta_inertia(double I[9], const double rho[3], const panel *p, const sums *s)
+/* Deformation part of the inertia about the host CoM, added to I (inlined
+ * into each copy of the audit, below, and into free_panel_body). */
+FX_INLINE void add_delta_inertia(double I[9], const double rho[3], const panel *p, const sums *s)
 {
     const double *n = p->p.bend_b, *tau = p->p.span_b;
     double v[3];
@@ -603,8 +604,12 @@ static int modal_fast_ok(const fx_modal *md)
  * NULL, the elastic momentum (world axes): the momentum's w x c + sum n W'
  * (elastic_momentum_b) is a term of the energy, so the audit at a sample
  * (fx_world_energy_momentum) gets both from one pass, the same values as
- * modal_energy and modal_momentum. */
-static double modal_audit(const fx_modal *md, double p_w[3])
+ * modal_energy and modal_momentum. Compiled twice as the step is (the note
+ * at the top; nm the mode count of the copy): the fast copy's sums and the
+ * deformation inertia stay in registers, the same operations in the same
+ * order (tests/tow/test_modal.c, two_copies, compares the two copies'
+ * audits bit for bit at every step). */
+FX_INLINE double audit_body(const fx_modal *md, double p_w[3], int nm)
 {
     host_state hs;
     read_host(md->host, &hs);
@@ -617,13 +622,13 @@ static double modal_audit(const fx_modal *md, double p_w[3])
         if (!p->attached) continue;
         double rho[3];
         fx_v3_copy(rho, p->rho);
-        sums s = panel_sums(p, p->q, p->qd, 0);
+        sums s = panel_sums(p, p->q, p->qd, nm);
         add_delta_inertia(dI, rho, p, &s);
         fx_v3_axpy(c, s.W, p->p.bend_b);
         fx_v3_axpy(pw, s.Wd, p->p.bend_b);
         E += s.Wd * fx_v3_dot(w, p->nr); /* nr = rho x n (refresh_host_mass) */
         E += s.Xd * fx_v3_dot(w, p->wdir); /* wdir = span x bend (init_panel) */
-        for (int j = 0; j < p->p.modes; j++)
+        for (int j = 0; j < nmodes(p, nm); j++)
             E += 0.5 * p->M[j] * p->qd[j] * p->qd[j] + 0.5 * p->K[j] * p->q[j] * p->q[j];
     }
     fx_v3_cross(t, w, c);
@@ -633,6 +638,22 @@ static double modal_audit(const fx_modal *md, double p_w[3])
     E += 0.5 * fx_v3_dot(w, Iw);
     if (p_w) fx_m3_mul(p_w, hs.R, t);
     return E;
+}
+
+static double audit_base(const fx_modal *md, double p_w[3]) { return audit_body(md, p_w, 0); }
+#ifdef MODAL_AVX
+__attribute__((target("avx"))) static double audit_fast(const fx_modal *md, double p_w[3])
+{
+    return audit_body(md, p_w, FAST_MODES);
+}
+#endif
+
+static double modal_audit(const fx_modal *md, double p_w[3])
+{
+#ifdef MODAL_AVX
+    if (md->fast) return audit_fast(md, p_w);
+#endif
+    return audit_base(md, p_w);
 }
 
 static double modal_energy(const fx_elem *e) { return modal_audit((const fx_modal *)e, NULL); }

@@ -160,12 +160,23 @@ static int same_modes(const fx_tow *a, const fx_tow *b)
     return 1;
 }
 
-/* The step's two compiled copies (flex/modal.c: the baseline, and the fast
- * copy, AVX with the three modes a panel as a constant) run the same
- * operations in the same order, so they must give the same bits: case 2
- * through both breaks (48.3 and 58.0 s) to 70 s, one tow stepped with each
- * copy, every body and every panel's modal coordinates compared at every
- * step. Negative control: a third tow, fast too, whose debris gets one ulp
+/* The energy audit of two worlds (fx_world_energy_momentum, the sample's,
+ * and fx_world_energy, the watchdog's E0 and the finiteness check's) the
+ * same to the bit. */
+static int same_audit(const fx_world *a, const fx_world *b)
+{
+    double pa[3], pb[3], ea = fx_world_energy_momentum(a, pa), eb = fx_world_energy_momentum(b, pb);
+    double fa = fx_world_energy(a), fb = fx_world_energy(b);
+    return !memcmp(&ea, &eb, sizeof ea) && !memcmp(pa, pb, sizeof pa) && !memcmp(&fa, &fb, sizeof fa);
+}
+
+/* The step's and the audit's two compiled copies (flex/modal.c: the
+ * baseline, and the fast copy, AVX with the three modes a panel as a
+ * constant) run the same operations in the same order, so they must give
+ * the same bits: case 2 through both breaks (48.3 and 58.0 s) to 70 s, one
+ * tow stepped with each copy, every body and every panel's modal
+ * coordinates compared at every step, and the energy and momentum audit of
+ * each (modal_audit's copies) at every step. Negative control: a third tow, fast too, whose debris gets one ulp
  * more x spin at 40 s (the rigid_path control's perturbation) differs at
  * 70 s. Without AVX both tows run the baseline copy and the comparison says
  * nothing: reported, not counted. */
@@ -179,10 +190,11 @@ static void two_copies(void)
     int fast = fx_modal_set_fast(t[0].panels, 1);
     fx_modal_set_fast(t[2].panels, 1);
     CHECK(fx_modal_set_fast(t[1].panels, 0) == 0, "two copies: the baseline copy can be selected");
-    int rc = 0, same = 1;
+    int rc = 0, same = 1, same_e = 1;
     while (t[0].w->t < 70.0 - 1e-9 && !rc) {
         for (int k = 0; k < 3; k++) rc |= fx_world_step(t[k].w);
         same &= same_bodies(t[0].w, t[1].w) && same_modes(&t[0], &t[1]);
+        same_e &= same_audit(t[0].w, t[1].w);
         if (t[2].w->steps == 20000) { /* 40 s, both panels still on */
             const dReal *om = dBodyGetAngularVel(t[2].debris->id);
             dBodySetAngularVel(t[2].debris->id, nextafter(om[0], INFINITY), om[1], om[2]);
@@ -191,11 +203,14 @@ static void two_copies(void)
     CHECK(rc == 0, "two copies: 70 s of case 2 without a numerical error");
     CHECK(!isnan(fx_modal_break_time(t[0].panels, 0)) && !isnan(fx_modal_break_time(t[0].panels, 1)),
           "two copies: both panels broke off by 70 s (both copies' general and rigid paths ran)");
-    if (fast)
+    if (fast) {
         CHECK(same, "two copies: the fast and the baseline copy give every body and mode bit for bit at every step");
+        CHECK(same_e, "two copies: the fast and the baseline audit give the energy and momentum bit for bit at every step");
+    }
     else
         printf("     two copies: no AVX on this CPU, both tows ran the baseline copy (not compared)\n");
     CHECK(!same_bodies(t[0].w, t[2].w), "negative control: one ulp of debris spin at 40 s shows at 70 s");
+    CHECK(!same_audit(t[0].w, t[2].w), "negative control: and in the audit's energy or momentum at 70 s");
     for (int k = 0; k < 3; k++) fx_tow_free(&t[k]);
     fx_config_free(&cfg);
 }
