@@ -600,6 +600,24 @@ static int modal_fast_ok(const fx_modal *md)
 #endif
 }
 
+/* fx_m3_tmul and fx_m3_mul with ODE's rotation read in place (rows of 4):
+ * read_host's copy of it (fx_body_rot) holds the same values, and these are
+ * the same products in the same order. */
+FX_INLINE void tmul4(double o[3], const dReal *R, const double a[3])
+{
+    double x = R[0] * a[0] + R[4] * a[1] + R[8] * a[2];
+    double y = R[1] * a[0] + R[5] * a[1] + R[9] * a[2];
+    double z = R[2] * a[0] + R[6] * a[1] + R[10] * a[2];
+    o[0] = x; o[1] = y; o[2] = z;
+}
+FX_INLINE void mul4(double o[3], const dReal *R, const double a[3])
+{
+    double x = R[0] * a[0] + R[1] * a[1] + R[2] * a[2];
+    double y = R[4] * a[0] + R[5] * a[1] + R[6] * a[2];
+    double z = R[8] * a[0] + R[9] * a[1] + R[10] * a[2];
+    o[0] = x; o[1] = y; o[2] = z;
+}
+
 /* The energy beyond the host's rigid kinetic energy and, when p_w is not
  * NULL, the elastic momentum (world axes): the momentum's w x c + sum n W'
  * (elastic_momentum_b) is a term of the energy, so the audit at a sample
@@ -611,11 +629,13 @@ static int modal_fast_ok(const fx_modal *md)
  * audits bit for bit at every step). */
 FX_INLINE double audit_body(const fx_modal *md, double p_w[3], int nm)
 {
-    host_state hs;
-    read_host(md->host, &hs);
+    /* read_host's state, the rotation read in place */
+    const dReal *R = dBodyGetRotation(md->host->id), *v = dBodyGetLinearVel(md->host->id),
+                *om = dBodyGetAngularVel(md->host->id);
+    double v_w[3] = {v[0], v[1], v[2]}, w_w[3] = {om[0], om[1], om[2]}, w[3];
+    tmul4(w, R, w_w);
     double Vb[3], c[3] = {0, 0, 0}, pw[3] = {0, 0, 0}, dI[9] = {0}, Iw[3], t[3];
-    const double *w = hs.w_b;
-    fx_m3_tmul(Vb, hs.R, hs.v_w);
+    tmul4(Vb, R, v_w);
     double E = 0;
     for (int i = 0; i < md->np; i++) {
         const panel *p = &md->pn[i];
@@ -636,7 +656,7 @@ FX_INLINE double audit_body(const fx_modal *md, double p_w[3], int nm)
     E += fx_v3_dot(Vb, t);
     fx_m3_mul(Iw, dI, w);
     E += 0.5 * fx_v3_dot(w, Iw);
-    if (p_w) fx_m3_mul(p_w, hs.R, t);
+    if (p_w) mul4(p_w, R, t);
     return E;
 }
 
