@@ -667,8 +667,7 @@ FX_INLINE void mul4(double o[3], const dReal *R, const double a[3])
 FX_INLINE double audit_body(const fx_modal *md, double p_w[3], int nm)
 {
     /* read_host's state, the rotation read in place */
-    const dReal *R = dBodyGetRotation(md->host->id), *v = dBodyGetLinearVel(md->host->id),
-                *om = dBodyGetAngularVel(md->host->id);
+    const dReal *R = md->host->R, *v = md->host->lvel, *om = md->host->avel; /* fx_body's pointers into ODE */
     double v_w[3] = {v[0], v[1], v[2]}, w_w[3] = {om[0], om[1], om[2]}, w[3];
     tmul4(w, R, w_w);
     double Vb[3], c[3] = {0, 0, 0}, pw[3] = {0, 0, 0}, dI[9] = {0}, Iw[3], t[3];
