@@ -275,23 +275,35 @@ static inline char *layout16(char *o, char a, __m128i V, int n, int X, char term
 static const int8_t X0[192] = {X0_16(893), X0_16(909), X0_16(925), X0_16(941), X0_16(957), X0_16(973),
                                X0_16(989), X0_16(1005), X0_16(1021), X0_16(1037), X0_16(1053), X0_16(1069)};
 
-/* C_16 - f and C_15 - f from f mod 200 (the last two digits r2 and the
- * parity of the third) and whether anything is left below f (nzr): index
- * 2 (f mod 200) + nzr. r1 = f mod 10, t the tens digit; rounded half-even
- * (up iff twice the part dropped, plus nzr, plus the parity of what is
- * kept, exceeds twice the half): C_16 - f = 10 up - r1 with up = 2 r1 +
- * nzr + (t & 1) > 10, C_15 - f = 100 up - r2 with up = 2 r2 + nzr + par
- * > 100. The macros compute each entry at compile time. */
-#define CR2(i) ((i) / 2 % 100)
+/* C_16 - f and C_15 - f from f mod 1000 (the last two digits r2, the
+ * parity of the third and, for Z15, the third itself) and whether anything
+ * is left below f (nzr): index 2 (f mod 1000) + nzr. r1 = f mod 10, t the
+ * tens digit; rounded half-even (up iff twice the part dropped, plus nzr,
+ * plus the parity of what is kept, exceeds twice the half): C_16 - f = 10
+ * up - r1 with up = 2 r1 + nzr + (t & 1) > 10, C_15 - f = 100 up - r2 with
+ * up = 2 r2 + nzr + par > 100. Z15: 16 when C_15 ends in 000 (its last
+ * three digits are those of (f mod 1000) + (C_15 - f), in [0, 1000]), 1
+ * otherwise: what C_15 takes off 16 digits (fmt_normal_body's nk). The
+ * macros compute each entry at compile time. */
+#define CR3(i) ((i) / 2 % 1000)
+#define CR2(i) (CR3(i) % 100)
 #define CR1(i) (CR2(i) % 10)
 #define CNZ(i) ((i) % 2)
 #define CAND1(i) (10 * (2 * CR1(i) + CNZ(i) + CR2(i) / 10 % 2 > 10) - CR1(i))
-#define CAND2(i) (100 * (2 * CR2(i) + CNZ(i) + (i) / 200 > 100) - CR2(i))
+#define CAND2(i) (100 * (2 * CR2(i) + CNZ(i) + CR3(i) / 100 % 2 > 100) - CR2(i))
 #define CAND_2(i) {CAND1(i), CAND2(i)}, {CAND1((i) + 1), CAND2((i) + 1)}
 #define CAND_10(i) CAND_2(i), CAND_2((i) + 2), CAND_2((i) + 4), CAND_2((i) + 6), CAND_2((i) + 8)
 #define CAND_50(i) CAND_10(i), CAND_10((i) + 10), CAND_10((i) + 20), CAND_10((i) + 30), CAND_10((i) + 40)
-static const int8_t CAND[400][2] = {CAND_50(0),   CAND_50(50),  CAND_50(100), CAND_50(150),
-                                    CAND_50(200), CAND_50(250), CAND_50(300), CAND_50(350)};
+#define CAND_200(i) CAND_50(i), CAND_50((i) + 50), CAND_50((i) + 100), CAND_50((i) + 150)
+#define CAND_1000(i) CAND_200(i), CAND_200((i) + 200), CAND_200((i) + 400), CAND_200((i) + 600), CAND_200((i) + 800)
+static const int8_t CAND[2000][2] = {CAND_1000(0), CAND_1000(1000)};
+#define Z15E(i) ((CR3(i) + CAND2(i)) % 1000 == 0 ? 16 : 1)
+#define Z15_2(i) Z15E(i), Z15E((i) + 1)
+#define Z15_10(i) Z15_2(i), Z15_2((i) + 2), Z15_2((i) + 4), Z15_2((i) + 6), Z15_2((i) + 8)
+#define Z15_50(i) Z15_10(i), Z15_10((i) + 10), Z15_10((i) + 20), Z15_10((i) + 30), Z15_10((i) + 40)
+#define Z15_200(i) Z15_50(i), Z15_50((i) + 50), Z15_50((i) + 100), Z15_50((i) + 150)
+#define Z15_1000(i) Z15_200(i), Z15_200((i) + 200), Z15_200((i) + 400), Z15_200((i) + 600), Z15_200((i) + 800)
+static const uint8_t Z15[2000] = {Z15_1000(0), Z15_1000(1000)};
 
 /* The decimal 10^8 h9 + lo (h9 < 10^9 the first nine of 17 digits, lo <
  * 10^8 the last eight; or h9 = 10^9, lo = 0: 10^17) times 10^(X - 16), as
@@ -438,7 +450,7 @@ static inline __attribute__((always_inline)) char *fmt_normal_body(char *buf, do
      * an offset (CAND) that changes the last two digits and may carry into
      * the others */
     uint64_t h9 = f / 100000000u;
-    uint32_t l8 = (uint32_t)(f - h9 * 100000000u), i = 2 * (l8 % 200) + (rem != 0);
+    uint32_t l8 = (uint32_t)(f - h9 * 100000000u), i = 2 * (l8 % 1000) + (rem != 0);
     int64_t d1 = CAND[i][0], d2 = CAND[i][1]; /* all offsets 64-bit: one sign extension each */
     int in1 = (uint64_t)(d1 + below) <= span, in2 = (uint64_t)(d2 + below) <= span;
     /* C_17, or C_16 if it parses back, then C_15 if it does too: selects */
@@ -458,11 +470,9 @@ static inline __attribute__((always_inline)) char *fmt_normal_body(char *buf, do
      * them from the digits) when C_15 ends in 000: rare but for the
      * columns whose values have few digits, where it follows the column. */
     uint32_t L = lo - cy * 100000000u;
-    /* L a multiple of 1000 = 2^3 125: (L 125^-1 mod 2^32) rotated right by 3
-     * is at most (2^32 - 1) / 1000 */
-    uint32_t r3 = L * 0x26e978d5u;
-    int z3 = (r3 >> 3 | r3 << 29) <= 4294967u;
-    int c15 = in1 & in2, nk = (17 - in1 - c15) & -(int)!(c15 & z3);
+    /* whether C_15 ends in 000 from f mod 1000 by the table (Z15: nk = 15
+     * or 0 where C_15 is kept), no test on L at the end of the chain */
+    int c15 = in1 & in2, nk = 17 - in1 - (Z15[i] & -c15);
     return emit(buf + neg, h9 + cy, L, X, term, nk);
 }
 
