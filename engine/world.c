@@ -207,22 +207,18 @@ void fx_body_rot(const fx_body *b, double Rm[9])
 
 void fx_body_point_w(const fx_body *b, const double p_g[3], double out[3])
 {
-    double r[3];
+    double r[3], o[3];
     fx_v3_sub(r, p_g, b->com_g);
-    /* fx_m3_mul of fx_body_rot's matrix, ODE's read in place (rows of 4) */
-    const dReal *R = b->R, *x = b->pos;
-    double o0 = R[0] * r[0] + R[1] * r[1] + R[2] * r[2];
-    double o1 = R[4] * r[0] + R[5] * r[1] + R[6] * r[2];
-    double o2 = R[8] * r[0] + R[9] * r[1] + R[10] * r[2];
-    out[0] = o0 + x[0]; out[1] = o1 + x[1]; out[2] = o2 + x[2];
+    fx_body_rot_mul(b, r, o);
+    const dReal *x = b->pos;
+    out[0] = o[0] + x[0]; out[1] = o[1] + x[1]; out[2] = o[2] + x[2];
 }
 
 void fx_body_point_vel_w(const fx_body *b, const double p_g[3], double out[3])
 {
-    double r[3], rw[3], Rm[9], wv[3];
+    double r[3], rw[3], wv[3];
     fx_v3_sub(r, p_g, b->com_g);
-    fx_body_rot(b, Rm);
-    fx_m3_mul(rw, Rm, r);
+    fx_body_rot_mul(b, r, rw);
     const dReal *v = dBodyGetLinearVel(b->id), *om = dBodyGetAngularVel(b->id);
     double o[3] = {om[0], om[1], om[2]};
     fx_v3_cross(wv, o, rw);
@@ -231,10 +227,9 @@ void fx_body_point_vel_w(const fx_body *b, const double p_g[3], double out[3])
 
 void fx_body_add_force_at(fx_body *b, const double f[3], const double p_g[3])
 {
-    double r[3], rw[3], Rm[9], tq[3];
+    double r[3], rw[3], tq[3];
     fx_v3_sub(r, p_g, b->com_g);
-    fx_body_rot(b, Rm);
-    fx_m3_mul(rw, Rm, r);
+    fx_body_rot_mul(b, r, rw);
     fx_v3_cross(tq, rw, f);
     dBodyAddForce(b->id, f[0], f[1], f[2]);
     dBodyAddTorque(b->id, tq[0], tq[1], tq[2]);
@@ -272,14 +267,9 @@ static double body_audit(const fx_body *b, double p[3])
 {
     dMass m;
     dBodyGetMass(b->id, &m);
-    const dReal *v = dBodyGetLinearVel(b->id), *om = dBodyGetAngularVel(b->id), *R = dBodyGetRotation(b->id);
-    double o[3] = {om[0], om[1], om[2]};
-    /* fx_m3_tmul of fx_body_rot's matrix, ODE's read in place (rows of 4) */
-    double ob[3] = {
-        R[0] * o[0] + R[4] * o[1] + R[8] * o[2],
-        R[1] * o[0] + R[5] * o[1] + R[9] * o[2],
-        R[2] * o[0] + R[6] * o[1] + R[10] * o[2],
-    };
+    const dReal *v = dBodyGetLinearVel(b->id), *om = dBodyGetAngularVel(b->id);
+    double o[3] = {om[0], om[1], om[2]}, ob[3];
+    fx_body_rot_tmul(b, o, ob);
     double Iw[3] = {
         m.I[0] * ob[0] + m.I[1] * ob[1] + m.I[2] * ob[2],
         m.I[4] * ob[0] + m.I[5] * ob[1] + m.I[6] * ob[2],

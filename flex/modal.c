@@ -196,9 +196,8 @@ typedef struct host_state {
  * pointers: engine/world.c); v_w is left unset (the step does not need it). */
 static void read_host_rot(const fx_body *b, host_state *hs)
 {
-    const dReal *R = b->R, *w = b->avel;
-    double t[9] = {R[0], R[1], R[2], R[4], R[5], R[6], R[8], R[9], R[10]}; /* fx_body_rot's */
-    memcpy(hs->R, t, sizeof t);
+    const dReal *w = b->avel;
+    fx_body_rot(b, hs->R);
     fx_v3_set(hs->w_w, w[0], w[1], w[2]);
     fx_m3_tmul(hs->w_b, hs->R, hs->w_w);
 }
@@ -637,24 +636,6 @@ static int modal_fast_ok(const fx_modal *md)
 #endif
 }
 
-/* fx_m3_tmul and fx_m3_mul with ODE's rotation read in place (rows of 4):
- * read_host's copy of it (fx_body_rot) holds the same values, and these are
- * the same products in the same order. */
-FX_INLINE void tmul4(double o[3], const dReal *R, const double a[3])
-{
-    double x = R[0] * a[0] + R[4] * a[1] + R[8] * a[2];
-    double y = R[1] * a[0] + R[5] * a[1] + R[9] * a[2];
-    double z = R[2] * a[0] + R[6] * a[1] + R[10] * a[2];
-    o[0] = x; o[1] = y; o[2] = z;
-}
-FX_INLINE void mul4(double o[3], const dReal *R, const double a[3])
-{
-    double x = R[0] * a[0] + R[1] * a[1] + R[2] * a[2];
-    double y = R[4] * a[0] + R[5] * a[1] + R[6] * a[2];
-    double z = R[8] * a[0] + R[9] * a[1] + R[10] * a[2];
-    o[0] = x; o[1] = y; o[2] = z;
-}
-
 /* The energy beyond the host's rigid kinetic energy and, when p_w is not
  * NULL, the elastic momentum (world axes): the momentum's w x c + sum n W'
  * (elastic_momentum_b) is a term of the energy, so the audit at a sample
@@ -667,11 +648,11 @@ FX_INLINE void mul4(double o[3], const dReal *R, const double a[3])
 FX_INLINE double audit_body(const fx_modal *md, double p_w[3], int nm)
 {
     /* read_host's state, the rotation read in place */
-    const dReal *R = md->host->R, *v = md->host->lvel, *om = md->host->avel; /* fx_body's pointers into ODE */
+    const dReal *v = md->host->lvel, *om = md->host->avel; /* fx_body's pointers into ODE */
     double v_w[3] = {v[0], v[1], v[2]}, w_w[3] = {om[0], om[1], om[2]}, w[3];
-    tmul4(w, R, w_w);
+    fx_body_rot_tmul(md->host, w_w, w);
     double Vb[3], c[3] = {0, 0, 0}, pw[3] = {0, 0, 0}, dI[9] = {0}, Iw[3], t[3];
-    tmul4(Vb, R, v_w);
+    fx_body_rot_tmul(md->host, v_w, Vb);
     double E = 0;
     for (int i = 0; i < md->np; i++) {
         const panel *p = &md->pn[i];
@@ -692,7 +673,7 @@ FX_INLINE double audit_body(const fx_modal *md, double p_w[3], int nm)
     E += fx_v3_dot(Vb, t);
     fx_m3_mul(Iw, dI, w);
     E += 0.5 * fx_v3_dot(w, Iw);
-    if (p_w) mul4(p_w, R, t);
+    if (p_w) fx_body_rot_mul(md->host, t, p_w);
     return E;
 }
 

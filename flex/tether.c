@@ -33,27 +33,14 @@ void fx_tether_update_slack(fx_tether *t, fx_world *w, int slack_now)
 
 /* ---- the massless spring ---- */
 
-/* dBodyGetRelPointPos's arithmetic, on the body's ODE state in place
- * (fx_body's pointers): out = R r + pos, each row (R0 r0 + R1 r1) + R2 r2
- * and then + pos, as ODE 0.16 computes it (dMultiply0_331, then the sum),
- * without its call. */
-static inline void rel_point_pos(const fx_body *b, double r0, double r1, double r2, double out[3])
-{
-    const dReal *R = b->R, *x = b->pos;
-    double o0 = R[0] * r0 + R[1] * r1 + R[2] * r2;
-    double o1 = R[4] * r0 + R[5] * r1 + R[6] * r2;
-    double o2 = R[8] * r0 + R[9] * r1 + R[10] * r2;
-    out[0] = o0 + x[0]; out[1] = o1 + x[1]; out[2] = o2 + x[2];
-}
-
 static int spring_apply(fx_elem *e, fx_world *w)
 {
     fx_tether *t = (fx_tether *)e;
     double A[3], B[3];
-    /* the ends as ODE's point query gives them: the body origin is the CoM, so shift by com_g */
-    const double *ca = t->a->com_g, *cb = t->b->com_g, *pa = t->pa_g, *pb = t->pb_g;
-    rel_point_pos(t->a, pa[0] - ca[0], pa[1] - ca[1], pa[2] - ca[2], A);
-    rel_point_pos(t->b, pb[0] - cb[0], pb[1] - cb[1], pb[2] - cb[2], B);
+    /* the ends in world axes: R (p_g - com_g) + pos, the bits of ODE's
+     * dBodyGetRelPointPos (fx_body_point_w: the same operations in its order) */
+    fx_body_point_w(t->a, t->pa_g, A);
+    fx_body_point_w(t->b, t->pb_g, B);
     double d[3] = {B[0] - A[0], B[1] - A[1], B[2] - A[2]};
     double l = fx_v3_norm(d), T = 0;
     t->length = l;
@@ -64,6 +51,7 @@ static int spring_apply(fx_elem *e, fx_world *w)
          * it as it is, so skipping the two point-velocity queries changes no
          * bit (the world has checked every velocity finite after each step). */
         if (t->p.dt != 0) {
+            const double *ca = t->a->com_g, *cb = t->b->com_g, *pa = t->pa_g, *pb = t->pb_g;
             dVector3 vA, vB;
             dBodyGetRelPointVel(t->a->id, pa[0] - ca[0], pa[1] - ca[1], pa[2] - ca[2], vA);
             dBodyGetRelPointVel(t->b->id, pb[0] - cb[0], pb[1] - cb[1], pb[2] - cb[2], vB);

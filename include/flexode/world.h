@@ -75,6 +75,25 @@ void fx_body_point_vel_w(const fx_body *b, const double p_g[3], double out_w[3])
 void fx_body_add_force_at(fx_body *b, const double f_w[3], const double p_g[3]);
 /* Row-major rotation body -> world. */
 void fx_body_rot(const fx_body *b, double R[9]);
+/* o = R a and o = R^T a, R the body's rotation read in place from ODE
+ * (b->R, rows of 4): the products and sums of fx_m3_mul and fx_m3_tmul on
+ * fx_body_rot's copy, in the same order, so the same bits. o may be a. */
+static inline void fx_body_rot_mul(const fx_body *b, const double a[3], double o[3])
+{
+    const dReal *R = b->R;
+    double x = R[0] * a[0] + R[1] * a[1] + R[2] * a[2];
+    double y = R[4] * a[0] + R[5] * a[1] + R[6] * a[2];
+    double z = R[8] * a[0] + R[9] * a[1] + R[10] * a[2];
+    o[0] = x; o[1] = y; o[2] = z;
+}
+static inline void fx_body_rot_tmul(const fx_body *b, const double a[3], double o[3])
+{
+    const dReal *R = b->R;
+    double x = R[0] * a[0] + R[4] * a[1] + R[8] * a[2];
+    double y = R[1] * a[0] + R[5] * a[1] + R[9] * a[2];
+    double z = R[2] * a[0] + R[6] * a[1] + R[10] * a[2];
+    o[0] = x; o[1] = y; o[2] = z;
+}
 /* Replaces mass, inertia (about the new CoM, body axes) and the CoM in the
  * geometric frame; the body's origin moves to the new CoM, its velocity
  * becomes that of the new CoM point (rigid motion unchanged). */
